@@ -1,0 +1,19 @@
+//! # swatch-core
+//!
+//! The semi-procedural material prior of Zhou et al. (2023), as this product builds it:
+//! procedural [`patterns`], the [`prior`] network of 1×1 and depth-wise circular
+//! convolutions, the differentiable flash [`render`]er, the material [`blob`] format, map
+//! synthesis at any resolution ([`maps`]) and image I/O ([`image_io`], [`export`]).
+//!
+//! Every numerical routine is generic over [`Real`] so that the same code runs in `f32` for
+//! work and in `f64` for finite-difference gradient checks.
+#![deny(missing_docs)]
+
+pub mod material;
+pub mod patterns;
+mod real;
+mod tensor;
+
+pub use material::{Architecture, Material};
+pub use real::Real;
+pub use tensor::Tensor;

@@ -1,0 +1,38 @@
+//! A captured material: the prior's architecture and weights, the optimised scalars, and the
+//! input patterns. This is what a blob holds.
+
+use crate::patterns::PatternSpec;
+
+/// The prior's shape. Weight count follows from it (see [`crate::prior::Layout`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Architecture {
+    /// Number of input maps N.
+    pub inputs: u16,
+    /// Internal channels (16 in the paper).
+    pub channels: u16,
+    /// Depth-wise kernel size (5 in the paper; odd).
+    pub kernel: u16,
+}
+
+impl Default for Architecture {
+    fn default() -> Self {
+        Self { inputs: 5, channels: 16, kernel: 5 }
+    }
+}
+
+/// A fitted material, independent of any resolution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    /// The prior's shape.
+    pub arch: Architecture,
+    /// Resolution R0 the weights were optimised at.
+    pub r0: u32,
+    /// The prior's weights, in [`crate::prior::Layout`] order.
+    pub weights: Vec<f32>,
+    /// Height scale H.
+    pub height_scale: f32,
+    /// Light scale S.
+    pub light_scale: f32,
+    /// One spec per input map, in input order.
+    pub patterns: Vec<PatternSpec>,
+}
