@@ -14,6 +14,18 @@ pub struct Architecture {
     pub kernel: u16,
 }
 
+impl Architecture {
+    /// Output channels of the prior: height, albedo RGB, roughness.
+    pub const OUTPUTS: usize = 5;
+
+    /// Number of f32 weights: P1 (N→C), C1 (depth-wise k×k), P2 (C→C), C2, P3 (C→5), each with bias.
+    pub fn param_count(&self) -> usize {
+        let (n, c, k) = (self.inputs as usize, self.channels as usize, self.kernel as usize);
+        let o = Self::OUTPUTS;
+        (n * c + c) + (c * k * k + c) + (c * c + c) + (c * k * k + c) + (c * o + o)
+    }
+}
+
 impl Default for Architecture {
     fn default() -> Self {
         Self { inputs: 5, channels: 16, kernel: 5 }
@@ -35,4 +47,14 @@ pub struct Material {
     pub light_scale: f32,
     /// One spec per input map, in input order.
     pub patterns: Vec<PatternSpec>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_architecture_has_the_papers_1285_weights() {
+        assert_eq!(Architecture::default().param_count(), 96 + 416 + 272 + 416 + 85);
+    }
 }
