@@ -20,7 +20,11 @@ impl Architecture {
 
     /// Number of f32 weights: P1 (N→C), C1 (depth-wise k×k), P2 (C→C), C2, P3 (C→5), each with bias.
     pub fn param_count(&self) -> usize {
-        let (n, c, k) = (self.inputs as usize, self.channels as usize, self.kernel as usize);
+        let (n, c, k) = (
+            self.inputs as usize,
+            self.channels as usize,
+            self.kernel as usize,
+        );
         let o = Self::OUTPUTS;
         (n * c + c) + (c * k * k + c) + (c * c + c) + (c * k * k + c) + (c * o + o)
     }
@@ -28,7 +32,11 @@ impl Architecture {
 
 impl Default for Architecture {
     fn default() -> Self {
-        Self { inputs: 5, channels: 16, kernel: 5 }
+        Self {
+            inputs: 5,
+            channels: 16,
+            kernel: 5,
+        }
     }
 }
 
@@ -55,6 +63,9 @@ mod tests {
 
     #[test]
     fn default_architecture_has_the_papers_1285_weights() {
-        assert_eq!(Architecture::default().param_count(), 96 + 416 + 272 + 416 + 85);
+        assert_eq!(
+            Architecture::default().param_count(),
+            96 + 416 + 272 + 416 + 85
+        );
     }
 }

@@ -18,12 +18,21 @@ pub struct Tensor<T> {
 impl<T: Real> Tensor<T> {
     /// A tensor of zeros.
     pub fn zeros(c: usize, h: usize, w: usize) -> Self {
-        Self { c, h, w, data: vec![T::zero(); c * h * w] }
+        Self {
+            c,
+            h,
+            w,
+            data: vec![T::zero(); c * h * w],
+        }
     }
 
     /// Wraps `data`, which must hold `c * h * w` values.
     pub fn from_vec(c: usize, h: usize, w: usize, data: Vec<T>) -> Self {
-        assert_eq!(data.len(), c * h * w, "tensor data length does not match its shape");
+        assert_eq!(
+            data.len(),
+            c * h * w,
+            "tensor data length does not match its shape"
+        );
         Self { c, h, w, data }
     }
 
@@ -51,7 +60,12 @@ impl<T: Real> Tensor<T> {
 
     /// Converts every value to another scalar type.
     pub fn cast<U: Real>(&self) -> Tensor<U> {
-        Tensor { c: self.c, h: self.h, w: self.w, data: self.data.iter().map(|v| U::c(v.f64())).collect() }
+        Tensor {
+            c: self.c,
+            h: self.h,
+            w: self.w,
+            data: self.data.iter().map(|v| U::c(v.f64())).collect(),
+        }
     }
 
     /// Stacks single- or multi-channel tensors of equal size along channels.
@@ -60,7 +74,10 @@ impl<T: Real> Tensor<T> {
         let mut data = Vec::new();
         let mut c = 0;
         for p in parts {
-            assert!(p.h == h && p.w == w, "stacked tensors must have equal sizes");
+            assert!(
+                p.h == h && p.w == w,
+                "stacked tensors must have equal sizes"
+            );
             data.extend_from_slice(&p.data);
             c += p.c;
         }
