@@ -9,6 +9,7 @@
 //! work and in `f64` for finite-difference gradient checks.
 #![deny(missing_docs)]
 
+pub mod maps;
 pub mod material;
 pub mod patterns;
 pub mod prior;

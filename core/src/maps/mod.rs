@@ -1,0 +1,134 @@
+//! Map synthesis: the material maps at any resolution from a fitted material.
+//!
+//! At the optimised resolution R0 this is the prior's forward pass. Above it, the inputs are
+//! regenerated at the new resolution and each depth-wise kernel is resampled (see [`kernel`]);
+//! below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with
+//! a halo, so memory stays bounded at 8192² whatever the kernel size.
+
+pub mod kernel;
+mod separable;
+
+use std::ops::Range;
+
+use crate::prior::{Layout, activation, depthwise, pointwise};
+use crate::{Material, Real, Tensor};
+
+pub use kernel::Resampled;
+
+/// Largest map side we synthesise.
+pub const MAX_SIZE: usize = 8192;
+
+/// Kernels larger than this are applied as separable terms rather than directly.
+const DIRECT_MAX: usize = 11;
+
+/// Output rows per band (a floor; bands grow to keep the halo overhead at most half).
+const BAND_ROWS: usize = 128;
+
+/// Runs the (resampled) prior on `inputs`, which are the material's inputs sampled at
+/// `R = inputs.h` (≥ R0). Returns the 5 maps (height, albedo RGB linear, roughness).
+pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
+    let arch = material.arch;
+    let l = Layout::new(&arch);
+    let (n, c, k) = (
+        arch.inputs as usize,
+        arch.channels as usize,
+        arch.kernel as usize,
+    );
+    let (h, w) = (inputs.h, inputs.w);
+    let factor = h as f64 / material.r0 as f64;
+    let wts = &material.weights;
+    let ws = |r: &Range<usize>| &wts[r.clone()];
+    let resample = |range: &Range<usize>| -> Vec<Resampled> {
+        ws(range)
+            .chunks(k * k)
+            .map(|kern| kernel::resample(kern, k, factor.max(1.0)))
+            .collect()
+    };
+    let (k1, k2) = (resample(&l.c1.0), resample(&l.c2.0));
+    let size = k1[0].size;
+    let r = size / 2;
+    let conv = |x: &[f32], kernels: &[Resampled], bias: &[f32]| -> Vec<f32> {
+        if size <= DIRECT_MAX {
+            let taps: Vec<f32> = kernels
+                .iter()
+                .flat_map(|k| k.taps.iter().copied())
+                .collect();
+            depthwise::correlate_rows(x, c, w, &taps, size, Some(bias))
+        } else {
+            separable::correlate_rows(x, c, w, kernels, bias)
+        }
+    };
+
+    let o = crate::Architecture::OUTPUTS;
+    let mut out = Tensor::zeros(o, h, w);
+    let band = BAND_ROWS.max(4 * r);
+    let mut y0 = 0;
+    while y0 < h {
+        let y1 = (y0 + band).min(h);
+        // Input rows y0 − 2r .. y1 + 2r, wrapped (two depth-wise layers, r rows each side).
+        let rows = (y1 - y0) + 4 * r;
+        let mut x = Vec::with_capacity(n * rows * w);
+        for ch in 0..n {
+            let plane = inputs.plane(ch);
+            for i in 0..rows {
+                let y = (y0 + i + h * (2 * r / h + 1) - 2 * r) % h;
+                x.extend_from_slice(&plane[y * w..(y + 1) * w]);
+            }
+        }
+        let mut a = pointwise::forward(&x, n, ws(&l.p1.0), ws(&l.p1.1), c);
+        activation::leaky_relu(&mut a);
+        let mut a = conv(&a, &k1, ws(&l.c1.1));
+        activation::leaky_relu(&mut a);
+        let mut a = pointwise::forward(&a, c, ws(&l.p2.0), ws(&l.p2.1), c);
+        activation::leaky_relu(&mut a);
+        let mut a = conv(&a, &k2, ws(&l.c2.1));
+        activation::leaky_relu(&mut a);
+        let mut m = pointwise::forward(&a, c, ws(&l.p3.0), ws(&l.p3.1), o);
+        activation::sigmoid(&mut m);
+        let nb = (y1 - y0) * w;
+        for ch in 0..o {
+            out.plane_mut(ch)[y0 * w..y1 * w].copy_from_slice(&m[ch * nb..(ch + 1) * nb]);
+        }
+        y0 = y1;
+    }
+    out
+}
+
+/// Area-averaging resize of every channel to `size × size` (for maps below R0).
+pub fn downsample<T: Real>(t: &Tensor<T>, size: usize) -> Tensor<T> {
+    let mut out = Tensor::zeros(t.c, size, size);
+    // Overlap of source cell [a, a+1) with destination cell [b·s, (b+1)·s), s = src/dst.
+    let weights = |src: usize| -> Vec<Vec<(usize, f64)>> {
+        let s = src as f64 / size as f64;
+        (0..size)
+            .map(|b| {
+                let (lo, hi) = (b as f64 * s, (b + 1) as f64 * s);
+                (lo.floor() as usize..(hi.ceil() as usize).min(src))
+                    .map(|a| (a, ((a + 1) as f64).min(hi) - (a as f64).max(lo)))
+                    .filter(|(_, wt)| *wt > 0.0)
+                    .map(|(a, wt)| (a, wt / s))
+                    .collect()
+            })
+            .collect()
+    };
+    let (wy, wx) = (weights(t.h), weights(t.w));
+    for ch in 0..t.c {
+        let src = t.plane(ch);
+        let dst = out.plane_mut(ch);
+        for (i, ry) in wy.iter().enumerate() {
+            for (j, rx) in wx.iter().enumerate() {
+                let mut acc = 0.0;
+                for &(y, a) in ry {
+                    for &(x, b) in rx {
+                        acc += a * b * src[y * t.w + x].f64();
+                    }
+                }
+                dst[i * size + j] = T::c(acc);
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,135 @@
+use super::*;
+use crate::prior::{self, init_weights};
+use crate::{Architecture, Material};
+
+fn material(r0: u32, seed: u64) -> Material {
+    let arch = Architecture::default();
+    Material {
+        arch,
+        r0,
+        weights: init_weights(&arch, seed).iter().map(|v| v * 3.0).collect(),
+        height_scale: 10.0,
+        light_scale: 1.0,
+        patterns: Vec::new(),
+    }
+}
+
+/// Smooth periodic inputs sampled at `r`: the same functions at any resolution.
+fn smooth_inputs(r: usize) -> Tensor<f32> {
+    let mut t = Tensor::zeros(5, r, r);
+    for ch in 0..5 {
+        for y in 0..r {
+            for x in 0..r {
+                let (u, v) = ((x as f32 + 0.5) / r as f32, (y as f32 + 0.5) / r as f32);
+                let f = (ch + 1) as f32 * std::f32::consts::TAU;
+                t.data[(ch * r + y) * r + x] =
+                    0.5 + 0.25 * (f * u).sin() + 0.25 * (f * v + ch as f32).cos();
+            }
+        }
+    }
+    t
+}
+
+#[test]
+fn synthesis_at_the_optimised_resolution_is_the_prior_in_several_bands() {
+    let m = material(320, 1); // 320 rows: three bands of the synthesis
+    let inputs = smooth_inputs(320);
+    let want = prior::forward(&m.arch, &m.weights, &inputs).maps;
+    let got = synthesize(&m, &inputs);
+    let worst = want
+        .data
+        .iter()
+        .zip(&got.data)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f32::max);
+    assert!(worst < 1e-6, "banded synthesis differs by {worst}");
+}
+
+#[test]
+fn separable_and_direct_correlation_agree() {
+    let kernel: Vec<f32> = (0..25)
+        .map(|i| ((i * 37 % 17) as f32 - 8.0) / 20.0)
+        .collect();
+    let rs = [
+        kernel::resample(&kernel, 5, 2.4),
+        kernel::resample(&kernel, 5, 2.4),
+    ];
+    let (w, rows_out, size) = (23, 9, rs[0].size);
+    let input: Vec<f32> = (0..2 * (rows_out + size - 1) * w)
+        .map(|i| ((i * 13 % 29) as f32) / 29.0)
+        .collect();
+    let taps: Vec<f32> = rs.iter().flat_map(|k| k.taps.clone()).collect();
+    let direct = depthwise::correlate_rows(&input, 2, w, &taps, size, Some(&[0.1, -0.2]));
+    let sep = separable::correlate_rows(&input, 2, w, &rs, &[0.1, -0.2]);
+    let worst = direct
+        .iter()
+        .zip(&sep)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f32::max);
+    assert!(worst < 1e-4, "separable differs by {worst}");
+}
+
+#[test]
+fn resampled_kernels_blur_at_high_resolution_as_the_original_did_at_r0() {
+    // A smooth (Gaussian, sigma 1 px) kernel on a periodic signal: at 4x resolution the
+    // resampled kernel, then a 4x4 box average, must reproduce the R0 result far better than
+    // the unresampled kernel does.
+    let k0: Vec<f32> = (0..25)
+        .map(|i| {
+            let (u, v) = ((i / 5) as f32 - 2.0, (i % 5) as f32 - 2.0);
+            (-(u * u + v * v) / 2.0).exp()
+        })
+        .collect();
+    let signal = |r: usize| -> Vec<f32> {
+        (0..r * r)
+            .map(|p| {
+                let (y, x) = ((p / r) as f32 + 0.5, (p % r) as f32 + 0.5);
+                let t = std::f32::consts::TAU * 8.0 / r as f32;
+                (t * x).sin() * (t * y).cos()
+            })
+            .collect()
+    };
+    let conv = |x: &[f32], r: usize, kern: &[f32], size: usize| -> Tensor<f32> {
+        let wrapped = depthwise::wrap_rows(x, 1, r, r, size / 2);
+        Tensor::from_vec(
+            1,
+            r,
+            r,
+            depthwise::correlate_rows(&wrapped, 1, r, kern, size, None),
+        )
+    };
+    let base = conv(&signal(64), 64, &k0, 5);
+    let rs = kernel::resample(&k0, 5, 4.0);
+    let high = downsample(&conv(&signal(256), 256, &rs.taps, rs.size), 64);
+    let naive = downsample(&conv(&signal(256), 256, &k0, 5), 64);
+    let err = |t: &Tensor<f32>| {
+        t.data
+            .iter()
+            .zip(&base.data)
+            .map(|(a, b)| (a - b).abs())
+            .sum::<f32>()
+            / t.data.len() as f32
+    };
+    let (e_high, e_naive) = (err(&high), err(&naive));
+    assert!(
+        e_high < 0.25 * e_naive,
+        "resampled {e_high} vs naive {e_naive}"
+    );
+}
+
+#[test]
+fn downsampling_averages_areas() {
+    let t = Tensor::from_vec(1, 2, 4, vec![1.0f64, 3.0, 5.0, 7.0, 3.0, 5.0, 7.0, 9.0]);
+    let d = downsample(&t, 1);
+    assert!((d.data[0] - 5.0).abs() < 1e-12);
+    let t3 = Tensor::from_vec(1, 3, 3, vec![2.0f64; 9]);
+    assert!(
+        downsample(&t3, 2)
+            .data
+            .iter()
+            .all(|v| (v - 2.0).abs() < 1e-12)
+    );
+    let t4 = Tensor::from_vec(1, 4, 4, (0..16).map(|v| v as f64).collect());
+    let d4 = downsample(&t4, 2);
+    assert_eq!(d4.data, vec![2.5, 4.5, 10.5, 12.5]);
+}
