@@ -11,6 +11,7 @@
 
 pub mod material;
 pub mod patterns;
+pub mod render;
 mod real;
 mod tensor;
 

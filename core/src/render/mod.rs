@@ -1,0 +1,11 @@
+//! The differentiable flash renderer: height to normals, then a GGX BRDF under a flash
+//! collocated with the camera, each with an explicit backward pass.
+
+mod flash;
+mod normal;
+
+pub use flash::{RenderGrad, render, render_backward};
+pub use normal::{
+    NormalConvention, encode_normal_map, export_height, export_normal_scale, height_to_normal,
+    height_to_normal_backward,
+};
