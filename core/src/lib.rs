@@ -11,8 +11,8 @@
 
 pub mod material;
 pub mod patterns;
-pub mod render;
 mod real;
+pub mod render;
 mod tensor;
 
 pub use material::{Architecture, Material};

@@ -12,8 +12,8 @@
 use rayon::prelude::*;
 
 use super::normal::{
-    differences, gather_height_gradient, normal_from_differences,
-    normal_from_differences_backward, slope_scale,
+    differences, gather_height_gradient, normal_from_differences, normal_from_differences_backward,
+    slope_scale,
 };
 use crate::{Real, Tensor};
 
@@ -44,15 +44,17 @@ pub struct RenderGrad<T> {
 }
 
 /// Light direction `l = v = normalize(c − p)` and `1/(d² + 1e-6)` at pixel `(i, j)`.
-#[inline]
+#[inline(always)]
 fn geometry<T: Real>(i: usize, j: usize, r: usize) -> ([T; 3], T) {
-    let rf = r as f64;
-    let x = ((j as f64 + 0.5) / rf - 0.5) * PLANE_SIDE;
-    let y = -((i as f64 + 0.5) / rf - 0.5) * PLANE_SIDE;
-    let (cx, cy, cz) = (-x, -y, CAMERA_Z);
+    let side = T::c(PLANE_SIDE);
+    let half = T::c(0.5);
+    let inv_r = T::one() / T::c(r as f64);
+    let x = ((T::c(j as f64) + half) * inv_r - half) * side;
+    let y = -((T::c(i as f64) + half) * inv_r - half) * side;
+    let (cx, cy, cz) = (-x, -y, T::c(CAMERA_Z));
     let d2 = cx * cx + cy * cy + cz * cz;
-    let inv = 1.0 / d2.sqrt();
-    ([T::c(cx * inv), T::c(cy * inv), T::c(cz * inv)], T::c(1.0 / (d2 + EPS)))
+    let inv = T::one() / d2.sqrt();
+    ([cx * inv, cy * inv, cz * inv], T::one() / (d2 + T::c(EPS)))
 }
 
 /// One pixel's material and light.
@@ -90,9 +92,10 @@ impl<T: Real> Pixel<T> {
         self.n[0] * self.l[0] + self.n[1] * self.l[1] + self.n[2] * self.l[2]
     }
 
-    /// Backward of [`Pixel::shade`]: from `d I_lin` to `(d n, d albedo, d roughness, d S)`.
+    /// Backward of [`tone`] ∘ [`Pixel::shade`]: from `d I` to `(d n, d albedo, d roughness,
+    /// d S)`. The forward intermediates are shared, so the pixel is shaded only once.
     #[inline]
-    fn shade_backward(&self, dl: [T; 3]) -> ([T; 3], [T; 3], T, T) {
+    fn shade_backward(&self, d_image: [T; 3]) -> ([T; 3], [T; 3], T, T) {
         let pi = T::c(std::f64::consts::PI);
         let eps = T::c(EPS);
         let (one, two) = (T::one(), T::c(2.0));
@@ -114,14 +117,16 @@ impl<T: Real> Pixel<T> {
         let power = self.inv_d2 * T::c(FLASH_POWER);
         let e = t * power * self.light;
 
-        // I_lin_c = (albedo_c/π + spec)·e.
+        // I_lin_c = f_c·e with f_c = albedo_c/π + spec.
         let mut d_e = T::zero();
         let mut d_spec = T::zero();
         let mut d_albedo = [T::zero(); 3];
         for c in 0..3 {
-            d_e += dl[c] * (self.albedo[c] / pi + spec);
-            d_spec += dl[c] * e;
-            d_albedo[c] = dl[c] * e / pi;
+            let f = self.albedo[c] / pi + spec;
+            let dl = tone_backward(f * e, d_image[c]);
+            d_e += dl * f;
+            d_spec += dl * e;
+            d_albedo[c] = dl * e / pi;
         }
         let mut d_t = d_e * power * self.light;
         let d_light = d_e * t * power;
@@ -134,7 +139,11 @@ impl<T: Real> Pixel<T> {
         let den_g2 = den_g * den_g;
         d_t += d_g1 * k / den_g2;
         let d_k = -d_g1 * t * (one - t) / den_g2;
-        let mut d_alpha = if k_raw >= eps { d_k * T::c(0.5) } else { T::zero() };
+        let mut d_alpha = if k_raw >= eps {
+            d_k * T::c(0.5)
+        } else {
+            T::zero()
+        };
         // D = a2 / (π b² + ε), b = t²(a2 − 1) + 1.
         let d_den = -d_d * d / den_d;
         let d_b = d_den * two * pi * b;
@@ -164,7 +173,7 @@ fn tone_backward<T: Real>(x: T, d: T) -> T {
 }
 
 /// The material's pixel `(i, j)`, normals recomputed from the height plane.
-#[inline]
+#[inline(always)]
 fn pixel<T: Real>(maps: &Tensor<T>, s: T, light: T, i: usize, j: usize) -> (Pixel<T>, T, T) {
     let r = maps.w;
     let k = i * r + j;
@@ -228,10 +237,17 @@ pub fn render_backward<T: Real>(
 ) -> RenderGrad<T> {
     check_maps(maps);
     let r = maps.w;
-    assert!(d_image.c == 3 && d_image.h == r && d_image.w == r, "image gradient must be 3×R×R");
+    assert!(
+        d_image.c == 3 && d_image.h == r && d_image.w == r,
+        "image gradient must be 3×R×R"
+    );
     let mut d_maps = Tensor::zeros(5, r, r);
     if r == 0 {
-        return RenderGrad { d_maps, d_h_scale: T::zero(), d_light: T::zero() };
+        return RenderGrad {
+            d_maps,
+            d_h_scale: T::zero(),
+            d_light: T::zero(),
+        };
     }
     let s = slope_scale(r, h_scale);
     let n = r * r;
@@ -256,14 +272,8 @@ pub fn render_backward<T: Real>(
             let (mut ds, mut d_light) = (T::zero(), T::zero());
             for j in 0..r {
                 let (p, dx, dy) = pixel(maps, s, light, i, j);
-                let lin = p.shade();
                 let k = i * r + j;
-                let dl = [
-                    tone_backward(lin[0], g0[k]),
-                    tone_backward(lin[1], g1[k]),
-                    tone_backward(lin[2], g2[k]),
-                ];
-                let (dn, da, dr, dsl) = p.shade_backward(dl);
+                let (dn, da, dr, dsl) = p.shade_backward([g0[k], g1[k], g2[k]]);
                 a0[j] = da[0];
                 a1[j] = da[1];
                 a2[j] = da[2];
@@ -282,7 +292,11 @@ pub fn render_backward<T: Real>(
         .into_iter()
         .fold((T::zero(), T::zero()), |(a, b), (c, d)| (a + c, b + d));
     let d_h_scale = ds * slope_scale(r, T::one());
-    RenderGrad { d_maps, d_h_scale, d_light }
+    RenderGrad {
+        d_maps,
+        d_h_scale,
+        d_light,
+    }
 }
 
 #[cfg(test)]
@@ -327,12 +341,30 @@ mod tests {
         let r = 8;
         let maps = random_maps(r, seed);
         let (lin, dots) = linear_and_dots(&maps, hs, light);
-        assert!(lin.iter().all(|&v| v > 1e-3 && v < 0.99), "test must stay inside the clamp");
-        assert!(dots.iter().all(|&d| d > 0.1), "test needs front-facing normals");
+        assert!(
+            lin.iter().all(|&v| v > 1e-3 && v < 0.99),
+            "test must stay inside the clamp"
+        );
+        assert!(
+            dots.iter().all(|&d| d > 0.1),
+            "test needs front-facing normals"
+        );
         let mut rng = StdRng::seed_from_u64(seed + 1000);
-        let w = Tensor::from_vec(3, r, r, (0..3 * r * r).map(|_| rng.random_range(-1.0..1.0)).collect());
+        let w = Tensor::from_vec(
+            3,
+            r,
+            r,
+            (0..3 * r * r)
+                .map(|_| rng.random_range(-1.0..1.0))
+                .collect(),
+        );
         let loss = |m: &Tensor<f64>, hs: f64, light: f64| -> f64 {
-            render(m, hs, light).data.iter().zip(&w.data).map(|(a, b)| a * b).sum()
+            render(m, hs, light)
+                .data
+                .iter()
+                .zip(&w.data)
+                .map(|(a, b)| a * b)
+                .sum()
         };
         let g = render_backward(&maps, hs, light, &w);
         let eps = 1e-5;
@@ -345,15 +377,27 @@ mod tests {
             let fd = (loss(&mp, hs, light) - loss(&mm, hs, light)) / (2.0 * eps);
             let e = rel(g.d_maps.data[k], fd);
             worst = worst.max(e);
-            assert!(e < 1e-6, "map value {k} (channel {}): {} vs {fd}", k / (r * r), g.d_maps.data[k]);
+            assert!(
+                e < 1e-6,
+                "map value {k} (channel {}): {} vs {fd}",
+                k / (r * r),
+                g.d_maps.data[k]
+            );
         }
         let fd_h = (loss(&maps, hs + eps, light) - loss(&maps, hs - eps, light)) / (2.0 * eps);
-        assert!(rel(g.d_h_scale, fd_h) < 1e-6, "H: {} vs {fd_h}", g.d_h_scale);
+        assert!(
+            rel(g.d_h_scale, fd_h) < 1e-6,
+            "H: {} vs {fd_h}",
+            g.d_h_scale
+        );
         let fd_s = (loss(&maps, hs, light + eps) - loss(&maps, hs, light - eps)) / (2.0 * eps);
         assert!(rel(g.d_light, fd_s) < 1e-6, "S: {} vs {fd_s}", g.d_light);
         // Every channel must actually carry gradient, or the check proves little.
         for c in 0..5 {
-            assert!(g.d_maps.plane(c).iter().any(|v| v.abs() > 1e-3), "channel {c} has no gradient");
+            assert!(
+                g.d_maps.plane(c).iter().any(|v| v.abs() > 1e-3),
+                "channel {c} has no gradient"
+            );
         }
         println!("render backward, H = {hs}: worst relative error {worst:.2e}");
     }
@@ -383,7 +427,11 @@ mod tests {
         let g = render_backward(&maps, 10.0, -1.0, &w);
         assert!(g.d_maps.data.iter().all(|&v| v == 0.0));
         let img = render(&maps, 10.0, -1.0);
-        assert!(img.data.iter().all(|&v| (v - 1e-6f64.powf(1.0 / 2.2)).abs() < 1e-15));
+        assert!(
+            img.data
+                .iter()
+                .all(|&v| (v - 1e-6f64.powf(1.0 / 2.2)).abs() < 1e-15)
+        );
     }
 
     /// The SPEC's formula for one pixel, written out again from the text.
@@ -433,9 +481,12 @@ mod tests {
             let k = i * 3 + j;
             let albedo = [maps.plane(1)[k], maps.plane(2)[k], maps.plane(3)[k]];
             let want = hand_pixel(x, y, n, albedo, maps.plane(4)[k], light);
-            for c in 0..3 {
+            for (c, want) in want.into_iter().enumerate() {
                 let got = img.at(c, i, j);
-                assert!((got - want[c]).abs() < 1e-12, "pixel ({i},{j}) channel {c}: {got} vs {}", want[c]);
+                assert!(
+                    (got - want).abs() < 1e-12,
+                    "pixel ({i},{j}) channel {c}: {got} vs {want}"
+                );
                 assert!(got > 0.01 && got < 0.99, "pixel must not be clamped");
             }
         }
@@ -473,7 +524,10 @@ mod tests {
                 assert!((v - img.at(0, i, r - 1 - j)).abs() < 1e-14);
             }
         }
-        assert!(img.at(0, 2, 2) > img.at(0, 0, 0), "the flash falls off towards the corners");
+        assert!(
+            img.at(0, 2, 2) > img.at(0, 0, 0),
+            "the flash falls off towards the corners"
+        );
     }
 
     #[test]
@@ -497,17 +551,22 @@ mod tests {
         let r = 512;
         let maps: Tensor<f32> = random_maps(r, 31).cast();
         let w = Tensor::from_vec(3, r, r, vec![0.1f32; 3 * r * r]);
-        let t0 = std::time::Instant::now();
-        let img = render(&maps, 10.0, 1.0);
-        let t1 = std::time::Instant::now();
-        let g = render_backward(&maps, 10.0, 1.0, &w);
-        let t2 = std::time::Instant::now();
-        assert!(img.data.iter().chain(&g.d_maps.data).all(|v| v.is_finite()));
+        // Best of three, after warming the thread pool: the machine is shared.
+        let (mut fwd, mut bwd) = (f64::INFINITY, f64::INFINITY);
+        render(&maps, 10.0, 1.0);
+        for _ in 0..3 {
+            let t0 = std::time::Instant::now();
+            let img = render(&maps, 10.0, 1.0);
+            let t1 = std::time::Instant::now();
+            let g = render_backward(&maps, 10.0, 1.0, &w);
+            let t2 = std::time::Instant::now();
+            assert!(img.data.iter().chain(&g.d_maps.data).all(|v| v.is_finite()));
+            fwd = fwd.min((t1 - t0).as_secs_f64() * 1e3);
+            bwd = bwd.min((t2 - t1).as_secs_f64() * 1e3);
+        }
         println!(
-            "512² f32 on {} threads: forward {:.1} ms, backward {:.1} ms",
-            rayon::current_num_threads(),
-            (t1 - t0).as_secs_f64() * 1e3,
-            (t2 - t1).as_secs_f64() * 1e3
+            "512² f32 on {} threads: forward {fwd:.1} ms, backward {bwd:.1} ms",
+            rayon::current_num_threads()
         );
     }
 }

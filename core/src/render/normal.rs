@@ -214,7 +214,9 @@ mod tests {
     fn normals_have_unit_length_and_follow_the_slope_signs() {
         let r = 8;
         // A ramp rising to the right (+x) and downwards (+i, i.e. −y in the render).
-        let h: Vec<f64> = (0..r * r).map(|k| 0.01 * (k % r) as f64 + 0.02 * (k / r) as f64).collect();
+        let h: Vec<f64> = (0..r * r)
+            .map(|k| 0.01 * (k % r) as f64 + 0.02 * (k / r) as f64)
+            .collect();
         let n = height_to_normal(&h, r, 10.0);
         let k = 2 * r + 3;
         let len = (n.data[k].powi(2) + n.data[64 + k].powi(2) + n.data[128 + k].powi(2)).sqrt();
@@ -237,8 +239,8 @@ mod tests {
         let u = [-s * dx, s * dy, 1.0];
         let len = (u[0] * u[0] + u[1] * u[1] + 1.0).sqrt();
         let k = i * r + j;
-        for c in 0..3 {
-            assert!((n.data[c * r * r + k] - u[c] / len).abs() < 1e-14);
+        for (c, u) in u.into_iter().enumerate() {
+            assert!((n.data[c * r * r + k] - u / len).abs() < 1e-14);
         }
     }
 
@@ -260,9 +262,16 @@ mod tests {
         let r = 8;
         let h = random_height(r, seed);
         let mut rng = StdRng::seed_from_u64(seed + 100);
-        let w: Vec<f64> = (0..3 * r * r).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let w: Vec<f64> = (0..3 * r * r)
+            .map(|_| rng.random_range(-1.0..1.0))
+            .collect();
         let loss = |h: &[f64], hs: f64| -> f64 {
-            height_to_normal(h, r, hs).data.iter().zip(&w).map(|(a, b)| a * b).sum()
+            height_to_normal(h, r, hs)
+                .data
+                .iter()
+                .zip(&w)
+                .map(|(a, b)| a * b)
+                .sum()
         };
         let dn = Tensor::from_vec(3, r, r, w.clone());
         let (dh, dhs) = height_to_normal_backward(&h, r, h_scale, &dn);
@@ -311,7 +320,10 @@ mod tests {
         for (a, b) in gl.plane(1).iter().zip(dx.plane(1)) {
             assert!((a + b - 1.0).abs() < 1e-6);
         }
-        assert!(gl.plane(1).iter().any(|&g| (g - 0.5).abs() > 1e-3), "test needs tilted normals");
+        assert!(
+            gl.plane(1).iter().any(|&g| (g - 0.5).abs() > 1e-3),
+            "test needs tilted normals"
+        );
     }
 
     #[test]
@@ -332,7 +344,13 @@ mod tests {
         // Without the flip the rebuilt normals would disagree.
         let naive = height_to_normal(&h, r, export_normal_scale(-25.0));
         let rendered = height_to_normal(&h, r, -25.0f32);
-        assert!(naive.data.iter().zip(&rendered.data).any(|(a, b)| (a - b).abs() > 1e-3));
+        assert!(
+            naive
+                .data
+                .iter()
+                .zip(&rendered.data)
+                .any(|(a, b)| (a - b).abs() > 1e-3)
+        );
         assert_eq!(export_height(&h, 25.0), h);
     }
 }
