@@ -14,6 +14,7 @@ pub mod material;
 pub mod patterns;
 pub mod prior;
 mod real;
+pub mod render;
 mod tensor;
 
 pub use material::{Architecture, Material};
