@@ -9,6 +9,9 @@
 //! work and in `f64` for finite-difference gradient checks.
 #![deny(missing_docs)]
 
+pub mod blob;
+pub mod export;
+pub mod image_io;
 pub mod material;
 pub mod patterns;
 mod real;
