@@ -81,23 +81,35 @@ fn check_arch(arch: &Architecture) -> Result<(), BlobError> {
         return Err(invalid(format!("inputs {} outside 1..=64", arch.inputs)));
     }
     if !(1..=64).contains(&arch.channels) {
-        return Err(invalid(format!("channels {} outside 1..=64", arch.channels)));
+        return Err(invalid(format!(
+            "channels {} outside 1..=64",
+            arch.channels
+        )));
     }
-    if !(1..=15).contains(&arch.kernel) || arch.kernel % 2 == 0 {
-        return Err(invalid(format!("kernel {} is not odd in 1..=15", arch.kernel)));
+    if !(1..=15).contains(&arch.kernel) || arch.kernel.is_multiple_of(2) {
+        return Err(invalid(format!(
+            "kernel {} is not odd in 1..=15",
+            arch.kernel
+        )));
     }
     Ok(())
 }
 
 fn check_r0(r0: u32) -> Result<(), BlobError> {
-    if !(64..=1024).contains(&r0) || r0 % 32 != 0 {
-        return Err(invalid(format!("R0 {r0} is not a multiple of 32 in 64..=1024")));
+    if !(64..=1024).contains(&r0) || !r0.is_multiple_of(32) {
+        return Err(invalid(format!(
+            "R0 {r0} is not a multiple of 32 in 64..=1024"
+        )));
     }
     Ok(())
 }
 
 fn check_finite(what: &str, v: f32) -> Result<(), BlobError> {
-    if v.is_finite() { Ok(()) } else { Err(invalid(format!("{what} is not finite"))) }
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(format!("{what} is not finite")))
+    }
 }
 
 fn check_params(kind: PatternKind, params: &[f32]) -> Result<(), BlobError> {
@@ -113,7 +125,10 @@ fn check_params(kind: PatternKind, params: &[f32]) -> Result<(), BlobError> {
         )));
     }
     if params.iter().any(|p| !p.is_finite()) {
-        return Err(invalid(format!("a parameter of pattern `{}` is not finite", kind.name())));
+        return Err(invalid(format!(
+            "a parameter of pattern `{}` is not finite",
+            kind.name()
+        )));
     }
     Ok(())
 }
@@ -124,7 +139,10 @@ fn validate(m: &Material) -> Result<(), BlobError> {
     check_r0(m.r0)?;
     let want = m.arch.param_count();
     if m.weights.len() != want {
-        return Err(invalid(format!("{} weights, architecture needs {want}", m.weights.len())));
+        return Err(invalid(format!(
+            "{} weights, architecture needs {want}",
+            m.weights.len()
+        )));
     }
     if m.weights.iter().any(|w| !w.is_finite()) {
         return Err(invalid("a weight is not finite"));
@@ -277,7 +295,10 @@ pub fn decode(bytes: &[u8]) -> Result<Material, BlobError> {
         return Err(BlobError::Truncated);
     }
     let (body, crc) = bytes.split_at(bytes.len() - CRC_BYTES);
-    let mut r = Reader { bytes: body, pos: head.pos };
+    let mut r = Reader {
+        bytes: body,
+        pos: head.pos,
+    };
     let m = parse_body(&mut r)?;
     if r.remaining() != 0 {
         return Err(BlobError::TrailingBytes);
@@ -296,7 +317,11 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
     if flags != 0 {
         return Err(invalid(format!("unknown flags {flags:#06x}")));
     }
-    let arch = Architecture { inputs: r.u16()?, channels: r.u16()?, kernel: r.u16()? };
+    let arch = Architecture {
+        inputs: r.u16()?,
+        channels: r.u16()?,
+        kernel: r.u16()?,
+    };
     // Check the shape before trusting the counts that depend on it.
     check_arch(&arch)?;
     let r0 = r.u32()?;
@@ -330,7 +355,14 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
             tag => return Err(invalid(format!("unknown pattern tag {tag}"))),
         });
     }
-    Ok(Material { arch, r0, weights, height_scale, light_scale, patterns })
+    Ok(Material {
+        arch,
+        r0,
+        weights,
+        height_scale,
+        light_scale,
+        patterns,
+    })
 }
 
 #[cfg(test)]
@@ -338,6 +370,9 @@ mod tests {
     use super::*;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
+
+    type MaterialEdit = Box<dyn Fn(&mut Material)>;
+    type BytesEdit = Box<dyn Fn(&mut Vec<u8>)>;
 
     fn procedural(code: u8, n: usize, seed: u64) -> PatternSpec {
         let kind = PatternKind::from_code(code).unwrap_or(PatternKind::Value);
@@ -352,7 +387,9 @@ mod tests {
         Material {
             arch,
             r0: 256,
-            weights: (0..arch.param_count()).map(|_| rng.random_range(-1.0..1.0)).collect(),
+            weights: (0..arch.param_count())
+                .map(|_| rng.random_range(-1.0..1.0))
+                .collect(),
             height_scale: 0.37,
             light_scale: 1.9,
             patterns: (1..=5).map(|c| procedural(c, 5, 1000 + c as u64)).collect(),
@@ -361,7 +398,9 @@ mod tests {
 
     fn with_image_input() -> Material {
         let mut m = default_material();
-        m.patterns[2] = PatternSpec::Image { sha256: std::array::from_fn(|i| i as u8 * 7) };
+        m.patterns[2] = PatternSpec::Image {
+            sha256: std::array::from_fn(|i| i as u8 * 7),
+        };
         m
     }
 
@@ -410,7 +449,10 @@ mod tests {
         for i in 0..b.len() {
             for mask in [0x01u8, 0x02, 0x04, 0x08, 0x10, 0x20, 0x40, 0x80, 0xff] {
                 b[i] ^= mask;
-                assert!(decode(&b).is_err(), "flip {mask:#04x} at byte {i} went unnoticed");
+                assert!(
+                    decode(&b).is_err(),
+                    "flip {mask:#04x} at byte {i} went unnoticed"
+                );
                 b[i] ^= mask;
             }
         }
@@ -455,21 +497,27 @@ mod tests {
 
     #[test]
     fn a_valid_architecture_too_big_for_a_blob_is_refused_by_encode() {
-        let arch = Architecture { inputs: 64, channels: 64, kernel: 15 };
+        let arch = Architecture {
+            inputs: 64,
+            channels: 64,
+            kernel: 15,
+        };
         let m = Material {
             arch,
             r0: 512,
             weights: vec![0.0; arch.param_count()],
             height_scale: 1.0,
             light_scale: 1.0,
-            patterns: (0..64).map(|i| procedural(1 + i % 11, 3, i as u64)).collect(),
+            patterns: (0..64)
+                .map(|i| procedural(1 + i % 11, 3, i as u64))
+                .collect(),
         };
         assert_eq!(encode(&m), Err(BlobError::TooLarge));
     }
 
     #[test]
     fn encode_rejects_invalid_materials() {
-        let cases: Vec<(&str, Box<dyn Fn(&mut Material)>)> = vec![
+        let cases: Vec<(&str, MaterialEdit)> = vec![
             ("weight count", Box::new(|m| m.weights.truncate(10))),
             ("nan weight", Box::new(|m| m.weights[3] = f32::NAN)),
             ("inf height", Box::new(|m| m.height_scale = f32::INFINITY)),
@@ -483,17 +531,27 @@ mod tests {
             ("many inputs", Box::new(|m| m.arch.inputs = 65)),
             ("pattern count", Box::new(|m| drop(m.patterns.pop()))),
             ("nan param", Box::new(|m| m.patterns[0] = nan_param())),
-            ("too many params", Box::new(|m| m.patterns[1] = procedural(2, 40, 0))),
+            (
+                "too many params",
+                Box::new(|m| m.patterns[1] = procedural(2, 40, 0)),
+            ),
         ];
         for (what, edit) in cases {
             let mut m = default_material();
             edit(&mut m);
-            assert!(matches!(encode(&m), Err(BlobError::Invalid(_))), "{what} was accepted");
+            assert!(
+                matches!(encode(&m), Err(BlobError::Invalid(_))),
+                "{what} was accepted"
+            );
         }
     }
 
     fn nan_param() -> PatternSpec {
-        PatternSpec::Procedural { kind: PatternKind::Fbm, params: vec![1.0, f32::NAN], seed: 1 }
+        PatternSpec::Procedural {
+            kind: PatternKind::Fbm,
+            params: vec![1.0, f32::NAN],
+            seed: 1,
+        }
     }
 
     /// Offset of the first procedural pattern's kind code in `default_material()`'s blob.
@@ -505,22 +563,50 @@ mod tests {
     fn decode_rejects_well_formed_but_invalid_fields() {
         let m = default_material();
         let good = encode(&m).unwrap();
-        let edits: Vec<(&str, Box<dyn Fn(&mut Vec<u8>)>)> = vec![
+        let edits: Vec<(&str, BytesEdit)> = vec![
             ("flags", Box::new(|b| b[6] = 1)),
-            ("inputs 0", Box::new(|b| b[8..10].copy_from_slice(&0u16.to_le_bytes()))),
-            ("kernel even", Box::new(|b| b[12..14].copy_from_slice(&6u16.to_le_bytes()))),
-            ("r0", Box::new(|b| b[14..18].copy_from_slice(&100u32.to_le_bytes()))),
-            ("weights", Box::new(|b| b[18..22].copy_from_slice(&9u32.to_le_bytes()))),
-            ("nan weight", Box::new(|b| b[22..26].copy_from_slice(&f32::NAN.to_le_bytes()))),
-            ("kind", Box::new(|b| b[first_kind_offset(&default_material())] = 200)),
-            ("tag", Box::new(|b| b[first_kind_offset(&default_material()) - 1] = 9)),
-            ("pattern count", Box::new(|b| b[first_kind_offset(&default_material()) - 2] = 4)),
+            (
+                "inputs 0",
+                Box::new(|b| b[8..10].copy_from_slice(&0u16.to_le_bytes())),
+            ),
+            (
+                "kernel even",
+                Box::new(|b| b[12..14].copy_from_slice(&6u16.to_le_bytes())),
+            ),
+            (
+                "r0",
+                Box::new(|b| b[14..18].copy_from_slice(&100u32.to_le_bytes())),
+            ),
+            (
+                "weights",
+                Box::new(|b| b[18..22].copy_from_slice(&9u32.to_le_bytes())),
+            ),
+            (
+                "nan weight",
+                Box::new(|b| b[22..26].copy_from_slice(&f32::NAN.to_le_bytes())),
+            ),
+            (
+                "kind",
+                Box::new(|b| b[first_kind_offset(&default_material())] = 200),
+            ),
+            (
+                "tag",
+                Box::new(|b| b[first_kind_offset(&default_material()) - 1] = 9),
+            ),
+            (
+                "pattern count",
+                Box::new(|b| b[first_kind_offset(&default_material()) - 2] = 4),
+            ),
         ];
         for (what, edit) in edits {
             let mut b = good.clone();
             edit(&mut b);
             fix_crc(&mut b);
-            assert!(matches!(decode(&b), Err(BlobError::Invalid(_))), "{what}: {:?}", decode(&b).err());
+            assert!(
+                matches!(decode(&b), Err(BlobError::Invalid(_))),
+                "{what}: {:?}",
+                decode(&b).err()
+            );
         }
     }
 
@@ -531,7 +617,9 @@ mod tests {
         for i in 0..4000 {
             let bytes: Vec<u8> = match i % 3 {
                 // Pure noise, mostly stopped at the magic.
-                0 => (0..rng.random_range(0..200)).map(|_| rng.random()).collect(),
+                0 => (0..rng.random_range(0..200))
+                    .map(|_| rng.random())
+                    .collect(),
                 // A valid header followed by noise, to reach the field parser.
                 1 => {
                     let mut b = good[..HEADER_BYTES].to_vec();

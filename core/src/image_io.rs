@@ -42,7 +42,11 @@ pub struct PhotoLimits {
 
 impl Default for PhotoLimits {
     fn default() -> Self {
-        Self { max_bytes: 20 * 1024 * 1024, max_side: 8192, max_decoded_bytes: 512 * 1024 * 1024 }
+        Self {
+            max_bytes: 20 * 1024 * 1024,
+            max_side: 8192,
+            max_decoded_bytes: 512 * 1024 * 1024,
+        }
     }
 }
 
@@ -88,15 +92,24 @@ pub enum ImageIoError {
 /// EXIF orientation applied, centre-cropped to a square, resampled to `res`.
 ///
 /// Gray images are replicated to three channels; alpha is ignored.
-pub fn load_photo(bytes: &[u8], res: u32, limits: &PhotoLimits) -> Result<Tensor<f32>, ImageIoError> {
+pub fn load_photo(
+    bytes: &[u8],
+    res: u32,
+    limits: &PhotoLimits,
+) -> Result<Tensor<f32>, ImageIoError> {
     check_res(res)?;
     if bytes.len() > limits.max_bytes {
-        return Err(ImageIoError::FileTooLarge { len: bytes.len() as u64, max: limits.max_bytes });
+        return Err(ImageIoError::FileTooLarge {
+            len: bytes.len() as u64,
+            max: limits.max_bytes,
+        });
     }
     let format = match image::guess_format(bytes) {
         Ok(f @ (ImageFormat::Png | ImageFormat::Jpeg)) => f,
         Ok(other) => {
-            return Err(ImageIoError::Unsupported(format!("{other:?} files are not accepted")));
+            return Err(ImageIoError::Unsupported(format!(
+                "{other:?} files are not accepted"
+            )));
         }
         Err(_) => return Err(ImageIoError::NotAnImage),
     };
@@ -105,6 +118,20 @@ pub fn load_photo(bytes: &[u8], res: u32, limits: &PhotoLimits) -> Result<Tensor
         _ => precheck_jpeg(bytes)?,
     }
 
+    // Third-party decoders see hostile bytes here; should one of them panic, report a corrupt
+    // file instead of taking the caller (a server thread) down.
+    let decoded = std::panic::catch_unwind(|| decode(bytes, format, limits))
+        .unwrap_or_else(|_| Err(ImageIoError::Corrupt("the decoder failed".into())));
+    let (img, orientation) = decoded?;
+    Ok(square_rgb(&img, orientation, res as usize))
+}
+
+/// Decodes within `limits` and returns the stored image and its EXIF orientation.
+fn decode(
+    bytes: &[u8],
+    format: ImageFormat,
+    limits: &PhotoLimits,
+) -> Result<(DynamicImage, Orientation), ImageIoError> {
     let mut decode_limits = Limits::default();
     decode_limits.max_image_width = Some(limits.max_side);
     decode_limits.max_image_height = Some(limits.max_side);
@@ -126,7 +153,7 @@ pub fn load_photo(bytes: &[u8], res: u32, limits: &PhotoLimits) -> Result<Tensor
     }
     let orientation = decoder.orientation().map_err(from_image_error)?;
     let img = DynamicImage::from_decoder(decoder).map_err(from_image_error)?;
-    Ok(square_rgb(&img, orientation, res as usize))
+    Ok((img, orientation))
 }
 
 /// [`load_photo`] on a file, read no further than [`PhotoLimits::max_bytes`].
@@ -139,22 +166,32 @@ pub fn load_photo_file(
     let file = std::fs::File::open(path)?;
     let len = file.metadata()?.len();
     if len > limits.max_bytes as u64 {
-        return Err(ImageIoError::FileTooLarge { len, max: limits.max_bytes });
+        return Err(ImageIoError::FileTooLarge {
+            len,
+            max: limits.max_bytes,
+        });
     }
     let mut bytes = Vec::with_capacity(len as usize);
     // The file may grow after the size check: never read more than one byte past the limit.
-    file.take(limits.max_bytes as u64 + 1).read_to_end(&mut bytes)?;
+    file.take(limits.max_bytes as u64 + 1)
+        .read_to_end(&mut bytes)?;
     load_photo(&bytes, res, limits)
 }
 
 fn check_res(res: u32) -> Result<(), ImageIoError> {
-    if (MIN_RES..=MAX_RES).contains(&res) { Ok(()) } else { Err(ImageIoError::BadResolution(res)) }
+    if (MIN_RES..=MAX_RES).contains(&res) {
+        Ok(())
+    } else {
+        Err(ImageIoError::BadResolution(res))
+    }
 }
 
 /// The PNG decoder reports a zero-sized IHDR as a generic format error; name it.
 fn precheck_png(bytes: &[u8]) -> Result<(), ImageIoError> {
     // Signature (8), chunk length (4), "IHDR" (4), width (4), height (4).
-    let Some(ihdr) = bytes.get(8..24) else { return Err(ImageIoError::Truncated) };
+    let Some(ihdr) = bytes.get(8..24) else {
+        return Err(ImageIoError::Truncated);
+    };
     if &ihdr[4..8] == b"IHDR" {
         let w = u32::from_be_bytes([ihdr[8], ihdr[9], ihdr[10], ihdr[11]]);
         let h = u32::from_be_bytes([ihdr[12], ihdr[13], ihdr[14], ihdr[15]]);
@@ -225,10 +262,10 @@ fn is_eof(e: &ImageError) -> bool {
     }
     let mut cur: Option<&(dyn std::error::Error + 'static)> = Some(e);
     while let Some(err) = cur {
-        if let Some(io) = err.downcast_ref::<std::io::Error>() {
-            if io.kind() == std::io::ErrorKind::UnexpectedEof {
-                return true;
-            }
+        if let Some(io) = err.downcast_ref::<std::io::Error>()
+            && io.kind() == std::io::ErrorKind::UnexpectedEof
+        {
+            return true;
         }
         cur = err.source();
     }
@@ -249,7 +286,14 @@ struct OrientMap {
 /// The index map of `o` for a stored `w × h` image, and the oriented width and height.
 fn orient_map(o: Orientation, w: usize, h: usize) -> (OrientMap, usize, usize) {
     let (w1, h1) = (w as isize - 1, h as isize - 1);
-    let m = |r0, ry, rx, c0, cy, cx| OrientMap { r0, ry, rx, c0, cy, cx };
+    let m = |r0, ry, rx, c0, cy, cx| OrientMap {
+        r0,
+        ry,
+        rx,
+        c0,
+        cy,
+        cx,
+    };
     // Derived from image's rotate90 (stored (x, y) goes to (h-1-y, x)), rotate270 and flips.
     match o {
         Orientation::NoTransforms => (m(0, 1, 0, 0, 0, 1), w, h),
@@ -261,6 +305,11 @@ fn orient_map(o: Orientation, w: usize, h: usize) -> (OrientMap, usize, usize) {
         Orientation::Rotate90FlipH => (m(0, 0, 1, 0, 1, 0), h, w),
         Orientation::Rotate270FlipH => (m(h1, 0, -1, w1, -1, 0), h, w),
     }
+}
+
+/// Clamps to [0, 1], mapping NaN (possible only from float sources) to 0.
+fn unit_clamp(v: f32) -> f32 {
+    if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
 }
 
 /// Catmull-Rom cubic (B = 0, C = 1/2).
@@ -284,7 +333,10 @@ fn filter_taps(src: usize, dst: usize) -> Vec<Vec<(usize, f32)>> {
     (0..dst)
         .map(|i| {
             let centre = (i as f64 + 0.5) * ratio - 0.5;
-            let (lo, hi) = ((centre - support).ceil() as i64, (centre + support).floor() as i64);
+            let (lo, hi) = (
+                (centre - support).ceil() as i64,
+                (centre + support).floor() as i64,
+            );
             let mut taps: Vec<(usize, f64)> = (lo..=hi)
                 .filter_map(|j| {
                     let wt = catmull_rom((j as f64 - centre) / scale);
@@ -342,7 +394,10 @@ fn resample<P: Copy + Into<f32> + Sync>(
     // Along an oriented row the stored index moves by a constant step.
     let start = |y: usize| -> isize {
         let y = y0 + y as isize;
-        let (row, col) = (map.r0 + map.ry * y + map.rx * x0, map.c0 + map.cy * y + map.cx * x0);
+        let (row, col) = (
+            map.r0 + map.ry * y + map.rx * x0,
+            map.c0 + map.cy * y + map.cx * x0,
+        );
         (row * wi + col) * ci
     };
     let step = (map.rx * wi + map.cx) * ci;
@@ -350,48 +405,60 @@ fn resample<P: Copy + Into<f32> + Sync>(
 
     // Pass 1: rows, side → res; `rows` holds res rows of side interleaved RGB samples.
     let mut rows = vec![0f32; res * side * 3];
-    rows.par_chunks_mut(side * 3).zip(taps.par_iter()).for_each(|(row, ty)| {
-        for &(sy, wt) in ty {
-            let mut i = start(sy);
-            for px in row.chunks_exact_mut(3) {
-                let at = i as usize;
-                if chans < 3 {
-                    let g = wt * raw[at].into();
-                    px[0] += g;
-                    px[1] += g;
-                    px[2] += g;
-                } else {
-                    px[0] += wt * raw[at].into();
-                    px[1] += wt * raw[at + 1].into();
-                    px[2] += wt * raw[at + 2].into();
+    rows.par_chunks_mut(side * 3)
+        .zip(taps.par_iter())
+        .for_each(|(row, ty)| {
+            for &(sy, wt) in ty {
+                let mut i = start(sy);
+                for px in row.chunks_exact_mut(3) {
+                    let at = i as usize;
+                    if chans < 3 {
+                        let g = wt * raw[at].into();
+                        px[0] += g;
+                        px[1] += g;
+                        px[2] += g;
+                    } else {
+                        px[0] += wt * raw[at].into();
+                        px[1] += wt * raw[at + 1].into();
+                        px[2] += wt * raw[at + 2].into();
+                    }
+                    i += step;
                 }
-                i += step;
             }
-        }
-    });
+        });
 
-    // Pass 2: columns, side → res, straight into the three output planes. `max` then `min`
-    // clamps the cubic's small overshoot and also maps NaN to 0.
+    // Pass 2: columns, side → res, straight into the three output planes, clamping the
+    // cubic's small overshoot.
     let n = res * res;
     let mut data = vec![0f32; 3 * n];
     let (p0, rest) = data.split_at_mut(n);
     let (p1, p2) = rest.split_at_mut(n);
-    let planes = p0.par_chunks_mut(res).zip(p1.par_chunks_mut(res)).zip(p2.par_chunks_mut(res));
-    planes.zip(rows.par_chunks(side * 3)).for_each(|(((r, g), b), src)| {
-        for (x, tx) in taps.iter().enumerate() {
-            let mut acc = [0f32; 3];
-            for &(sx, wt) in tx {
-                let px = &src[sx * 3..sx * 3 + 3];
-                acc[0] += wt * px[0];
-                acc[1] += wt * px[1];
-                acc[2] += wt * px[2];
+    let planes = p0
+        .par_chunks_mut(res)
+        .zip(p1.par_chunks_mut(res))
+        .zip(p2.par_chunks_mut(res));
+    planes
+        .zip(rows.par_chunks(side * 3))
+        .for_each(|(((r, g), b), src)| {
+            for (x, tx) in taps.iter().enumerate() {
+                let mut acc = [0f32; 3];
+                for &(sx, wt) in tx {
+                    let px = &src[sx * 3..sx * 3 + 3];
+                    acc[0] += wt * px[0];
+                    acc[1] += wt * px[1];
+                    acc[2] += wt * px[2];
+                }
+                r[x] = unit_clamp(acc[0] / unit);
+                g[x] = unit_clamp(acc[1] / unit);
+                b[x] = unit_clamp(acc[2] / unit);
             }
-            r[x] = (acc[0] / unit).max(0.0).min(1.0);
-            g[x] = (acc[1] / unit).max(0.0).min(1.0);
-            b[x] = (acc[2] / unit).max(0.0).min(1.0);
-        }
-    });
-    Tensor { c: 3, h: res, w: res, data }
+        });
+    Tensor {
+        c: 3,
+        h: res,
+        w: res,
+        data,
+    }
 }
 
 #[cfg(test)]
@@ -415,7 +482,9 @@ mod tests {
 
     fn jpeg_bytes(img: &RgbImage) -> Vec<u8> {
         let mut out = Vec::new();
-        JpegEncoder::new_with_quality(&mut out, 95).encode_image(img).unwrap();
+        JpegEncoder::new_with_quality(&mut out, 95)
+            .encode_image(img)
+            .unwrap();
         out
     }
 
@@ -441,7 +510,10 @@ mod tests {
         ihdr.extend_from_slice(&h.to_be_bytes());
         ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
         b.extend(chunk(b"IHDR", &ihdr));
-        b.extend(chunk(b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]));
+        b.extend(chunk(
+            b"IDAT",
+            &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01],
+        ));
         b.extend(chunk(b"IEND", &[]));
         b
     }
@@ -481,7 +553,9 @@ mod tests {
 
     /// 32 wide, 16 high: left half black, right half white.
     fn half_black_jpeg() -> Vec<u8> {
-        jpeg_bytes(&ImageBuffer::from_fn(32, 16, |x, _| Rgb([if x < 16 { 0 } else { 255 }; 3])))
+        jpeg_bytes(&ImageBuffer::from_fn(32, 16, |x, _| {
+            Rgb([if x < 16 { 0 } else { 255 }; 3])
+        }))
     }
 
     #[test]
@@ -496,7 +570,11 @@ mod tests {
         let t = load_photo(&bytes, 16, &limits()).unwrap();
         // Clockwise: the black left half ends up on top.
         assert!(mean(&t, 0..6, 0..16) < 0.1, "top {}", mean(&t, 0..6, 0..16));
-        assert!(mean(&t, 10..16, 0..16) > 0.9, "bottom {}", mean(&t, 10..16, 0..16));
+        assert!(
+            mean(&t, 10..16, 0..16) > 0.9,
+            "bottom {}",
+            mean(&t, 10..16, 0..16)
+        );
     }
 
     #[test]
@@ -532,8 +610,24 @@ mod tests {
     #[test]
     fn the_crop_is_centred_for_wide_and_tall_images() {
         let (g, r, b) = (Rgb([0u8, 255, 0]), Rgb([255u8, 0, 0]), Rgb([0u8, 0, 255]));
-        let wide = ImageBuffer::from_fn(60, 20, |x, _| if x < 20 { g } else if x < 40 { r } else { b });
-        let tall = ImageBuffer::from_fn(20, 61, |_, y| if y < 20 { g } else if y < 40 { r } else { b });
+        let wide = ImageBuffer::from_fn(60, 20, |x, _| {
+            if x < 20 {
+                g
+            } else if x < 40 {
+                r
+            } else {
+                b
+            }
+        });
+        let tall = ImageBuffer::from_fn(20, 61, |_, y| {
+            if y < 20 {
+                g
+            } else if y < 40 {
+                r
+            } else {
+                b
+            }
+        });
         for img in [wide, tall] {
             let t = load_photo(&png_bytes(&DynamicImage::ImageRgb8(img)), 20, &limits()).unwrap();
             assert!(t.plane(0).iter().all(|&v| v == 1.0));
@@ -543,7 +637,9 @@ mod tests {
 
     #[test]
     fn shrinking_a_fine_checkerboard_averages_instead_of_aliasing() {
-        let img = ImageBuffer::from_fn(512, 512, |x, y| Rgb([if (x + y) % 2 == 0 { 255u8 } else { 0 }; 3]));
+        let img = ImageBuffer::from_fn(512, 512, |x, y| {
+            Rgb([if (x + y) % 2 == 0 { 255u8 } else { 0 }; 3])
+        });
         let t = load_photo(&png_bytes(&DynamicImage::ImageRgb8(img)), 24, &limits()).unwrap();
         for v in &t.data {
             assert!((v - 0.5).abs() < 0.01, "{v}");
@@ -561,14 +657,15 @@ mod tests {
 
     #[test]
     fn sixteen_bit_pngs_keep_full_precision() {
-        let img: ImageBuffer<Rgb<u16>, Vec<u16>> =
-            ImageBuffer::from_fn(16, 16, |x, y| Rgb([(y * 16 + x) as u16 + 1000, 1001, 65534]));
+        let img: ImageBuffer<Rgb<u16>, Vec<u16>> = ImageBuffer::from_fn(16, 16, |x, y| {
+            Rgb([(y * 16 + x) as u16 + 1000, 1001, 65534])
+        });
         let t = load_photo(&png_bytes(&DynamicImage::ImageRgb16(img)), 16, &limits()).unwrap();
         for y in 0..16 {
             for x in 0..16 {
                 let want = [(y * 16 + x) as f32 + 1000.0, 1001.0, 65534.0];
-                for c in 0..3 {
-                    assert!((t.at(c, y, x) - want[c] / 65535.0).abs() < 1e-7);
+                for (c, w) in want.into_iter().enumerate() {
+                    assert!((t.at(c, y, x) - w / 65535.0).abs() < 1e-7);
                 }
             }
         }
@@ -588,10 +685,16 @@ mod tests {
     #[test]
     fn non_image_bytes_are_named() {
         for bytes in [&b""[..], b"definitely not an image", &[0u8; 64]] {
-            assert!(matches!(load_photo(bytes, 64, &limits()), Err(ImageIoError::NotAnImage)));
+            assert!(matches!(
+                load_photo(bytes, 64, &limits()),
+                Err(ImageIoError::NotAnImage)
+            ));
         }
         let gif = b"GIF89a\x01\x00\x01\x00\x00\x00\x00;";
-        assert!(matches!(load_photo(gif, 64, &limits()), Err(ImageIoError::Unsupported(_))));
+        assert!(matches!(
+            load_photo(gif, 64, &limits()),
+            Err(ImageIoError::Unsupported(_))
+        ));
     }
 
     #[test]
@@ -601,11 +704,17 @@ mod tests {
         assert!(load_photo(&jpeg, 64, &limits()).is_ok());
         for cut in [jpeg.len() / 2, jpeg.len() - 2, 300, 20, 3] {
             let r = load_photo(&jpeg[..cut], 64, &limits());
-            assert!(matches!(r, Err(ImageIoError::Truncated)), "jpeg cut at {cut}: {r:?}");
+            assert!(
+                matches!(r, Err(ImageIoError::Truncated)),
+                "jpeg cut at {cut}: {r:?}"
+            );
         }
         for cut in [png.len() / 2, png.len() - 20, 40, 20] {
             let r = load_photo(&png[..cut], 64, &limits());
-            assert!(matches!(r, Err(ImageIoError::Truncated)), "png cut at {cut}: {r:?}");
+            assert!(
+                matches!(r, Err(ImageIoError::Truncated)),
+                "png cut at {cut}: {r:?}"
+            );
         }
     }
 
@@ -615,7 +724,11 @@ mod tests {
         let png = png_bytes(&DynamicImage::ImageRgb8(noise(24, 40, 6)));
         let mut rng = StdRng::seed_from_u64(9);
         for i in 0..600 {
-            let mut b = if i % 2 == 0 { jpeg.clone() } else { png.clone() };
+            let mut b = if i % 2 == 0 {
+                jpeg.clone()
+            } else {
+                png.clone()
+            };
             for _ in 0..rng.random_range(1..6) {
                 let at = rng.random_range(2..b.len());
                 b[at] = rng.random();
@@ -643,17 +756,26 @@ mod tests {
 
     #[test]
     fn a_decoded_size_over_the_budget_is_refused() {
-        let small = PhotoLimits { max_decoded_bytes: 1 << 20, ..limits() };
+        let small = PhotoLimits {
+            max_decoded_bytes: 1 << 20,
+            ..limits()
+        };
         let r = load_photo(&png_with_header(4000, 4000), 64, &small);
         assert!(matches!(r, Err(ImageIoError::TooLarge(_))), "{r:?}");
     }
 
     #[test]
     fn files_over_the_byte_limit_are_refused() {
-        let small = PhotoLimits { max_bytes: 100, ..limits() };
+        let small = PhotoLimits {
+            max_bytes: 100,
+            ..limits()
+        };
         let png = png_bytes(&DynamicImage::ImageRgb8(noise(32, 32, 4)));
         let r = load_photo(&png, 16, &small);
-        assert!(matches!(r, Err(ImageIoError::FileTooLarge { max: 100, .. })), "{r:?}");
+        assert!(
+            matches!(r, Err(ImageIoError::FileTooLarge { max: 100, .. })),
+            "{r:?}"
+        );
     }
 
     #[test]
@@ -674,9 +796,18 @@ mod tests {
         std::fs::write(&path, &png).unwrap();
         let from_file = load_photo_file(&path, 32, &limits()).unwrap();
         assert_eq!(from_file, load_photo(&png, 32, &limits()).unwrap());
-        let small = PhotoLimits { max_bytes: 10, ..limits() };
-        assert!(matches!(load_photo_file(&path, 32, &small), Err(ImageIoError::FileTooLarge { .. })));
+        let small = PhotoLimits {
+            max_bytes: 10,
+            ..limits()
+        };
+        assert!(matches!(
+            load_photo_file(&path, 32, &small),
+            Err(ImageIoError::FileTooLarge { .. })
+        ));
         let missing = dir.path().join("missing.png");
-        assert!(matches!(load_photo_file(missing, 32, &limits()), Err(ImageIoError::Io(_))));
+        assert!(matches!(
+            load_photo_file(missing, 32, &limits()),
+            Err(ImageIoError::Io(_))
+        ));
     }
 }
