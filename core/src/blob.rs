@@ -374,8 +374,10 @@ mod tests {
     type MaterialEdit = Box<dyn Fn(&mut Material)>;
     type BytesEdit = Box<dyn Fn(&mut Vec<u8>)>;
 
+    /// A procedural spec with the kind's own parameter count where known, else `n`.
     fn procedural(code: u8, n: usize, seed: u64) -> PatternSpec {
         let kind = PatternKind::from_code(code).unwrap_or(PatternKind::Value);
+        let n = expected_param_count(kind).unwrap_or(n);
         let params = (0..n).map(|i| 0.25 * i as f32 + code as f32).collect();
         PatternSpec::Procedural { kind, params, seed }
     }
@@ -533,7 +535,7 @@ mod tests {
             ("nan param", Box::new(|m| m.patterns[0] = nan_param())),
             (
                 "too many params",
-                Box::new(|m| m.patterns[1] = procedural(2, 40, 0)),
+                Box::new(|m| m.patterns[1] = too_many_params()),
             ),
         ];
         for (what, edit) in cases {
@@ -543,6 +545,14 @@ mod tests {
                 matches!(encode(&m), Err(BlobError::Invalid(_))),
                 "{what} was accepted"
             );
+        }
+    }
+
+    fn too_many_params() -> PatternSpec {
+        PatternSpec::Procedural {
+            kind: PatternKind::Fbm,
+            params: vec![1.0; 40],
+            seed: 1,
         }
     }
 
