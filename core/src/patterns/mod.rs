@@ -1,6 +1,67 @@
 //! Procedural patterns and noises: pure, exactly tileable functions of (kind, parameters,
 //! seed) that can be sampled at any resolution.
+//!
+//! Each generator is a continuous function on the unit torus with values in [0, 1]; a map of
+//! resolution R samples it at pixel centres `((j + ½)/R, (i + ½)/R)` (column j, row i), so a
+//! map at 2R is the same pattern, finer. Periodicity comes from integer lattice frequencies
+//! (every cell count and octave frequency is whole, lattice indices are hashed modulo the
+//! period) and from measuring strokes to their nearest periodic copy. Randomness is a
+//! SplitMix-style hash of (wrapped lattice index, seed), and floats only go through IEEE-exact
+//! operations, so the same spec gives the same bytes on every platform and thread count.
+//! Outputs are normalised by fixed, analytic remaps, never by statistics of the sampled image,
+//! so normalisation does not depend on resolution.
+//!
+//! Entry points: [`generate`] (one map), [`generate_inputs`] (the prior's `N × R × R` stack),
+//! [`parse_list`] / [`format_spec`] (the `--patterns` syntax), [`class_defaults`],
+//! [`catalogue`], [`preview_png`], and user images through [`decode_gray`] and [`sha256`].
+//!
+//! # The `--patterns` syntax
+//!
+//! ```text
+//! list  := item ( ";" item )*                      at most 16 items
+//! item  := kind [ ":" pair ( "," pair )* ]
+//!        | "image" ":" "sha256=" HEX64             a user image, by the SHA-256 of its file
+//! pair  := key "=" value
+//! kind  := value | fbm | worley | voronoi | bricks | wood | fibres | weave
+//!        | scratches | grunge | clouds
+//! ```
+//!
+//! * `key` is one of the kind's parameter names (see [`PatternKind::params`] or
+//!   [`catalogue`]) or `seed`. Parameters not given take their defaults; `seed` is a decimal
+//!   `u64` and defaults to the item's position in the list (0, 1, …), so repeated kinds differ.
+//! * Values are decimal numbers (`5`, `0.25`, `1e-3`); they must be finite, within the
+//!   parameter's range, and whole for integer parameters.
+//! * Whitespace around names, keys, values and separators is ignored. Empty items (`a;;b`, a
+//!   trailing `;`), unknown kinds or keys, repeated keys and bad numbers are errors that name
+//!   the item.
+//!
+//! Example: `fbm:octaves=5,seed=3;bricks:rows=8,cols=4,seed=1`. [`format_spec`] writes every
+//! parameter and the seed, and parses back to an equal spec.
 
+mod bricks;
+mod catalogue;
+mod cellular;
+mod classes;
+mod error;
+mod generate;
+mod hash;
+mod image_input;
+mod noise;
+mod parse;
 mod spec;
+mod strokes;
+mod weave;
+mod wood;
 
+pub use catalogue::{catalogue, KindInfo, Role};
+pub use classes::{class_defaults, MaterialClass};
+pub use error::PatternError;
+pub use generate::{
+    generate, generate_inputs, preview_png, preview_png_with, validate, MAX_PATTERNS, MAX_PREVIEW,
+    MAX_RES,
+};
+pub use image_input::{
+    decode_gray, hex, parse_hex, sha256, GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE,
+};
+pub use parse::{format_list, format_spec, parse_list};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
