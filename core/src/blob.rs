@@ -71,11 +71,6 @@ fn invalid(msg: impl Into<String>) -> BlobError {
 
 /// How many parameters `kind` takes, where the pattern module says so.
 // TODO: once `PatternKind::params()` exists, return `Some(kind.params().len())` here.
-fn expected_param_count(kind: PatternKind) -> Option<usize> {
-    let _ = kind;
-    None
-}
-
 fn check_arch(arch: &Architecture) -> Result<(), BlobError> {
     if !(1..=64).contains(&arch.inputs) {
         return Err(invalid(format!("inputs {} outside 1..=64", arch.inputs)));
@@ -113,24 +108,8 @@ fn check_finite(what: &str, v: f32) -> Result<(), BlobError> {
 }
 
 fn check_params(kind: PatternKind, params: &[f32]) -> Result<(), BlobError> {
-    let ok = match expected_param_count(kind) {
-        Some(n) => params.len() == n,
-        None => params.len() <= MAX_PATTERN_PARAMS,
-    };
-    if !ok {
-        return Err(invalid(format!(
-            "{} parameters for pattern `{}`",
-            params.len(),
-            kind.name()
-        )));
-    }
-    if params.iter().any(|p| !p.is_finite()) {
-        return Err(invalid(format!(
-            "a parameter of pattern `{}` is not finite",
-            kind.name()
-        )));
-    }
-    Ok(())
+    // Count, finiteness, range and integrality, exactly as the `--patterns` parser demands.
+    crate::patterns::validate(kind, params).map_err(|e| invalid(e.to_string()))
 }
 
 /// Checks everything a blob requires of a material.
@@ -374,11 +353,14 @@ mod tests {
     type MaterialEdit = Box<dyn Fn(&mut Material)>;
     type BytesEdit = Box<dyn Fn(&mut Vec<u8>)>;
 
-    /// A procedural spec with the kind's own parameter count where known, else `n`.
-    fn procedural(code: u8, n: usize, seed: u64) -> PatternSpec {
+    /// A procedural spec of the kind with `code`, its parameters set between their bounds.
+    fn procedural(code: u8, seed: u64) -> PatternSpec {
         let kind = PatternKind::from_code(code).unwrap_or(PatternKind::Value);
-        let n = expected_param_count(kind).unwrap_or(n);
-        let params = (0..n).map(|i| 0.25 * i as f32 + code as f32).collect();
+        let params = kind
+            .params()
+            .iter()
+            .map(|p| if p.integer { p.max.min(p.min + 1.0) } else { 0.5 * (p.min + p.max) })
+            .collect();
         PatternSpec::Procedural { kind, params, seed }
     }
 
@@ -394,7 +376,7 @@ mod tests {
                 .collect(),
             height_scale: 0.37,
             light_scale: 1.9,
-            patterns: (1..=5).map(|c| procedural(c, 5, 1000 + c as u64)).collect(),
+            patterns: (1..=5).map(|c| procedural(c, 1000 + c as u64)).collect(),
         }
     }
 
@@ -511,7 +493,7 @@ mod tests {
             height_scale: 1.0,
             light_scale: 1.0,
             patterns: (0..64)
-                .map(|i| procedural(1 + i % 11, 3, i as u64))
+                .map(|i| procedural(1 + i % 11, i as u64))
                 .collect(),
         };
         assert_eq!(encode(&m), Err(BlobError::TooLarge));

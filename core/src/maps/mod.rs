@@ -7,6 +7,7 @@
 
 pub mod kernel;
 mod separable;
+mod set;
 
 use std::ops::Range;
 
@@ -14,6 +15,7 @@ use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
 pub use kernel::Resampled;
+pub use set::{MapFormat, MapKind, MapSet};
 
 /// Largest map side we synthesise.
 pub const MAX_SIZE: usize = 8192;
@@ -132,3 +134,35 @@ pub fn downsample<T: Real>(t: &Tensor<T>, size: usize) -> Tensor<T> {
 
 #[cfg(test)]
 mod tests;
+
+/// Errors of [`maps_at`].
+#[derive(Debug, thiserror::Error)]
+pub enum MapsError {
+    /// Size outside 1..=[`MAX_SIZE`].
+    #[error("map size {0} is outside 1..={MAX_SIZE}")]
+    Size(usize),
+    /// The inputs could not be generated.
+    #[error(transparent)]
+    Pattern(#[from] crate::patterns::PatternError),
+}
+
+/// The material's 5 maps at `size`: inputs regenerated at `max(size, R0)`, kernels resampled
+/// above R0, area-downsampled below it.
+pub fn maps_at(
+    material: &Material,
+    size: usize,
+    images: &crate::patterns::ImageInputs,
+) -> Result<Tensor<f32>, MapsError> {
+    if size == 0 || size > MAX_SIZE {
+        return Err(MapsError::Size(size));
+    }
+    let r0 = material.r0 as usize;
+    let work = size.max(r0);
+    let inputs = crate::patterns::generate_inputs(&material.patterns, work, images)?;
+    let maps = synthesize(material, &inputs);
+    Ok(if size < r0 {
+        downsample(&maps, size)
+    } else {
+        maps
+    })
+}

@@ -128,7 +128,13 @@ impl Strokes {
         // About 16 × 16 pixels per bin, between 4 and 256 bins a side.
         let grid = (res / 16).clamp(4, 256);
         let (starts, items) = bin(&pieces, grid);
-        Self { pieces, taper: style.taper, grid, starts, items }
+        Self {
+            pieces,
+            taper: style.taper,
+            grid,
+            starts,
+            items,
+        }
     }
 
     pub(crate) fn eval(&self, x: f64, y: f64) -> f64 {
@@ -224,19 +230,28 @@ mod tests {
         assert!(coarse.grid != fine.grid);
         let mut hits = 0;
         for k in 0..20_000 {
-            let (x, y) = ((k as f64 * 0.618_034).fract(), (k as f64 * 0.414_214 + 0.1).fract());
+            let (x, y) = (
+                (k as f64 * 0.618_034).fract(),
+                (k as f64 * 0.414_214 + 0.1).fract(),
+            );
             let (a, b) = (coarse.eval(x, y), fine.eval(x, y));
             assert_eq!(a.to_bits(), b.to_bits());
             hits += (a > 0.0) as usize;
         }
-        assert!(hits > 100, "strokes should cover part of the tile, hit {hits}");
+        assert!(
+            hits > 100,
+            "strokes should cover part of the tile, hit {hits}"
+        );
     }
 
     #[test]
     fn long_strokes_wrap_across_the_tile_edge() {
         let s = Strokes::new(style(), 8, 256);
         for k in 0..2000 {
-            let (x, y) = ((k as f64 * 0.618_034).fract(), (k as f64 * 0.414_214).fract());
+            let (x, y) = (
+                (k as f64 * 0.618_034).fract(),
+                (k as f64 * 0.414_214).fract(),
+            );
             assert!((s.eval(x, y) - s.eval(x - 1.0, y + 2.0)).abs() < 1e-12);
         }
     }

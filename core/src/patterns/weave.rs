@@ -33,7 +33,13 @@ impl Weave {
         let period = 2 * k;
         let threads = p[0] as i64;
         let n = (threads + period - 1) / period * period;
-        Self { n, k, half_width: 0.5 * p[2], variation: p[3], seed }
+        Self {
+            n,
+            k,
+            half_width: 0.5 * p[2],
+            variation: p[3],
+            seed,
+        }
     }
 
     /// Threads across the tile after rounding to the weave's repeat.

@@ -7,7 +7,7 @@
 //! warped coordinate so that it follows the rings.
 
 use super::hash::{derive_seed, fract, smoothstep, to_unit};
-use super::noise::{gradient_noise, value_noise, SIGMA_GRADIENT, SIGMA_VALUE};
+use super::noise::{SIGMA_GRADIENT, SIGMA_VALUE, gradient_noise, value_noise};
 
 /// A prepared wood generator.
 #[derive(Clone, Debug)]
@@ -54,7 +54,8 @@ impl Wood {
         let ring = 1.0 - 0.7 * late;
         let gs = derive_seed(self.seed, 2);
         let (ga, gc) = (self.grain_along, self.grain_across);
-        let g = (value_noise(u, vw, ga, gc, gs, 0) + 0.5 * value_noise(u, vw, 2 * ga, 2 * gc, gs, 1))
+        let g = (value_noise(u, vw, ga, gc, gs, 0)
+            + 0.5 * value_noise(u, vw, 2 * ga, 2 * gc, gs, 1))
             / (SIGMA_VALUE * 1.25f64.sqrt());
         let g = to_unit(1.3 * g);
         (ring * (1.0 - self.grain * (1.0 - g))).clamp(0.0, 1.0)
