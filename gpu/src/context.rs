@@ -185,12 +185,13 @@ impl GpuContext {
     pub fn from_adapter(adapter: &wgpu::Adapter) -> Result<Self, GpuError> {
         let info = adapter.get_info();
         let limits = adapter.limits();
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("swatch"),
-            required_features: wgpu::Features::empty(),
-            required_limits: limits.clone(),
-            ..Default::default()
-        }))?;
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+                label: Some("swatch"),
+                required_features: wgpu::Features::empty(),
+                required_limits: limits.clone(),
+                ..Default::default()
+            }))?;
         let error = Arc::new(Mutex::new(None::<String>));
         let sink = Arc::clone(&error);
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
@@ -357,7 +358,10 @@ impl GpuContext {
     /// The compute pipeline of `kernel`, compiled on first use and cached by shader and entry.
     pub(crate) fn pipeline(&self, kernel: &Kernel) -> Result<wgpu::ComputePipeline, GpuError> {
         let key = (kernel.shader.name, kernel.entry);
-        let mut pipelines = self.pipelines.lock().unwrap_or_else(PoisonError::into_inner);
+        let mut pipelines = self
+            .pipelines
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner);
         if let Some(p) = pipelines.get(&key) {
             return Ok(p.clone());
         }
@@ -481,7 +485,10 @@ mod tests {
 
     #[test]
     fn auto_choice_prefers_a_discrete_gpu_over_an_integrated_one() {
-        assert_eq!(choose_adapter(&[IntegratedGpu, DiscreteGpu, Cpu], false), Some(1));
+        assert_eq!(
+            choose_adapter(&[IntegratedGpu, DiscreteGpu, Cpu], false),
+            Some(1)
+        );
     }
 
     #[test]
@@ -497,15 +504,27 @@ mod tests {
 
     #[test]
     fn the_first_of_equal_adapters_is_chosen() {
-        assert_eq!(choose_adapter(&[IntegratedGpu, IntegratedGpu], false), Some(0));
+        assert_eq!(
+            choose_adapter(&[IntegratedGpu, IntegratedGpu], false),
+            Some(0)
+        );
         assert_eq!(choose_adapter(&[], true), None);
     }
 
     #[test]
     fn preferences_parse_case_insensitively_and_reject_anything_else() {
-        assert_eq!("GPU".parse::<DevicePreference>().ok(), Some(DevicePreference::Gpu));
-        assert_eq!(" auto ".parse::<DevicePreference>().ok(), Some(DevicePreference::Auto));
-        assert_eq!("cpu".parse::<DevicePreference>().ok(), Some(DevicePreference::Cpu));
+        assert_eq!(
+            "GPU".parse::<DevicePreference>().ok(),
+            Some(DevicePreference::Gpu)
+        );
+        assert_eq!(
+            " auto ".parse::<DevicePreference>().ok(),
+            Some(DevicePreference::Auto)
+        );
+        assert_eq!(
+            "cpu".parse::<DevicePreference>().ok(),
+            Some(DevicePreference::Cpu)
+        );
         assert!("cuda".parse::<DevicePreference>().is_err());
     }
 

@@ -105,7 +105,11 @@ mod tests {
         for s in ALL {
             let op = s.name.trim_end_matches(".wgsl");
             let module = parse(s);
-            assert!(!module.entry_points.is_empty(), "{} has no entry point", s.name);
+            assert!(
+                !module.entry_points.is_empty(),
+                "{} has no entry point",
+                s.name
+            );
             for e in &module.entry_points {
                 assert!(
                     e.name.starts_with(&format!("{op}_")),

@@ -74,9 +74,10 @@ pub fn step(
         return Err(GpuError::Invalid("Adam steps count from 1".into()));
     }
     let ok = |b: f64| (0.0..1.0).contains(&b);
-    if !(ok(beta1) && ok(beta2) && lr.is_finite() && lr >= 0.0 && eps.is_finite() && eps > 0.0)
-    {
-        return Err(GpuError::Invalid(format!("Adam hyper-parameters {hyper:?}")));
+    if !(ok(beta1) && ok(beta2) && lr.is_finite() && lr >= 0.0 && eps.is_finite() && eps > 0.0) {
+        return Err(GpuError::Invalid(format!(
+            "Adam hyper-parameters {hyper:?}"
+        )));
     }
     let n = params.len();
     need(grad, n, "Adam gradient")?;

@@ -133,7 +133,13 @@ pub fn backward_input(
     need(weights, at + shape.param_len(), "depth-wise weights")?;
     need(g, n, "depth-wise output gradient")?;
     need(dx, n, "depth-wise input gradient")?;
-    ctx.dispatch(enc, &BWD, &p, &[(2, weights), (4, g), (5, dx)], ctx.grid(n)?)
+    ctx.dispatch(
+        enc,
+        &BWD,
+        &p,
+        &[(2, weights), (4, g), (5, dx)],
+        ctx.grid(n)?,
+    )
 }
 
 /// Records `∂L/∂K` then `∂L/∂b` into `grad[grad_at ..]` (`param_len` values, kernels first),
@@ -154,7 +160,11 @@ pub fn backward_params(
     need(a, n, "depth-wise input")?;
     need(g, n, "depth-wise output gradient")?;
     need(scratch, shape.scratch_len(), "depth-wise scratch")?;
-    need(grad, grad_at + shape.param_len(), "depth-wise parameter gradient")?;
+    need(
+        grad,
+        grad_at + shape.param_len(),
+        "depth-wise parameter gradient",
+    )?;
     let rows = shape.param_len();
     let groups = [p.chunks, u32_of(rows, "parameter rows")?, 1];
     ctx.dispatch(

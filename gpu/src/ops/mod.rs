@@ -13,8 +13,8 @@ pub mod prior;
 pub(crate) mod reduce;
 pub mod render;
 
-use crate::error::GpuError;
 use crate::GpuArray;
+use crate::error::GpuError;
 
 /// Checks that `array` holds at least `len` values.
 pub(crate) fn need(array: &GpuArray, len: usize, what: &str) -> Result<(), GpuError> {

@@ -62,14 +62,14 @@ impl GpuPrior {
         // The kernels read a layer's bias right after its weight, as Layout places it.
         let blocks = [&layout.p1, &layout.c1, &layout.p2, &layout.c2, &layout.p3];
         if blocks.iter().any(|(w, b)| w.end != b.start) {
-            return Err(GpuError::Shape("prior layout: bias not after weight".into()));
+            return Err(GpuError::Shape(
+                "prior layout: bias not after weight".into(),
+            ));
         }
-        let pointwise = [(n, c), (c, c), (c, Architecture::OUTPUTS)].map(|(cin, cout)| {
-            Pointwise {
-                cin,
-                cout,
-                pixels,
-            }
+        let pointwise = [(n, c), (c, c), (c, Architecture::OUTPUTS)].map(|(cin, cout)| Pointwise {
+            cin,
+            cout,
+            pixels,
         });
         let depthwise = Depthwise {
             channels: c,
@@ -138,7 +138,15 @@ impl GpuPrior {
         self.check(weights, inputs)?;
         let l = &self.layout;
         let [a1, a2, a3, a4] = &self.hidden;
-        pointwise::forward(ctx, enc, self.pointwise[0], inputs, weights, l.p1.0.start, a1)?;
+        pointwise::forward(
+            ctx,
+            enc,
+            self.pointwise[0],
+            inputs,
+            weights,
+            l.p1.0.start,
+            a1,
+        )?;
         leaky_relu(ctx, enc, a1)?;
         depthwise::forward(ctx, enc, self.depthwise, a1, weights, l.c1.0.start, a2)?;
         leaky_relu(ctx, enc, a2)?;
@@ -146,7 +154,15 @@ impl GpuPrior {
         leaky_relu(ctx, enc, a3)?;
         depthwise::forward(ctx, enc, self.depthwise, a3, weights, l.c2.0.start, a4)?;
         leaky_relu(ctx, enc, a4)?;
-        pointwise::forward(ctx, enc, self.pointwise[2], a4, weights, l.p3.0.start, &self.maps)?;
+        pointwise::forward(
+            ctx,
+            enc,
+            self.pointwise[2],
+            a4,
+            weights,
+            l.p3.0.start,
+            &self.maps,
+        )?;
         sigmoid(ctx, enc, &self.maps)
     }
 
@@ -193,6 +209,15 @@ impl GpuPrior {
         depthwise::backward_input(ctx, enc, self.depthwise, weights, c1, ga, gb)?;
         leaky_relu_backward(ctx, enc, a1, gb)?;
         // The first layer's input is a fixed pattern: no input gradient.
-        pointwise::backward_params(ctx, enc, self.pointwise[0], inputs, gb, s, grad, l.p1.0.start)
+        pointwise::backward_params(
+            ctx,
+            enc,
+            self.pointwise[0],
+            inputs,
+            gb,
+            s,
+            grad,
+            l.p1.0.start,
+        )
     }
 }
