@@ -86,7 +86,7 @@ fn fold_groups(groups: usize, max: u32) -> Option<[u32; 3]> {
     (y <= max).then_some([x as u32, y as u32, 1])
 }
 
-/// An `f32` array in a device storage buffer.
+/// An `f32` array in a device storage buffer. Cloning shares the buffer, it copies nothing.
 #[derive(Debug, Clone)]
 pub struct GpuArray {
     buffer: wgpu::Buffer,
