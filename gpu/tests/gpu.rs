@@ -111,12 +111,17 @@ fn random(n: usize, lo: f32, hi: f32, seed: u64) -> Vec<f32> {
 
 /// Asserts `max |gpu − cpu| ≤ TOL · max |cpu|`, and that the reference is not all zeros.
 fn assert_close(what: &str, gpu: &[f32], cpu: &[f32]) {
+    let scale = cpu.iter().fold(0.0f64, |m, v| m.max(v.abs() as f64));
+    assert_close_to(what, gpu, cpu, scale);
+}
+
+/// Asserts `max |gpu − cpu| ≤ TOL · scale` for a positive `scale`.
+fn assert_close_to(what: &str, gpu: &[f32], cpu: &[f32], scale: f64) {
     assert_eq!(gpu.len(), cpu.len(), "{what}: lengths differ");
     assert!(
         gpu.iter().all(|v| v.is_finite()),
         "{what}: non-finite GPU value"
     );
-    let scale = cpu.iter().fold(0.0f64, |m, v| m.max(v.abs() as f64));
     assert!(
         scale > 0.0,
         "{what}: the reference is all zeros, the test proves nothing"
@@ -128,6 +133,9 @@ fn assert_close(what: &str, gpu: &[f32], cpu: &[f32]) {
         .map(|(k, (g, c))| ((*g as f64 - *c as f64).abs(), k))
         .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a });
     WORST.with(|w| w.set(w.get().max(worst / scale)));
+    if std::env::var("SWATCH_GPU_VERBOSE").is_ok() {
+        println!("  {what}: {:.1e}", worst / scale);
+    }
     assert!(
         worst <= TOL * scale,
         "{what}: value {at}: GPU {} vs CPU {} (error {worst:.3e}, scale {scale:.3e})",
@@ -480,9 +488,35 @@ mod cases {
             let plane = &d_maps[c * n..(c + 1) * n];
             assert_close(&format!("{what}: d {name}"), plane, cpu.d_maps.plane(c));
         }
-        assert_close(&format!("{what}: dH"), &[dh], &[cpu.d_h_scale]);
-        assert_close(&format!("{what}: dS"), &[ds], &[cpu.d_light]);
+        // H and S gradients are sums over pixels whose terms cancel; measured against the
+        // size of the terms, Σ|term|, not against the (possibly tiny) sum itself.
+        let (sh, ss) = scalar_term_sizes(&m, hs, light, &d_image);
+        assert_close_to(&format!("{what}: dH"), &[dh], &[cpu.d_h_scale], sh);
+        assert_close_to(&format!("{what}: dS"), &[ds], &[cpu.d_light], ss);
         Ok(())
+    }
+
+    /// `(Σ_p |∂L/∂H from pixel p|, Σ_p |∂L/∂S from pixel p|)`, in f64: the CPU backward
+    /// with the image gradient kept at one pixel at a time gives that pixel's terms alone.
+    fn scalar_term_sizes(
+        m: &Tensor<f32>,
+        hs: f32,
+        light: f32,
+        d_image: &Tensor<f32>,
+    ) -> (f64, f64) {
+        let (m, di) = (m.cast::<f64>(), d_image.cast::<f64>());
+        let n = m.w * m.w;
+        let (mut sh, mut ss) = (0.0, 0.0);
+        for k in 0..n {
+            let mut one = Tensor::zeros(3, m.w, m.w);
+            for c in 0..3 {
+                one.data[c * n + k] = di.data[c * n + k];
+            }
+            let g = render::render_backward(&m, hs as f64, light as f64, &one);
+            sh += g.d_h_scale.abs();
+            ss += g.d_light.abs();
+        }
+        (sh, ss)
     }
 
     pub fn render_forward_matches_the_cpu(ctx: &GpuContext) -> Result<(), GpuError> {
