@@ -57,6 +57,9 @@ pub struct Grads<T> {
     pub db: Vec<T>,
 }
 
+/// One pixel chunk's share of the gradients: (first pixel, dx, dw, db).
+type ChunkGrads<T> = (usize, Vec<T>, Vec<T>, Vec<T>);
+
 /// Backward pass given `g = ∂L/∂z` (`cout × n`). `need_dx` is false for the first layer,
 /// whose input is a fixed pattern.
 pub fn backward<T: Real>(
@@ -69,7 +72,7 @@ pub fn backward<T: Real>(
 ) -> Grads<T> {
     let n = x.len() / cin;
     let chunks = n.div_ceil(CHUNK);
-    let parts: Vec<(usize, Vec<T>, Vec<T>, Vec<T>)> = (0..chunks)
+    let parts: Vec<ChunkGrads<T>> = (0..chunks)
         .into_par_iter()
         .map(|k| {
             let (p0, p1) = (k * CHUNK, ((k + 1) * CHUNK).min(n));
