@@ -3,3 +3,5 @@
 //! Fits the prior to a photo: VGG Gram loss, L1 on 32×32 thumbnails, Adam, and the engines
 //! that run it.
 #![deny(missing_docs)]
+
+pub mod cpu;
