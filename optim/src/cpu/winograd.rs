@@ -22,6 +22,41 @@ use swatch_core::Real;
 
 use super::matmul::{Layout, SendPtr, matmul, matmul_raw};
 
+/// Defines `$name` as a call of the `#[inline(always)]` kernel `$body` compiled for the widest
+/// vector unit the CPU has. The crate is built for baseline x86-64 (SSE2), so without this the
+/// tile transforms would run on 128-bit vectors even on an AVX-512 machine; `gemm` does the
+/// same runtime dispatch for its own kernels.
+macro_rules! dispatched {
+    ($(#[$m:meta])* fn $name:ident <$($gp:ident : $gb:path),*> ($($a:ident : $t:ty),* $(,)?) => $body:ident) => {
+        $(#[$m])*
+        fn $name<$($gp: $gb),*>($($a: $t),*) {
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+                fn v4<$($gp: $gb),*>($($a: $t),*) {
+                    $body::<$($gp),*>($($a),*)
+                }
+                #[target_feature(enable = "avx2,fma")]
+                fn v3<$($gp: $gb),*>($($a: $t),*) {
+                    $body::<$($gp),*>($($a),*)
+                }
+                if std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512vl")
+                    && std::arch::is_x86_feature_detected!("avx512dq")
+                {
+                    // SAFETY: the CPU has every feature `v4` is compiled for.
+                    return unsafe { v4::<$($gp),*>($($a),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                    // SAFETY: the CPU has every feature `v3` is compiled for.
+                    return unsafe { v3::<$($gp),*>($($a),*) };
+                }
+            }
+            $body::<$($gp),*>($($a),*)
+        }
+    };
+}
+
 /// Which Winograd tile a convolution uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum WinogradKind {
@@ -456,65 +491,85 @@ fn products<T: Real, W: Tile>(mbuf: &mut [T], v: &[T], f: &Filters<T>, pl: usize
     });
 }
 
+dispatched! {
 /// Input transform `V = Bᵀ d B` of one channel for tile rows `ty0..ty1`, into
 /// `dst[ξ][p]` with `p = (ty − ty0)·tw + tx`.
-///
-/// Rows are first split into m phases (`ph[row][q][t] = padded_row[t·m + q]`) so that the
-/// tile loop reads contiguous memory and vectorises across tiles.
-fn input_transform<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1: usize, dst: &mut [T], ph: &mut Vec<T>) {
+fn input_transform<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1: usize, dst: &mut [T], tmp: &mut Vec<T>) => input_transform_body }
+
+/// Body of [`input_transform`], in two separable passes that each vectorise across tiles:
+/// every needed input row is split into m phases (`ph[q][t] = padded_row[t·m + q]`, so tile
+/// `tx` reads `ph[j mod m][tx + j / m]` contiguously) and transformed along x into
+/// `hb[row][ν][tx]`; then columns of α such rows are transformed along y into `dst`.
+#[inline(always)]
+fn input_transform_body<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1: usize, dst: &mut [T], tmp: &mut Vec<T>) {
     let (m, a) = (W::M, W::A);
     let (h, w, tw) = (g.h, g.w, g.tw);
     let nt = ty1 - ty0;
     let pl = nt * tw;
     let nrows = nt * m + 2;
     let pw = tw + 1;
-    ph.resize(nrows * m * pw, T::zero());
+    tmp.resize(m * pw + nrows * a * tw, T::zero());
+    let (ph, hb) = tmp.split_at_mut(m * pw);
+    assert!(dst.len() >= a * a * pl && hb.len() == nrows * a * tw && ph.len() == m * pw);
+    let t_hi = ((w + 1) / m).clamp(1, pw);
     for r in 0..nrows {
-        let rows = &mut ph[r * m * pw..(r + 1) * m * pw];
+        let hrow = &mut hb[r * a * tw..(r + 1) * a * tw];
         let y = (ty0 * m + r) as isize - 1;
         if y < 0 || y as usize >= h {
-            rows.fill(T::zero());
+            hrow.fill(T::zero());
             continue;
         }
         let row = &plane[y as usize * w..(y as usize + 1) * w];
-        for q in 0..m {
-            let d = &mut rows[q * pw..(q + 1) * pw];
-            // Padded column t·m + q holds input column t·m + q − 1.
-            for (t, v) in d.iter_mut().enumerate() {
+        // Padded column t·m + q holds input column t·m + q − 1 (zero outside 1..=w). Columns
+        // t in 1..t_hi lie wholly inside the row; t_hi ≥ 2 implies w ≥ 2m − 1.
+        if t_hi > 1 {
+            for (k, s) in row[m - 1..].chunks_exact(m).take(t_hi - 1).enumerate() {
+                for q in 0..m {
+                    // SAFETY: q < m and k + 1 < t_hi ≤ pw, so the index is below m·pw.
+                    unsafe { *ph.get_unchecked_mut(q * pw + k + 1) = s[q] };
+                }
+            }
+        }
+        for t in std::iter::once(0).chain(t_hi..pw) {
+            for q in 0..m {
                 let xp = t * m + q;
-                *v = if xp >= 1 && xp <= w { row[xp - 1] } else { T::zero() };
+                ph[q * pw + t] = if xp >= 1 && xp <= w { row[xp - 1] } else { T::zero() };
+            }
+        }
+        let (php, hp) = (ph.as_ptr(), hrow.as_mut_ptr());
+        for tx in 0..tw {
+            let mut d = [T::zero(); 6];
+            for (j, dj) in d.iter_mut().enumerate().take(a) {
+                // SAFETY: j mod m < m and tx + j / m ≤ tw < pw: below m·pw = ph.len().
+                *dj = unsafe { *php.add((j % m) * pw + tx + j / m) };
+            }
+            let v = W::input_1d(d);
+            for (nu, vv) in v.iter().enumerate().take(a) {
+                // SAFETY: ν·tw + tx < α·tw = hrow.len().
+                unsafe { *hp.add(nu * tw + tx) = *vv };
             }
         }
     }
-    assert!(dst.len() >= a * a * pl);
-    let src = &ph[..];
+    let (hbp, out) = (hb.as_ptr(), dst.as_mut_ptr());
     for lt in 0..nt {
-        let base = lt * tw;
-        // SAFETY (for the unchecked reads below): row `lt·m + i` < nrows, phase `j % m` < m and
-        // column `tx + j / m` ≤ tw < pw, so every index is below `nrows·m·pw = src.len()`.
-        let at = |i: usize, j: usize, tx: usize| unsafe {
-            *src.get_unchecked(((lt * m + i) * m + j % m) * pw + tx + j / m)
-        };
-        let out = dst.as_mut_ptr();
-        for tx in 0..tw {
-            let mut t = [[T::zero(); 6]; 6];
-            for j in 0..a {
-                let col = W::input_1d([at(0, j, tx), at(1, j, tx), at(2, j, tx), at(3, j, tx), at(4 % a, j, tx), at(5 % a, j, tx)]);
-                for xi in 0..a {
-                    t[xi][j] = col[xi];
+        for nu in 0..a {
+            for tx in 0..tw {
+                let mut d = [T::zero(); 6];
+                for (i, di) in d.iter_mut().enumerate().take(a) {
+                    // SAFETY: row lt·m + i < nrows, so the index is below nrows·α·tw = hb.len().
+                    *di = unsafe { *hbp.add(((lt * m + i) * a + nu) * tw + tx) };
                 }
-            }
-            for xi in 0..a {
-                let v = W::input_1d(t[xi]);
-                for nu in 0..a {
-                    // SAFETY: (ξ·α + ν)·P + base + tx < α²·P ≤ dst.len(), asserted above.
-                    unsafe { *out.add((xi * a + nu) * pl + base + tx) = v[nu] };
+                let v = W::input_1d(d);
+                for (xi, vv) in v.iter().enumerate().take(a) {
+                    // SAFETY: (ξ·α + ν)·P + lt·tw + tx < α²·P ≤ dst.len(), asserted above.
+                    unsafe { *out.add((xi * a + nu) * pl + lt * tw + tx) = *vv };
                 }
             }
         }
     }
 }
 
+dispatched! {
 /// Inverse transform `Y = Aᵀ M A` of one output channel for tile rows `ty0..ty1`: reads
 /// `src[ξ][p]`, writes rows `ty0·m ..` of the channel into `dst` (row-major, width w),
 /// applying the epilogue.
@@ -525,39 +580,43 @@ fn output_transform<T: Real, W: Tile>(
     ty1: usize,
     dst: &mut [T],
     epi: ChanEpi<'_, T>,
-    orow: &mut Vec<T>,
+    tmp: &mut Vec<T>,
+) => output_transform_body }
+
+/// Body of [`output_transform`], in two separable passes that vectorise across tiles: along y
+/// into `s[c][ν][tx]`, then along x into m phase rows `q[b][tx]`, which the epilogue
+/// interleaves into the output row.
+#[inline(always)]
+fn output_transform_body<T: Real, W: Tile>(
+    src: &[T],
+    g: Geom,
+    ty0: usize,
+    ty1: usize,
+    dst: &mut [T],
+    epi: ChanEpi<'_, T>,
+    tmp: &mut Vec<T>,
 ) {
     let (m, a) = (W::M, W::A);
     let (h, w, tw) = (g.h, g.w, g.tw);
     let nt = ty1 - ty0;
     let pl = nt * tw;
-    let ow = tw * m;
-    orow.resize(m * ow, T::zero());
-    assert!(src.len() >= a * a * pl);
+    tmp.resize(m * a * tw + m * tw, T::zero());
+    let (sb, qb) = tmp.split_at_mut(m * a * tw);
+    assert!(src.len() >= a * a * pl && sb.len() == m * a * tw && qb.len() == m * tw);
+    let srcp = src.as_ptr();
     for lt in 0..nt {
-        let base = lt * tw;
-        {
-            let o = orow.as_mut_ptr();
+        let sp = sb.as_mut_ptr();
+        for nu in 0..a {
             for tx in 0..tw {
-                let mut s = [[T::zero(); 6]; 4];
-                for xi in 0..a {
-                    let mut v = [T::zero(); 6];
-                    for (nu, vv) in v.iter_mut().enumerate().take(a) {
-                        // SAFETY: (ξ·α + ν)·P + base + tx < α²·P ≤ src.len(), asserted above.
-                        *vv = unsafe { *src.get_unchecked((xi * a + nu) * pl + base + tx) };
-                    }
-                    let r = W::output_1d(v);
-                    for b in 0..m {
-                        s[b][xi] = r[b];
-                    }
+                let mut v = [T::zero(); 6];
+                for (xi, vv) in v.iter_mut().enumerate().take(a) {
+                    // SAFETY: (ξ·α + ν)·P + lt·tw + tx < α²·P ≤ src.len(), asserted above.
+                    *vv = unsafe { *srcp.add((xi * a + nu) * pl + lt * tw + tx) };
                 }
-                for b in 0..m {
-                    let y = W::output_1d(s[b]);
-                    for (c, yy) in y.iter().enumerate().take(m) {
-                        // Row c of the tile, column b: orow[c][tx·m + b].
-                        // SAFETY: c·ow + tx·m + b < m·ow = orow.len().
-                        unsafe { *o.add(c * ow + tx * m + b) = *yy };
-                    }
+                let y = W::output_1d(v);
+                for (c, yy) in y.iter().enumerate().take(m) {
+                    // SAFETY: (c·α + ν)·tw + tx < m·α·tw = sb.len().
+                    unsafe { *sp.add((c * a + nu) * tw + tx) = *yy };
                 }
             }
         }
@@ -566,19 +625,82 @@ fn output_transform<T: Real, W: Tile>(
             if y >= h {
                 break;
             }
+            let (sp, qp) = (sb.as_ptr(), qb.as_mut_ptr());
+            for tx in 0..tw {
+                let mut v = [T::zero(); 6];
+                for (nu, vv) in v.iter_mut().enumerate().take(a) {
+                    // SAFETY: as in the first pass.
+                    *vv = unsafe { *sp.add((c * a + nu) * tw + tx) };
+                }
+                let o = W::output_1d(v);
+                for (b, oo) in o.iter().enumerate().take(m) {
+                    // SAFETY: b·tw + tx < m·tw = qb.len().
+                    unsafe { *qp.add(b * tw + tx) = *oo };
+                }
+            }
             let r = (y - ty0 * m) * w;
             let d = &mut dst[r..r + w];
-            let s = &orow[c * ow..c * ow + w];
-            match epi {
-                ChanEpi::Plain => d.copy_from_slice(s),
-                ChanEpi::Bias(b) => d.iter_mut().zip(s).for_each(|(d, s)| *d = *s + b),
-                ChanEpi::BiasRelu(b) => d.iter_mut().zip(s).for_each(|(d, s)| *d = (*s + b).max(T::zero())),
-                ChanEpi::Mask(mk) => {
-                    let mk = &mk[r..r + w];
-                    d.iter_mut().zip(s).zip(mk).for_each(|((d, s), a)| {
-                        *d = if *a > T::zero() { *s } else { T::zero() };
-                    })
+            let mask = match epi {
+                ChanEpi::Mask(mk) => Some(&mk[r..r + w]),
+                _ => None,
+            };
+            store_row::<T, W>(d, qb, tw, epi, mask);
+        }
+    }
+}
+
+/// Writes one output row from its m phase rows (`q[b][tx]` is column `tx·m + b`), applying
+/// the epilogue.
+#[inline(always)]
+fn store_row<T: Real, W: Tile>(d: &mut [T], q: &[T], tw: usize, epi: ChanEpi<'_, T>, mask: Option<&[T]>) {
+    let m = W::M;
+    let w = d.len();
+    assert!(q.len() >= m * tw && tw * m >= w);
+    let qp = q.as_ptr();
+    // SAFETY (all unchecked reads): column x = tx·m + b < w ≤ tw·m gives tx < tw, b < m, so
+    // b·tw + tx < m·tw ≤ q.len().
+    let at = |x: usize| unsafe { *qp.add((x % m) * tw + x / m) };
+    let full = w / m * m;
+    let zero = T::zero();
+    match (epi, mask) {
+        (ChanEpi::Mask(_), Some(mk)) => {
+            for (tx, (ch, mc)) in d[..full].chunks_exact_mut(m).zip(mk[..full].chunks_exact(m)).enumerate() {
+                for b in 0..m {
+                    ch[b] = if mc[b] > zero { at(tx * m + b) } else { zero };
                 }
+            }
+            for x in full..w {
+                d[x] = if mk[x] > zero { at(x) } else { zero };
+            }
+        }
+        (ChanEpi::Bias(bias), _) => {
+            for (tx, ch) in d[..full].chunks_exact_mut(m).enumerate() {
+                for b in 0..m {
+                    ch[b] = at(tx * m + b) + bias;
+                }
+            }
+            for x in full..w {
+                d[x] = at(x) + bias;
+            }
+        }
+        (ChanEpi::BiasRelu(bias), _) => {
+            for (tx, ch) in d[..full].chunks_exact_mut(m).enumerate() {
+                for b in 0..m {
+                    ch[b] = (at(tx * m + b) + bias).max(zero);
+                }
+            }
+            for x in full..w {
+                d[x] = (at(x) + bias).max(zero);
+            }
+        }
+        _ => {
+            for (tx, ch) in d[..full].chunks_exact_mut(m).enumerate() {
+                for b in 0..m {
+                    ch[b] = at(tx * m + b);
+                }
+            }
+            for x in full..w {
+                d[x] = at(x);
             }
         }
     }
