@@ -5,3 +5,8 @@
 #![deny(missing_docs)]
 
 pub mod cpu;
+pub mod loss;
+pub mod vgg;
+
+pub use loss::{GramLoss, LossError, LossEval};
+pub use vgg::{Preprocess, Vgg, VggArch, VggWorkspace, WeightsError};

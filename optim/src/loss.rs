@@ -1,0 +1,337 @@
+//! The capture loss: `L = 1.0 · TD + 0.1 · L1₃₂`.
+//!
+//! - TD, the texture descriptor distance: both images go through the frozen [`Vgg`]; at each
+//!   of its five pooling taps the Gram matrix `G = s · F Fᵀ / (h·w)` is formed (s the weights'
+//!   Gram scale); TD is the mean of `|G(I) − G(target)|` over the entries of all five Grams
+//!   together. `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
+//! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
+//!
+//! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use rayon::prelude::*;
+use swatch_core::{Real, Tensor};
+use thiserror::Error;
+
+use crate::cpu::{gram, l1, resize};
+use crate::vgg::{LayerTiming, Vgg, VggWorkspace};
+
+/// Weight of the texture descriptor term.
+pub const TD_WEIGHT: f64 = 1.0;
+/// Weight of the 32×32 L1 term.
+pub const L1_WEIGHT: f64 = 0.1;
+/// Side of the thumbnails compared by the L1 term.
+pub const THUMB_SIDE: usize = 32;
+/// Smallest image side accepted: five 2×2 poolings need 32 pixels.
+pub const MIN_SIDE: usize = 32;
+/// Largest image side accepted (bounds memory: activations grow with the pixel count).
+pub const MAX_SIDE: usize = 4096;
+
+/// Why an image cannot be scored.
+#[derive(Debug, Error, PartialEq)]
+pub enum LossError {
+    /// The image does not have 3 channels.
+    #[error("the loss needs an RGB image, got {0} channels")]
+    NotRgb(usize),
+    /// A side is outside `MIN_SIDE..=MAX_SIDE`.
+    #[error("image is {h}×{w}; both sides must be between {MIN_SIDE} and {MAX_SIDE} pixels")]
+    BadSize {
+        /// Rows.
+        h: usize,
+        /// Columns.
+        w: usize,
+    },
+    /// The image holds NaN or infinite values.
+    #[error("image holds non-finite values")]
+    NonFinite,
+    /// The data length does not match the stated shape.
+    #[error("image data holds {len} values, its shape needs {want}")]
+    BadLength {
+        /// Values present.
+        len: usize,
+        /// Values the shape needs.
+        want: usize,
+    },
+}
+
+/// The loss value, its two terms and its gradient.
+#[derive(Clone, Debug)]
+pub struct LossEval<T> {
+    /// `TD_WEIGHT · td + L1_WEIGHT · l1`.
+    pub total: T,
+    /// The texture descriptor distance.
+    pub td: T,
+    /// The 32×32 mean absolute difference.
+    pub l1: T,
+    /// `∂total/∂image`, same shape as the image.
+    pub grad: Tensor<T>,
+}
+
+/// The capture loss against one target photo, with its buffers.
+#[derive(Debug)]
+pub struct GramLoss<T> {
+    vgg: Arc<Vgg<T>>,
+    target_grams: Vec<Vec<T>>,
+    target_thumb: Tensor<T>,
+    td_weight: f64,
+    l1_weight: f64,
+    ws: VggWorkspace<T>,
+    pre: Tensor<T>,
+    timings: Vec<LayerTiming>,
+}
+
+fn check_image<T: Real>(image: &Tensor<T>) -> Result<(), LossError> {
+    if image.c != 3 {
+        return Err(LossError::NotRgb(image.c));
+    }
+    if !(MIN_SIDE..=MAX_SIDE).contains(&image.h) || !(MIN_SIDE..=MAX_SIDE).contains(&image.w) {
+        return Err(LossError::BadSize { h: image.h, w: image.w });
+    }
+    let want = 3 * image.h * image.w;
+    if image.data.len() != want {
+        return Err(LossError::BadLength { len: image.data.len(), want });
+    }
+    if image.data.par_iter().any(|v| !v.is_finite()) {
+        return Err(LossError::NonFinite);
+    }
+    Ok(())
+}
+
+impl<T: Real> GramLoss<T> {
+    /// Prepares the loss against `target` (3 × h × w in [0, 1]): runs it through the network
+    /// once and keeps its Grams and 32×32 thumbnail.
+    pub fn new(vgg: impl Into<Arc<Vgg<T>>>, target: &Tensor<T>) -> Result<Self, LossError> {
+        check_image(target)?;
+        let mut me = Self {
+            vgg: vgg.into(),
+            target_grams: Vec::new(),
+            target_thumb: resize::forward(target, THUMB_SIDE),
+            td_weight: TD_WEIGHT,
+            l1_weight: L1_WEIGHT,
+            ws: VggWorkspace::new(),
+            pre: Tensor::zeros(0, 0, 0),
+            timings: Vec::new(),
+        };
+        me.features(target);
+        me.target_grams = me.grams();
+        Ok(me)
+    }
+
+    /// The same loss with other term weights (e.g. a pure Gram loss for guided edits).
+    pub fn with_weights(mut self, td_weight: f64, l1_weight: f64) -> Self {
+        self.td_weight = td_weight;
+        self.l1_weight = l1_weight;
+        self
+    }
+
+    /// The network.
+    pub fn vgg(&self) -> &Vgg<T> {
+        &self.vgg
+    }
+
+    /// Per-layer timings of the last evaluation.
+    pub fn timings(&self) -> &[LayerTiming] {
+        &self.timings
+    }
+
+    /// Mutable access to the network buffers (for tuning).
+    pub fn workspace_mut(&mut self) -> &mut VggWorkspace<T> {
+        &mut self.ws
+    }
+
+    /// Preprocesses `image` and runs the network forward.
+    fn features(&mut self, image: &Tensor<T>) {
+        self.vgg.preprocess().apply(image, &mut self.pre);
+        self.vgg.forward(&self.pre, &mut self.ws);
+    }
+
+    /// The five Grams of the last forward pass, computed in parallel.
+    fn grams(&self) -> Vec<Vec<T>> {
+        let scale = T::c(self.vgg.gram_scale());
+        (0..self.ws.tap_count())
+            .into_par_iter()
+            .map(|i| {
+                let (f, (c, h, w)) = self.ws.tap(i);
+                let mut g = vec![T::zero(); c * c];
+                gram::forward(f, c, h * w, scale, &mut g);
+                g
+            })
+            .collect()
+    }
+
+    /// The texture distance of the Grams `grams` from the target's.
+    fn td_of(&self, grams: &[Vec<T>]) -> f64 {
+        let n: usize = grams.iter().map(Vec::len).sum();
+        let s: f64 = grams
+            .iter()
+            .zip(&self.target_grams)
+            .map(|(g, t)| g.iter().zip(t).map(|(a, b)| (*a - *b).abs().f64()).sum::<f64>())
+            .sum();
+        s / n.max(1) as f64
+    }
+
+    fn l1_of(&self, image: &Tensor<T>) -> (Tensor<T>, T) {
+        let thumb = resize::forward(image, THUMB_SIDE);
+        let v = l1::forward(&thumb.data, &self.target_thumb.data);
+        (thumb, v)
+    }
+
+    /// Loss value and terms without the gradient: `(total, td, l1)`.
+    pub fn value_only(&mut self, image: &Tensor<T>) -> Result<(T, T, T), LossError> {
+        check_image(image)?;
+        self.features(image);
+        let td = self.td_of(&self.grams());
+        let (_, l1v) = self.l1_of(image);
+        let total = self.td_weight * td + self.l1_weight * l1v.f64();
+        self.timings = self.ws.timings().to_vec();
+        Ok((T::c(total), T::c(td), l1v))
+    }
+
+    /// Loss value, terms and `∂L/∂image`.
+    pub fn evaluate(&mut self, image: &Tensor<T>) -> Result<LossEval<T>, LossError> {
+        check_image(image)?;
+        self.features(image);
+        let t0 = Instant::now();
+        let grams = self.grams();
+        let td = self.td_of(&grams);
+        // ∂(w·TD)/∂G = w · sign(G − G_target) / N, sign(0) = 0.
+        let n: usize = grams.iter().map(Vec::len).sum();
+        let k = T::c(self.td_weight / n.max(1) as f64);
+        let dgrams: Vec<Vec<T>> = grams
+            .iter()
+            .zip(&self.target_grams)
+            .map(|(g, t)| {
+                g.iter()
+                    .zip(t)
+                    .map(|(a, b)| {
+                        let d = *a - *b;
+                        if d > T::zero() {
+                            k
+                        } else if d < T::zero() {
+                            -k
+                        } else {
+                            T::zero()
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let gram_fwd = t0.elapsed().as_secs_f64();
+        let scale = T::c(self.vgg.gram_scale());
+        let mut gram_bwd = 0.0;
+        let vgg = Arc::clone(&self.vgg);
+        let grad_pre = vgg.backward(&self.pre, &mut self.ws, |i, f, grad| {
+            let t = Instant::now();
+            let c = dgrams[i].len().isqrt();
+            gram::backward(f, c, f.len() / c.max(1), scale, &dgrams[i], grad, true);
+            gram_bwd += t.elapsed().as_secs_f64();
+        });
+        let t1 = Instant::now();
+        let mut grad = vgg.preprocess().backward(grad_pre);
+        let (thumb, l1v) = self.l1_of(image);
+        let mut dthumb = Tensor::zeros(3, THUMB_SIDE, THUMB_SIDE);
+        l1::backward(&thumb.data, &self.target_thumb.data, T::c(self.l1_weight), &mut dthumb.data);
+        let up = resize::adjoint(&dthumb, image.h, image.w);
+        grad.data.iter_mut().zip(&up.data).for_each(|(g, u)| *g += *u);
+        let total = self.td_weight * td + self.l1_weight * l1v.f64();
+        self.timings = self.ws.timings().to_vec();
+        let extra = [
+            ("gram fwd", gram_fwd),
+            ("gram bwd", gram_bwd),
+            ("preprocess+l1 bwd", t1.elapsed().as_secs_f64()),
+        ];
+        self.timings.extend(extra.iter().map(|(n, s)| LayerTiming { name: n.to_string(), seconds: *s, direct_flops: 0.0 }));
+        Ok(LossEval { total: T::c(total), td: T::c(td), l1: l1v, grad })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cpu::testutil::{check_directional, rand_vec};
+    use crate::vgg::VggArch;
+
+    fn image(h: usize, w: usize, seed: u64) -> Tensor<f64> {
+        let v: Vec<f64> = rand_vec(3 * h * w, seed, 0.5);
+        Tensor::from_vec(3, h, w, v.iter().map(|x| 0.5 + x).collect())
+    }
+
+    #[test]
+    fn loss_gradient_matches_directional_finite_differences() {
+        for (arch, pre) in [
+            (VggArch::Vgg16, crate::vgg::Preprocess::Torchvision),
+            (VggArch::Vgg19, crate::vgg::Preprocess::Caffe),
+        ] {
+            let scale = if pre == crate::vgg::Preprocess::Caffe { 3.0e-4 } else { 1.0 };
+            let vgg = Vgg::<f64>::random(arch, 7, [4, 8, 8, 8, 8]).with_preprocess(pre, scale);
+            let (h, w) = (32, 48);
+            let target = image(h, w, 1);
+            let x = image(h, w, 2);
+            let mut loss = GramLoss::new(vgg, &target).expect("valid target");
+            let e = loss.evaluate(&x).expect("valid image");
+            assert!((e.total - (e.td + 0.1 * e.l1)).abs() < 1e-12);
+            let cell = std::cell::RefCell::new(&mut loss);
+            let f = |v: &[f64]| {
+                let t = Tensor::from_vec(3, h, w, v.to_vec());
+                cell.borrow_mut().value_only(&t).expect("valid").0
+            };
+            check_directional(&f, &x.data, &e.grad.data, 4, 30, 1e-5);
+        }
+    }
+
+    #[test]
+    fn value_only_agrees_with_evaluate_and_the_target_scores_zero() {
+        let vgg = Vgg::<f64>::random(VggArch::Vgg16, 8, [4, 8, 8, 8, 8]);
+        let target = image(32, 32, 3);
+        let mut loss = GramLoss::new(vgg, &target).expect("valid");
+        let (t0, td0, l10) = loss.value_only(&target).expect("valid");
+        assert_eq!((t0, td0, l10), (0.0, 0.0, 0.0));
+        let x = image(32, 32, 4);
+        let e = loss.evaluate(&x).expect("valid");
+        let (t, td, l1v) = loss.value_only(&x).expect("valid");
+        assert!(td > 0.0 && l1v > 0.0);
+        assert_eq!((t, td, l1v), (e.total, e.td, e.l1));
+    }
+
+    #[test]
+    fn images_of_another_size_than_the_target_are_scored() {
+        // Grams and thumbnails do not depend on the image size.
+        let vgg = Vgg::<f64>::random(VggArch::Vgg16, 9, [4, 8, 8, 8, 8]);
+        let target = image(32, 32, 5);
+        let mut loss = GramLoss::new(vgg, &target).expect("valid");
+        let big = image(64, 96, 6);
+        let e = loss.evaluate(&big).expect("sizes may differ");
+        assert_eq!((e.grad.h, e.grad.w), (64, 96));
+    }
+
+    #[test]
+    fn images_the_loss_cannot_score_are_rejected_with_reasons() {
+        let vgg = Vgg::<f32>::random(VggArch::Vgg16, 1, [4, 8, 8, 8, 8]);
+        let target: Tensor<f32> = image(32, 32, 7).cast();
+        let mut loss = GramLoss::new(vgg, &target).expect("valid");
+        assert_eq!(loss.evaluate(&Tensor::zeros(1, 32, 32)).err(), Some(LossError::NotRgb(1)));
+        assert_eq!(loss.evaluate(&Tensor::zeros(3, 16, 64)).err(), Some(LossError::BadSize { h: 16, w: 64 }));
+        let mut nan = target.clone();
+        nan.data[5] = f32::NAN;
+        assert_eq!(loss.value_only(&nan).err(), Some(LossError::NonFinite));
+        let bad = Tensor { c: 3, h: 32, w: 32, data: vec![0.0; 10] };
+        assert_eq!(loss.evaluate(&bad).err(), Some(LossError::BadLength { len: 10, want: 3072 }));
+    }
+
+    #[test]
+    fn f32_and_f64_losses_agree() {
+        let vgg = Vgg::<f64>::random(VggArch::Vgg16, 10, [8, 16, 16, 16, 16]);
+        let target = image(64, 64, 8);
+        let x = image(64, 64, 9);
+        let mut l64 = GramLoss::new(vgg.clone(), &target).expect("valid");
+        let mut l32 = GramLoss::new(vgg.cast::<f32>(), &target.cast()).expect("valid");
+        let e64 = l64.evaluate(&x).expect("valid");
+        let e32 = l32.evaluate(&x.cast()).expect("valid");
+        assert!(((e32.td as f64) - e64.td).abs() < 1e-3 * e64.td, "{} vs {}", e32.td, e64.td);
+        let g32: Vec<f64> = e32.grad.data.iter().map(|v| *v as f64).collect();
+        let err = crate::cpu::testutil::max_rel_err(&g32, &e64.grad.data);
+        assert!(err < 1e-2, "gradient relative error {err}");
+    }
+}
