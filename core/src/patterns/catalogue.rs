@@ -37,7 +37,11 @@ pub fn catalogue() -> Vec<KindInfo> {
         .map(|&k| KindInfo {
             name: k.name(),
             description: k.description(),
-            role: if k.is_noise() { Role::Noise } else { Role::Pattern },
+            role: if k.is_noise() {
+                Role::Noise
+            } else {
+                Role::Pattern
+            },
             code: k.code(),
             params: k.params(),
         })

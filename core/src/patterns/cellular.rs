@@ -26,7 +26,11 @@ pub(crate) struct Nearest {
 impl Cells {
     /// Points in `n × n` cells, each displaced by up to ±`jitter`/2 cell from its centre.
     pub(crate) fn new(n: i64, jitter: f64, seed: u64) -> Self {
-        Self { n: n.max(1), jitter, seed }
+        Self {
+            n: n.max(1),
+            jitter,
+            seed,
+        }
     }
 
     /// The two nearest feature points of (x, y). Searches the 5 × 5 block of cells around the
@@ -38,7 +42,11 @@ impl Cells {
         let (ix, iy) = (qx.floor() as i64, qy.floor() as i64);
         let lo = 0.5 - 0.5 * self.jitter;
         let hi = 0.5 + 0.5 * self.jitter;
-        let mut best = Nearest { f1: f64::INFINITY, f2: f64::INFINITY, id: 0 };
+        let mut best = Nearest {
+            f1: f64::INFINITY,
+            f2: f64::INFINITY,
+            id: 0,
+        };
         let (mut d1, mut d2) = (f64::INFINITY, f64::INFINITY);
         // Visit the centre cell first, then rings outwards, so pruning bites early.
         for ring in 0..=2i64 {
@@ -90,8 +98,16 @@ impl Worley {
         // Fixed remaps, not image statistics. F1 ≤ √2/2 on a regular grid; with jitter the
         // largest values grow but stay rare, so 0.71 + 0.25·jitter clips well under 1% of
         // the tile. F2 − F1 is 1 at a regular grid's point and spreads a little with jitter.
-        let scale = if border { 1.0 / (1.0 + 0.1 * jitter) } else { 1.0 / (0.71 + 0.25 * jitter) };
-        Self { cells: Cells::new(p[0] as i64, jitter, seed), border, scale }
+        let scale = if border {
+            1.0 / (1.0 + 0.1 * jitter)
+        } else {
+            1.0 / (0.71 + 0.25 * jitter)
+        };
+        Self {
+            cells: Cells::new(p[0] as i64, jitter, seed),
+            border,
+            scale,
+        }
     }
 
     pub(crate) fn eval(&self, x: f64, y: f64) -> f64 {
@@ -110,7 +126,9 @@ pub(crate) struct Voronoi {
 impl Voronoi {
     /// `params`: cells, jitter.
     pub(crate) fn new(p: &[f64], seed: u64) -> Self {
-        Self { cells: Cells::new(p[0] as i64, p[1], seed) }
+        Self {
+            cells: Cells::new(p[0] as i64, p[1], seed),
+        }
     }
 
     pub(crate) fn eval(&self, x: f64, y: f64) -> f64 {
@@ -143,10 +161,16 @@ mod tests {
         for (n, jitter) in [(1, 1.0), (3, 1.0), (5, 0.5), (4, 0.0)] {
             let c = Cells::new(n, jitter, 9);
             for k in 0..300 {
-                let (x, y) = ((k as f64 * 0.618_034).fract(), (k as f64 * 0.414_214).fract());
+                let (x, y) = (
+                    (k as f64 * 0.618_034).fract(),
+                    (k as f64 * 0.414_214).fract(),
+                );
                 let got = c.nearest(x, y);
                 let (f1, f2) = brute(&c, x, y);
-                assert!((got.f1 - f1).abs() < 1e-9 && (got.f2 - f2).abs() < 1e-9, "n={n} k={k}");
+                assert!(
+                    (got.f1 - f1).abs() < 1e-9 && (got.f2 - f2).abs() < 1e-9,
+                    "n={n} k={k}"
+                );
             }
         }
     }

@@ -88,28 +88,68 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
     out.extend(match class {
         MaterialClass::Wood => vec![
             spec(K::Wood, a, &[]),
-            spec(K::Fibres, b, &[("density", 1500.0), ("length", 0.5), ("width", 0.005), ("spread", 2.0)]),
+            spec(
+                K::Fibres,
+                b,
+                &[
+                    ("density", 1500.0),
+                    ("length", 0.5),
+                    ("width", 0.005),
+                    ("spread", 2.0),
+                ],
+            ),
         ],
         MaterialClass::Leather => vec![
-            spec(K::Worley, a, &[("cells", 40.0), ("mode", 1.0), ("jitter", 1.0)]),
-            spec(K::Grunge, b, &[("scale", 4.0), ("coverage", 0.35), ("softness", 0.4)]),
+            spec(
+                K::Worley,
+                a,
+                &[("cells", 40.0), ("mode", 1.0), ("jitter", 1.0)],
+            ),
+            spec(
+                K::Grunge,
+                b,
+                &[("scale", 4.0), ("coverage", 0.35), ("softness", 0.4)],
+            ),
         ],
         MaterialClass::Stone => vec![
             spec(K::Voronoi, a, &[("cells", 12.0), ("jitter", 1.0)]),
-            spec(K::Grunge, b, &[("scale", 3.0), ("coverage", 0.45), ("softness", 0.3)]),
+            spec(
+                K::Grunge,
+                b,
+                &[("scale", 3.0), ("coverage", 0.45), ("softness", 0.3)],
+            ),
         ],
         MaterialClass::Metal => vec![
             spec(K::Scratches, a, &[("count", 120.0), ("width", 0.005)]),
-            spec(K::Grunge, b, &[("scale", 2.0), ("coverage", 0.3), ("softness", 0.5)]),
+            spec(
+                K::Grunge,
+                b,
+                &[("scale", 2.0), ("coverage", 0.3), ("softness", 0.5)],
+            ),
         ],
         MaterialClass::Tiles => vec![spec(
             K::Bricks,
             a,
-            &[("rows", 4.0), ("cols", 4.0), ("offset", 0.0), ("mortar", 0.06), ("bevel", 0.06)],
+            &[
+                ("rows", 4.0),
+                ("cols", 4.0),
+                ("offset", 0.0),
+                ("mortar", 0.06),
+                ("bevel", 0.06),
+            ],
         )],
         MaterialClass::Fabric => vec![
             spec(K::Weave, a, &[("threads", 32.0)]),
-            spec(K::Fibres, b, &[("density", 1200.0), ("length", 0.15), ("width", 0.005), ("spread", 20.0)]),
+            spec(
+                K::Fibres,
+                b,
+                &[
+                    ("density", 1200.0),
+                    ("length", 0.15),
+                    ("width", 0.005),
+                    ("spread", 20.0),
+                ],
+            ),
         ],
     });
     out
@@ -132,11 +172,21 @@ mod tests {
     fn every_class_has_three_noises_and_its_patterns() {
         for c in MaterialClass::ALL {
             let specs = class_defaults(c, 7);
-            assert_eq!(specs.len(), if c == MaterialClass::Tiles { 4 } else { 5 }, "{c:?}");
+            assert_eq!(
+                specs.len(),
+                if c == MaterialClass::Tiles { 4 } else { 5 },
+                "{c:?}"
+            );
             for (i, s) in specs.iter().enumerate() {
-                let PatternSpec::Procedural { kind, params, .. } = s else { panic!("{c:?}") };
+                let PatternSpec::Procedural { kind, params, .. } = s else {
+                    panic!("{c:?}")
+                };
                 validate(*kind, params).unwrap();
-                assert_eq!(kind.is_noise(), i < 3 || (*kind == PatternKind::Worley), "{c:?} {i}");
+                assert_eq!(
+                    kind.is_noise(),
+                    i < 3 || (*kind == PatternKind::Worley),
+                    "{c:?} {i}"
+                );
             }
             // All maps differ from each other (distinct seeds or kinds or parameters).
             for i in 0..specs.len() {

@@ -9,7 +9,7 @@ use super::bricks::Bricks;
 use super::cellular::{Voronoi, Worley};
 use super::error::PatternError;
 use super::hash::{derive_seed, smoothstep, to_unit};
-use super::image_input::{hex, resample, ImageInputs};
+use super::image_input::{ImageInputs, hex, resample};
 use super::noise::{Basis, Fbm};
 use super::spec::{PatternKind, PatternSpec};
 use super::strokes::Strokes;
@@ -44,7 +44,12 @@ pub fn validate(kind: PatternKind, params: &[f32]) -> Result<(), PatternError> {
         });
     }
     for (d, &v) in defs.iter().zip(params) {
-        let bad = |reason: String| PatternError::Param { kind: kind.name(), name: d.name, value: v, reason };
+        let bad = |reason: String| PatternError::Param {
+            kind: kind.name(),
+            name: d.name,
+            value: v,
+            reason,
+        };
         if !v.is_finite() {
             return Err(bad("not a finite number".into()));
         }
@@ -101,7 +106,11 @@ impl Clouds {
             persistence: p[2],
             lacunarity: 2,
         };
-        Self { fbm, turbulence: p[3], seed }
+        Self {
+            fbm,
+            turbulence: p[3],
+            seed,
+        }
     }
 
     fn eval(&self, x: f64, y: f64) -> f64 {
@@ -134,10 +143,21 @@ impl Grunge {
             persistence: 0.55,
             lacunarity: 2,
         };
-        let warp_fbm = Fbm { octaves: 2, persistence: 0.5, ..fbm };
+        let warp_fbm = Fbm {
+            octaves: 2,
+            persistence: 0.5,
+            ..fbm
+        };
         // `to_unit` of a unit score is close to uniform, so 1 − coverage is the threshold
         // that leaves about `coverage` of the tile stained.
-        Self { warp_fbm, fbm, threshold: 1.0 - p[2], half_soft: 0.25 * p[3], warp: 0.1 * p[4], seed }
+        Self {
+            warp_fbm,
+            fbm,
+            threshold: 1.0 - p[2],
+            half_soft: 0.5 * p[3],
+            warp: 0.1 * p[4],
+            seed,
+        }
     }
 
     fn eval(&self, x: f64, y: f64) -> f64 {
@@ -225,7 +245,11 @@ pub(crate) fn eval_fn(
 
 /// One map of `spec` at `res × res`, row-major, values in [0, 1]. Image specs are looked up
 /// in `images` by their SHA-256 and resampled.
-pub fn generate(spec: &PatternSpec, res: usize, images: &ImageInputs) -> Result<Vec<f32>, PatternError> {
+pub fn generate(
+    spec: &PatternSpec,
+    res: usize,
+    images: &ImageInputs,
+) -> Result<Vec<f32>, PatternError> {
     check_res(res, MAX_RES)?;
     match spec {
         PatternSpec::Procedural { kind, params, seed } => {
@@ -234,7 +258,9 @@ pub fn generate(spec: &PatternSpec, res: usize, images: &ImageInputs) -> Result<
         PatternSpec::Image { sha256 } => {
             let img = images
                 .get(sha256)
-                .ok_or_else(|| PatternError::MissingImage { sha256: hex(sha256) })?;
+                .ok_or_else(|| PatternError::MissingImage {
+                    sha256: hex(sha256),
+                })?;
             resample(img, res)
         }
     }
@@ -247,14 +273,22 @@ pub fn generate_inputs(
     images: &ImageInputs,
 ) -> Result<Tensor<f32>, PatternError> {
     if specs.is_empty() || specs.len() > MAX_PATTERNS {
-        return Err(PatternError::Count { count: specs.len(), max: MAX_PATTERNS });
+        return Err(PatternError::Count {
+            count: specs.len(),
+            max: MAX_PATTERNS,
+        });
     }
     check_res(res, MAX_RES)?;
     let mut data = Vec::with_capacity(specs.len() * res * res);
     for spec in specs {
         data.extend_from_slice(&generate(spec, res, images)?);
     }
-    Ok(Tensor { c: specs.len(), h: res, w: res, data })
+    Ok(Tensor {
+        c: specs.len(),
+        h: res,
+        w: res,
+        data,
+    })
 }
 
 /// An 8-bit grayscale PNG of `spec` at `size × size`.
@@ -271,7 +305,10 @@ pub fn preview_png_with(
     use image::ImageEncoder;
     check_res(size, MAX_PREVIEW)?;
     let map = generate(spec, size, images)?;
-    let bytes: Vec<u8> = map.iter().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
+    let bytes: Vec<u8> = map
+        .iter()
+        .map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+        .collect();
     let mut png = Vec::new();
     let side = size as u32; // size ≤ MAX_PREVIEW, so this fits.
     image::codecs::png::PngEncoder::new(&mut png)
@@ -283,7 +320,7 @@ pub fn preview_png_with(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::patterns::image_input::{sha256, GrayImage};
+    use crate::patterns::image_input::{GrayImage, sha256};
 
     fn defaults(kind: PatternKind, seed: u64) -> PatternSpec {
         PatternSpec::with_defaults(kind, seed)
@@ -294,7 +331,11 @@ mod tests {
     }
 
     fn mean_abs_diff(a: &[f32], b: &[f32]) -> f64 {
-        a.iter().zip(b).map(|(x, y)| (x - y).abs() as f64).sum::<f64>() / a.len() as f64
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs() as f64)
+            .sum::<f64>()
+            / a.len() as f64
     }
 
     /// 2 × 2 box downsampling.
@@ -303,7 +344,8 @@ mod tests {
         (0..h * h)
             .map(|k| {
                 let (i, j) = (2 * (k / h), 2 * (k % h));
-                (m[i * r + j] + m[i * r + j + 1] + m[(i + 1) * r + j] + m[(i + 1) * r + j + 1]) / 4.0
+                (m[i * r + j] + m[i * r + j + 1] + m[(i + 1) * r + j] + m[(i + 1) * r + j + 1])
+                    / 4.0
             })
             .collect()
     }
@@ -328,15 +370,24 @@ mod tests {
             let a = generate(&defaults(kind, 5), 64, &ImageInputs::new()).unwrap();
             let b = generate(&defaults(kind, 5), 64, &ImageInputs::new()).unwrap();
             let c = generate(&defaults(kind, 6), 64, &ImageInputs::new()).unwrap();
-            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{kind:?}");
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "{kind:?}"
+            );
             let changed = a.iter().zip(&c).filter(|(x, y)| x != y).count();
-            assert!(changed > 64 * 64 / 50, "{kind:?}: only {changed} pixels differ");
+            assert!(
+                changed > 64 * 64 / 50,
+                "{kind:?}: only {changed} pixels differ"
+            );
         }
     }
 
     #[test]
     fn results_do_not_depend_on_the_thread_count() {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
         for kind in PatternKind::ALL {
             let single = pool.install(|| map(kind, 96));
             assert_eq!(single, map(kind, 96), "{kind:?}");
@@ -349,11 +400,17 @@ mod tests {
             let f = eval_fn(kind, &kind.default_params(), 3).unwrap();
             for k in 0..3000 {
                 // A low-discrepancy set of points over the tile.
-                let (x, y) = ((k as f64 * 0.618_034_1).fract(), (k as f64 * 0.754_877_7 + 0.1).fract());
+                let (x, y) = (
+                    (k as f64 * 0.618_034_1).fract(),
+                    (k as f64 * 0.754_877_7 + 0.1).fract(),
+                );
                 let v = f(x, y);
                 for (sx, sy) in [(1.0, 0.0), (0.0, 1.0), (-2.0, 3.0)] {
                     let w = f(x + sx, y + sy);
-                    assert!((v - w).abs() < 1e-6, "{kind:?} at ({x}, {y}) shifted ({sx}, {sy}): {v} vs {w}");
+                    assert!(
+                        (v - w).abs() < 1e-6,
+                        "{kind:?} at ({x}, {y}) shifted ({sx}, {sy}): {v} vs {w}"
+                    );
                 }
             }
         }
@@ -372,7 +429,10 @@ mod tests {
                 for (name, lines) in [("columns", &cols), ("rows", &rows)] {
                     let seam = lines[r - 1];
                     let worst = lines[..r - 1].iter().cloned().fold(0.0, f64::max);
-                    assert!(seam <= worst + 1e-9, "{kind:?} seed {seed} {name}: seam {seam} vs {worst}");
+                    assert!(
+                        seam <= worst + 1e-9,
+                        "{kind:?} seed {seed} {name}: seam {seam} vs {worst}"
+                    );
                 }
             }
         }
@@ -390,7 +450,10 @@ mod tests {
         let r = 256;
         for kind in PatternKind::ALL {
             let bound = match kind {
-                PatternKind::Value | PatternKind::Fbm | PatternKind::Worley | PatternKind::Clouds => 0.005,
+                PatternKind::Value
+                | PatternKind::Fbm
+                | PatternKind::Worley
+                | PatternKind::Clouds => 0.005,
                 PatternKind::Voronoi | PatternKind::Grunge | PatternKind::Scratches => 0.015,
                 PatternKind::Bricks | PatternKind::Wood | PatternKind::Weave => 0.03,
                 PatternKind::Fibres => 0.07,
@@ -406,8 +469,11 @@ mod tests {
             let m = map(kind, 128);
             assert!(m.iter().all(|v| (0.0..=1.0).contains(v)), "{kind:?}");
             let mean = m.iter().map(|&v| v as f64).sum::<f64>() / m.len() as f64;
-            let sd = (m.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / m.len() as f64).sqrt();
-            let (lo, hi) = m.iter().fold((1.0f32, 0.0f32), |(l, h), &v| (l.min(v), h.max(v)));
+            let sd =
+                (m.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / m.len() as f64).sqrt();
+            let (lo, hi) = m
+                .iter()
+                .fold((1.0f32, 0.0f32), |(l, h), &v| (l.min(v), h.max(v)));
             assert!(sd > 0.05, "{kind:?}: sd {sd}");
             assert!(hi - lo > 0.5, "{kind:?}: range {lo}..{hi}");
         }
@@ -440,12 +506,23 @@ mod tests {
                             _ => super::super::hash::unit(h) as f32,
                         };
                         let v = d.min + (d.max - d.min) * u;
-                        if d.integer { v.round() } else { v.clamp(d.min, d.max) }
+                        if d.integer {
+                            v.round()
+                        } else {
+                            v.clamp(d.min, d.max)
+                        }
                     })
                     .collect();
-                let spec = PatternSpec::Procedural { kind, params: params.clone(), seed: trial };
+                let spec = PatternSpec::Procedural {
+                    kind,
+                    params: params.clone(),
+                    seed: trial,
+                };
                 let m = generate(&spec, 24, &ImageInputs::new()).unwrap();
-                assert!(m.iter().all(|v| v.is_finite() && (0.0..=1.0).contains(v)), "{kind:?} {params:?}");
+                assert!(
+                    m.iter().all(|v| v.is_finite() && (0.0..=1.0).contains(v)),
+                    "{kind:?} {params:?}"
+                );
             }
         }
     }
@@ -454,20 +531,75 @@ mod tests {
     fn invalid_parameters_and_resolutions_are_rejected() {
         let none = ImageInputs::new();
         let ok = defaults(PatternKind::Fbm, 0);
-        assert!(matches!(generate(&ok, 0, &none), Err(PatternError::Resolution { res: 0, .. })));
-        assert!(matches!(generate(&ok, MAX_RES + 1, &none), Err(PatternError::Resolution { .. })));
+        assert!(matches!(
+            generate(&ok, 0, &none),
+            Err(PatternError::Resolution { res: 0, .. })
+        ));
+        assert!(matches!(
+            generate(&ok, MAX_RES + 1, &none),
+            Err(PatternError::Resolution { .. })
+        ));
         let with = |i: usize, v: f32| {
             let mut p = PatternKind::Fbm.default_params();
             p[i] = v;
-            generate(&PatternSpec::Procedural { kind: PatternKind::Fbm, params: p, seed: 0 }, 8, &none)
+            generate(
+                &PatternSpec::Procedural {
+                    kind: PatternKind::Fbm,
+                    params: p,
+                    seed: 0,
+                },
+                8,
+                &none,
+            )
         };
-        assert!(matches!(with(0, 2.5), Err(PatternError::Param { name: "octaves", .. })));
-        assert!(matches!(with(0, 11.0), Err(PatternError::Param { name: "octaves", .. })));
-        assert!(matches!(with(2, f32::NAN), Err(PatternError::Param { name: "persistence", .. })));
-        assert!(matches!(with(2, -0.1), Err(PatternError::Param { name: "persistence", .. })));
-        assert!(matches!(with(3, 1.0), Err(PatternError::Param { name: "lacunarity", .. })));
-        let short = PatternSpec::Procedural { kind: PatternKind::Bricks, params: vec![1.0], seed: 0 };
-        assert!(matches!(generate(&short, 8, &none), Err(PatternError::ParamCount { expected: 6, got: 1, .. })));
+        assert!(matches!(
+            with(0, 2.5),
+            Err(PatternError::Param {
+                name: "octaves",
+                ..
+            })
+        ));
+        assert!(matches!(
+            with(0, 11.0),
+            Err(PatternError::Param {
+                name: "octaves",
+                ..
+            })
+        ));
+        assert!(matches!(
+            with(2, f32::NAN),
+            Err(PatternError::Param {
+                name: "persistence",
+                ..
+            })
+        ));
+        assert!(matches!(
+            with(2, -0.1),
+            Err(PatternError::Param {
+                name: "persistence",
+                ..
+            })
+        ));
+        assert!(matches!(
+            with(3, 1.0),
+            Err(PatternError::Param {
+                name: "lacunarity",
+                ..
+            })
+        ));
+        let short = PatternSpec::Procedural {
+            kind: PatternKind::Bricks,
+            params: vec![1.0],
+            seed: 0,
+        };
+        assert!(matches!(
+            generate(&short, 8, &none),
+            Err(PatternError::ParamCount {
+                expected: 6,
+                got: 1,
+                ..
+            })
+        ));
     }
 
     #[test]
@@ -480,7 +612,14 @@ mod tests {
         }
         let mut images = ImageInputs::new();
         let data = (0..64).map(|i| (i % 8) as f32 / 7.0).collect();
-        images.insert(digest, GrayImage { width: 8, height: 8, data });
+        images.insert(
+            digest,
+            GrayImage {
+                width: 8,
+                height: 8,
+                data,
+            },
+        );
         let m = generate(&spec, 4, &images).unwrap();
         assert_eq!(m.len(), 16);
         // Area averages of column pairs (0,1), (2,3), ...: (2k + ½)/7.
@@ -491,15 +630,28 @@ mod tests {
 
     #[test]
     fn input_stacks_hold_one_channel_per_spec() {
-        let specs = [defaults(PatternKind::Fbm, 1), defaults(PatternKind::Bricks, 2), defaults(PatternKind::Weave, 3)];
+        let specs = [
+            defaults(PatternKind::Fbm, 1),
+            defaults(PatternKind::Bricks, 2),
+            defaults(PatternKind::Weave, 3),
+        ];
         let t = generate_inputs(&specs, 32, &ImageInputs::new()).unwrap();
         assert_eq!((t.c, t.h, t.w), (3, 32, 32));
         for (c, s) in specs.iter().enumerate() {
-            assert_eq!(t.plane(c), generate(s, 32, &ImageInputs::new()).unwrap().as_slice());
+            assert_eq!(
+                t.plane(c),
+                generate(s, 32, &ImageInputs::new()).unwrap().as_slice()
+            );
         }
-        assert!(matches!(generate_inputs(&[], 32, &ImageInputs::new()), Err(PatternError::Count { .. })));
+        assert!(matches!(
+            generate_inputs(&[], 32, &ImageInputs::new()),
+            Err(PatternError::Count { .. })
+        ));
         let many = vec![defaults(PatternKind::Value, 0); MAX_PATTERNS + 1];
-        assert!(matches!(generate_inputs(&many, 32, &ImageInputs::new()), Err(PatternError::Count { .. })));
+        assert!(matches!(
+            generate_inputs(&many, 32, &ImageInputs::new()),
+            Err(PatternError::Count { .. })
+        ));
     }
 
     #[test]
@@ -513,36 +665,73 @@ mod tests {
         for (p, v) in gray.as_raw().iter().zip(&m) {
             assert_eq!(*p, (v * 255.0).round() as u8);
         }
-        assert!(matches!(preview_png(&spec, 0), Err(PatternError::Resolution { .. })));
-        assert!(matches!(preview_png(&spec, MAX_PREVIEW + 1), Err(PatternError::Resolution { .. })));
+        assert!(matches!(
+            preview_png(&spec, 0),
+            Err(PatternError::Resolution { .. })
+        ));
+        assert!(matches!(
+            preview_png(&spec, MAX_PREVIEW + 1),
+            Err(PatternError::Resolution { .. })
+        ));
     }
 
     #[test]
     #[ignore = "timing; run with --ignored --nocapture"]
     fn every_kind_renders_1024_squared_quickly_on_one_core() {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
         for kind in PatternKind::ALL {
-            let t = std::time::Instant::now();
-            pool.install(|| map(kind, 1024));
-            let s = t.elapsed().as_secs_f64();
-            println!("{:10} 1024² on one thread: {s:.3} s", kind.name());
-            assert!(s < 1.0, "{kind:?} took {s} s");
+            // Defaults, then every parameter at its costliest end (maximum counts and widths).
+            let heavy: Vec<f32> = kind.params().iter().map(|d| d.max).collect();
+            for (label, params) in [("defaults", kind.default_params()), ("maxima", heavy)] {
+                let spec = PatternSpec::Procedural {
+                    kind,
+                    params,
+                    seed: 1,
+                };
+                let t = std::time::Instant::now();
+                pool.install(|| generate(&spec, 1024, &ImageInputs::new()))
+                    .unwrap();
+                let s = t.elapsed().as_secs_f64();
+                println!("{:10} {label:8} 1024² on one thread: {s:.3} s", kind.name());
+                assert!(s < 1.0, "{kind:?} {label} took {s} s");
+            }
         }
     }
 }
+
 #[cfg(test)]
-mod dump {
+mod golden {
+    use super::*;
+    use crate::patterns::image_input::{hex, sha256};
+
+    /// SHA-256 prefixes of each kind's default map (seed 7, 32 × 32, f32 little-endian),
+    /// recorded on x86-64. Stored materials keep only their specs, so any change to these
+    /// bytes silently changes every saved material: update the table only on purpose, with a
+    /// blob version bump.
+    const FINGERPRINTS: [(PatternKind, &str); 11] = [
+        (PatternKind::Value, "bcb6af829aa926d2"),
+        (PatternKind::Fbm, "092a4c221b729b60"),
+        (PatternKind::Worley, "1301ee8f7f468d51"),
+        (PatternKind::Voronoi, "edbd30e49bd998bc"),
+        (PatternKind::Bricks, "ebec4b43a2c927e0"),
+        (PatternKind::Wood, "9da1d9311af806c2"),
+        (PatternKind::Fibres, "02f9dc121522a211"),
+        (PatternKind::Weave, "176b4a6b94a80dcd"),
+        (PatternKind::Scratches, "982372613bd16ed2"),
+        (PatternKind::Grunge, "f2d2b38bb38b717d"),
+        (PatternKind::Clouds, "216411161e2d4599"),
+    ];
+
     #[test]
-    fn dump_pngs() {
-        use super::*;
-        std::fs::create_dir_all("/tmp/pat").unwrap();
-        for kind in PatternKind::ALL {
-            std::fs::write(format!("/tmp/pat/{}.png", kind.name()), preview_png(&PatternSpec::with_defaults(kind, 1), 512).unwrap()).unwrap();
-        }
-        for c in crate::patterns::MaterialClass::ALL {
-            for (i, s) in crate::patterns::class_defaults(c, 1).iter().enumerate() {
-                std::fs::write(format!("/tmp/pat/class_{}_{i}.png", c.name()), preview_png(s, 256).unwrap()).unwrap();
-            }
+    fn generated_bytes_match_the_recorded_fingerprints() {
+        for (kind, want) in FINGERPRINTS {
+            let spec = PatternSpec::with_defaults(kind, 7);
+            let m = generate(&spec, 32, &ImageInputs::new()).unwrap();
+            let bytes: Vec<u8> = m.iter().flat_map(|v| v.to_le_bytes()).collect();
+            assert_eq!(&hex(&sha256(&bytes))[..16], want, "{kind:?}");
         }
     }
 }

@@ -35,7 +35,10 @@ pub(crate) fn next(h: u64) -> u64 {
 
 /// A seed derived from `seed` for sub-stream `k`.
 pub(crate) fn derive_seed(seed: u64, k: u64) -> u64 {
-    mix64(seed.wrapping_add(k.wrapping_mul(0x9e37_79b9_7f4a_7c15)).wrapping_add(0x632b_e59b_d9b4_e019))
+    mix64(
+        seed.wrapping_add(k.wrapping_mul(0x9e37_79b9_7f4a_7c15))
+            .wrapping_add(0x632b_e59b_d9b4_e019),
+    )
 }
 
 /// `x` modulo the positive period `p`, in `0..p`.
@@ -81,6 +84,17 @@ pub(crate) fn to_unit(z: f64) -> f64 {
     (0.5 + 0.5 * soft_sat(z)).clamp(0.0, 1.0)
 }
 
+/// `x` to a small whole power by repeated multiplication (`powi` may round differently from
+/// one platform to another).
+#[inline]
+pub(crate) fn ipow(x: f64, n: u32) -> f64 {
+    let mut r = 1.0;
+    for _ in 0..n {
+        r *= x;
+    }
+    r
+}
+
 /// Sine and cosine of `x` (radians) by range reduction and Taylor polynomials; error below
 /// 1e-13, and bit-identical on every platform (unlike the libm calls).
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
@@ -110,8 +124,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
                             * (1.0
                                 - r2 / 56.0
                                     * (1.0
-                                        - r2 / 90.0
-                                            * (1.0 - r2 / 132.0 * (1.0 - r2 / 182.0))))));
+                                        - r2 / 90.0 * (1.0 - r2 / 132.0 * (1.0 - r2 / 182.0))))));
     match (k as i64).rem_euclid(4) {
         0 => (s, c),
         1 => (c, -s),

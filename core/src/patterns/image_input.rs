@@ -77,22 +77,47 @@ pub fn decode_gray(bytes: &[u8]) -> Result<GrayImage, PatternError> {
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
     limits.max_alloc = Some(MAX_DECODE_ALLOC);
     reader.limits(limits);
-    let img = reader.decode().map_err(|e| PatternError::Decode(e.to_string()))?;
+    let img = reader
+        .decode()
+        .map_err(|e| PatternError::Decode(e.to_string()))?;
     let (width, height) = (img.width(), img.height());
     let data: Vec<f32> = match &img {
         D::ImageLuma8(b) => b.as_raw().iter().map(|&v| v as f32 / 255.0).collect(),
-        D::ImageLumaA8(b) => b.as_raw().chunks_exact(2).map(|p| p[0] as f32 / 255.0).collect(),
+        D::ImageLumaA8(b) => b
+            .as_raw()
+            .chunks_exact(2)
+            .map(|p| p[0] as f32 / 255.0)
+            .collect(),
         D::ImageLuma16(b) => b.as_raw().iter().map(|&v| v as f32 / 65535.0).collect(),
-        D::ImageLumaA16(b) => b.as_raw().chunks_exact(2).map(|p| p[0] as f32 / 65535.0).collect(),
+        D::ImageLumaA16(b) => b
+            .as_raw()
+            .chunks_exact(2)
+            .map(|p| p[0] as f32 / 65535.0)
+            .collect(),
         D::ImageRgb8(b) => b
             .as_raw()
             .chunks_exact(3)
-            .map(|p| luma(p[0] as f32 / 255.0, p[1] as f32 / 255.0, p[2] as f32 / 255.0))
+            .map(|p| {
+                luma(
+                    p[0] as f32 / 255.0,
+                    p[1] as f32 / 255.0,
+                    p[2] as f32 / 255.0,
+                )
+            })
             .collect(),
         // Everything else (16-bit and float colour, RGBA) via f32 RGB, which keeps precision.
-        other => other.to_rgb32f().as_raw().chunks_exact(3).map(|p| luma(p[0], p[1], p[2])).collect(),
+        other => other
+            .to_rgb32f()
+            .as_raw()
+            .chunks_exact(3)
+            .map(|p| luma(p[0], p[1], p[2]))
+            .collect(),
     };
-    let out = GrayImage { width, height, data };
+    let out = GrayImage {
+        width,
+        height,
+        data,
+    };
     check_image(&out)?;
     Ok(out)
 }
@@ -109,7 +134,9 @@ pub(crate) fn check_image(img: &GrayImage) -> Result<(), PatternError> {
         )));
     }
     if img.data.len() != img.width as usize * img.height as usize {
-        return Err(PatternError::InvalidImage("data length does not match the size".into()));
+        return Err(PatternError::InvalidImage(
+            "data length does not match the size".into(),
+        ));
     }
     Ok(())
 }
@@ -228,7 +255,10 @@ mod tests {
 
     #[test]
     fn garbage_and_oversized_images_are_rejected() {
-        assert!(matches!(decode_gray(b"not an image"), Err(PatternError::Decode(_))));
+        assert!(matches!(
+            decode_gray(b"not an image"),
+            Err(PatternError::Decode(_))
+        ));
         assert!(matches!(decode_gray(&[]), Err(PatternError::Decode(_))));
         let big = png16(MAX_IMAGE_SIDE + 1, 1, &vec![0; MAX_IMAGE_SIDE as usize + 1]);
         assert!(matches!(decode_gray(&big), Err(PatternError::Decode(_))));
@@ -249,8 +279,14 @@ mod tests {
     }
 
     fn ramp(w: u32, h: u32) -> GrayImage {
-        let data = (0..h).flat_map(|y| (0..w).map(move |x| ((x + 3 * y) % 17) as f32 / 16.0)).collect();
-        GrayImage { width: w, height: h, data }
+        let data = (0..h)
+            .flat_map(|y| (0..w).map(move |x| ((x + 3 * y) % 17) as f32 / 16.0))
+            .collect();
+        GrayImage {
+            width: w,
+            height: h,
+            data,
+        }
     }
 
     #[test]
@@ -266,7 +302,10 @@ mod tests {
             let out = resample(&img, res).unwrap();
             assert_eq!(out.len(), res * res);
             let m = out.iter().sum::<f32>() / out.len() as f32;
-            assert!((m - crop_mean).abs() < 0.01, "res {res}: {m} vs {crop_mean}");
+            assert!(
+                (m - crop_mean).abs() < 0.01,
+                "res {res}: {m} vs {crop_mean}"
+            );
             assert!(out.iter().all(|v| (0.0..=1.0).contains(v)));
         }
     }
@@ -284,15 +323,38 @@ mod tests {
 
     #[test]
     fn enlarging_a_constant_image_stays_constant() {
-        let img = GrayImage { width: 3, height: 3, data: vec![0.25; 9] };
-        assert!(resample(&img, 10).unwrap().iter().all(|v| (v - 0.25).abs() < 1e-6));
+        let img = GrayImage {
+            width: 3,
+            height: 3,
+            data: vec![0.25; 9],
+        };
+        assert!(
+            resample(&img, 10)
+                .unwrap()
+                .iter()
+                .all(|v| (v - 0.25).abs() < 1e-6)
+        );
     }
 
     #[test]
     fn malformed_images_are_rejected_before_resampling() {
-        let img = GrayImage { width: 4, height: 4, data: vec![0.0; 3] };
-        assert!(matches!(resample(&img, 8), Err(PatternError::InvalidImage(_))));
-        let img = GrayImage { width: 0, height: 4, data: vec![] };
-        assert!(matches!(resample(&img, 8), Err(PatternError::InvalidImage(_))));
+        let img = GrayImage {
+            width: 4,
+            height: 4,
+            data: vec![0.0; 3],
+        };
+        assert!(matches!(
+            resample(&img, 8),
+            Err(PatternError::InvalidImage(_))
+        ));
+        let img = GrayImage {
+            width: 0,
+            height: 4,
+            data: vec![],
+        };
+        assert!(matches!(
+            resample(&img, 8),
+            Err(PatternError::InvalidImage(_))
+        ));
     }
 }

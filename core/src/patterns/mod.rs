@@ -53,15 +53,15 @@ mod strokes;
 mod weave;
 mod wood;
 
-pub use catalogue::{catalogue, KindInfo, Role};
-pub use classes::{class_defaults, MaterialClass};
+pub use catalogue::{KindInfo, Role, catalogue};
+pub use classes::{MaterialClass, class_defaults};
 pub use error::PatternError;
 pub use generate::{
-    generate, generate_inputs, preview_png, preview_png_with, validate, MAX_PATTERNS, MAX_PREVIEW,
-    MAX_RES,
+    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, preview_png, preview_png_with,
+    validate,
 };
 pub use image_input::{
-    decode_gray, hex, parse_hex, sha256, GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE,
+    GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, parse_hex, sha256,
 };
 pub use parse::{format_list, format_spec, parse_list};
 pub use spec::{ParamDef, PatternKind, PatternSpec};

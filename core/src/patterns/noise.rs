@@ -103,7 +103,8 @@ pub(crate) fn gradient_noise(x: f64, y: f64, px: i64, py: i64, seed: u64, salt: 
     };
     let (sx, sy) = (fade(tx), fade(ty));
     let a = g(x0, y0, tx, ty) + (g(x1, y0, tx - 1.0, ty) - g(x0, y0, tx, ty)) * sx;
-    let b = g(x0, y1, tx, ty - 1.0) + (g(x1, y1, tx - 1.0, ty - 1.0) - g(x0, y1, tx, ty - 1.0)) * sx;
+    let b =
+        g(x0, y1, tx, ty - 1.0) + (g(x1, y1, tx - 1.0, ty - 1.0) - g(x0, y1, tx, ty - 1.0)) * sx;
     a + (b - a) * sy
 }
 
@@ -184,7 +185,12 @@ mod tests {
             for j in 0..n {
                 let (tx, ty) = ((i as f64 + 0.5) / n as f64, (j as f64 + 0.5) / n as f64);
                 let (sx, sy) = (fade(tx), fade(ty));
-                let w = [(1.0 - sx) * (1.0 - sy), sx * (1.0 - sy), (1.0 - sx) * sy, sx * sy];
+                let w = [
+                    (1.0 - sx) * (1.0 - sy),
+                    sx * (1.0 - sy),
+                    (1.0 - sx) * sy,
+                    sx * sy,
+                ];
                 let d2 = [
                     tx * tx + ty * ty,
                     (1.0 - tx).powi(2) + ty * ty,
@@ -238,7 +244,10 @@ mod tests {
 
     #[test]
     fn absolute_gradient_noise_has_the_stated_moments() {
-        let v: Vec<f64> = sample(Basis::Gradient).iter().map(|n| n.abs() / SIGMA_GRADIENT).collect();
+        let v: Vec<f64> = sample(Basis::Gradient)
+            .iter()
+            .map(|n| n.abs() / SIGMA_GRADIENT)
+            .collect();
         let (m, s) = mean_std(&v);
         assert!((m - ABS_MEAN_GRADIENT).abs() < 0.03, "mean {m}");
         assert!((s - ABS_SIGMA_GRADIENT).abs() < 0.03, "std {s}");

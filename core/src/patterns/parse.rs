@@ -1,7 +1,7 @@
 //! The `--patterns` list syntax (documented in the module doc of [`crate::patterns`]).
 
 use super::error::PatternError;
-use super::generate::{validate, MAX_PATTERNS};
+use super::generate::{MAX_PATTERNS, validate};
 use super::image_input::{hex, parse_hex};
 use super::spec::{PatternKind, PatternSpec};
 
@@ -18,11 +18,17 @@ pub fn parse_list(s: &str) -> Result<Vec<PatternSpec>, PatternError> {
         });
     }
     if s.trim().is_empty() {
-        return Err(PatternError::Count { count: 0, max: MAX_PATTERNS });
+        return Err(PatternError::Count {
+            count: 0,
+            max: MAX_PATTERNS,
+        });
     }
     let items: Vec<&str> = s.split(';').collect();
     if items.len() > MAX_PATTERNS {
-        return Err(PatternError::Count { count: items.len(), max: MAX_PATTERNS });
+        return Err(PatternError::Count {
+            count: items.len(),
+            max: MAX_PATTERNS,
+        });
     }
     items
         .iter()
@@ -74,14 +80,22 @@ fn parse_item(item: &str, position: u64) -> Result<PatternSpec, String> {
     let mut seed = position;
     for (k, v) in pairs {
         if k == "seed" {
-            seed = v.parse::<u64>().map_err(|_| format!("seed `{v}` is not a whole number 0..=2^64-1"))?;
+            seed = v
+                .parse::<u64>()
+                .map_err(|_| format!("seed `{v}` is not a whole number 0..=2^64-1"))?;
             continue;
         }
         let i = kind.param_index(k).ok_or_else(|| {
             let names: Vec<&str> = kind.params().iter().map(|p| p.name).collect();
-            format!("{} has no parameter `{k}` (known: {}, seed)", kind.name(), names.join(", "))
+            format!(
+                "{} has no parameter `{k}` (known: {}, seed)",
+                kind.name(),
+                names.join(", ")
+            )
         })?;
-        params[i] = v.parse::<f32>().map_err(|_| format!("`{k}` value `{v}` is not a number"))?;
+        params[i] = v
+            .parse::<f32>()
+            .map_err(|_| format!("`{k}` value `{v}` is not a number"))?;
     }
     validate(kind, &params).map_err(|e| e.to_string())?;
     Ok(PatternSpec::Procedural { kind, params, seed })
@@ -129,7 +143,11 @@ mod tests {
 
     fn err_reason(s: &str) -> (usize, String, String) {
         match parse_list(s) {
-            Err(PatternError::Parse { index, item, reason }) => (index, item, reason),
+            Err(PatternError::Parse {
+                index,
+                item,
+                reason,
+            }) => (index, item, reason),
             other => panic!("expected a parse error for `{s}`, got {other:?}"),
         }
     }
@@ -138,12 +156,19 @@ mod tests {
     fn the_documented_example_parses() {
         let specs = parse_list("fbm:octaves=5,seed=3;bricks:rows=8,cols=4,seed=1").unwrap();
         assert_eq!(specs.len(), 2);
-        let PatternSpec::Procedural { kind, params, seed } = &specs[0] else { panic!() };
+        let PatternSpec::Procedural { kind, params, seed } = &specs[0] else {
+            panic!()
+        };
         assert_eq!((*kind, *seed), (PatternKind::Fbm, 3));
         assert_eq!(params[0], 5.0);
         assert_eq!(params[1..], PatternKind::Fbm.default_params()[1..]);
-        let PatternSpec::Procedural { kind, params, seed } = &specs[1] else { panic!() };
-        assert_eq!((*kind, *seed, params[0], params[1]), (PatternKind::Bricks, 1, 8.0, 4.0));
+        let PatternSpec::Procedural { kind, params, seed } = &specs[1] else {
+            panic!()
+        };
+        assert_eq!(
+            (*kind, *seed, params[0], params[1]),
+            (PatternKind::Bricks, 1, 8.0, 4.0)
+        );
     }
 
     #[test]
@@ -157,10 +182,13 @@ mod tests {
             })
             .collect();
         assert_eq!(seeds, [0, 1, 2]);
-        assert_eq!(specs[1], PatternSpec::with_defaults(PatternKind::Worley, 1)
-            .set("cells", 12.0)
-            .and_then(|s| s.set("mode", 1.0))
-            .unwrap());
+        assert_eq!(
+            specs[1],
+            PatternSpec::with_defaults(PatternKind::Worley, 1)
+                .set("cells", 12.0)
+                .and_then(|s| s.set("mode", 1.0))
+                .unwrap()
+        );
     }
 
     #[test]
@@ -176,10 +204,16 @@ mod tests {
                         *p = d.min + (d.max - d.min) * 0.318_309_87;
                     }
                 }
-                PatternSpec::Procedural { kind: k, params, seed: u64::MAX - i as u64 }
+                PatternSpec::Procedural {
+                    kind: k,
+                    params,
+                    seed: u64::MAX - i as u64,
+                }
             })
             .collect();
-        specs.push(PatternSpec::Image { sha256: sha256(b"a user image") });
+        specs.push(PatternSpec::Image {
+            sha256: sha256(b"a user image"),
+        });
         let text = format_list(&specs);
         assert_eq!(parse_list(&text).unwrap(), specs);
         for s in &specs {
@@ -191,10 +225,17 @@ mod tests {
     fn image_items_need_exactly_a_valid_digest() {
         let d = sha256(b"x");
         let text = format!("image:sha256={}", hex(&d));
-        assert_eq!(parse_list(&text).unwrap(), vec![PatternSpec::Image { sha256: d }]);
+        assert_eq!(
+            parse_list(&text).unwrap(),
+            vec![PatternSpec::Image { sha256: d }]
+        );
         assert!(err_reason("image").2.contains("sha256"));
         assert!(err_reason("image:sha256=abc").2.contains("64 hex"));
-        assert!(err_reason(&format!("{text},seed=1")).2.contains("only `sha256`"));
+        assert!(
+            err_reason(&format!("{text},seed=1"))
+                .2
+                .contains("only `sha256`")
+        );
     }
 
     #[test]
@@ -202,7 +243,11 @@ mod tests {
         let (i, item, r) = err_reason("fbm;marble:scale=2");
         assert_eq!((i, item.as_str()), (2, "marble:scale=2"));
         assert!(r.contains("unknown kind `marble`"));
-        assert!(err_reason("fbm:colour=3").2.contains("no parameter `colour`"));
+        assert!(
+            err_reason("fbm:colour=3")
+                .2
+                .contains("no parameter `colour`")
+        );
         assert!(err_reason("fbm:octaves=five").2.contains("not a number"));
         assert!(err_reason("fbm:octaves=11").2.contains("out of range"));
         assert!(err_reason("fbm:octaves=2.5").2.contains("whole number"));
@@ -220,8 +265,14 @@ mod tests {
 
     #[test]
     fn list_length_is_bounded() {
-        assert!(matches!(parse_list(""), Err(PatternError::Count { count: 0, .. })));
-        assert!(matches!(parse_list("   "), Err(PatternError::Count { count: 0, .. })));
+        assert!(matches!(
+            parse_list(""),
+            Err(PatternError::Count { count: 0, .. })
+        ));
+        assert!(matches!(
+            parse_list("   "),
+            Err(PatternError::Count { count: 0, .. })
+        ));
         assert_eq!(parse_list(&vec!["fbm"; 16].join(";")).unwrap().len(), 16);
         assert!(matches!(
             parse_list(&vec!["fbm"; 17].join(";")),

@@ -127,9 +127,13 @@ impl PatternKind {
         match self {
             PatternKind::Value => "value noise: smooth interpolated random values, fBm octaves",
             PatternKind::Fbm => "gradient (Perlin-style) noise, fBm octaves",
-            PatternKind::Worley => "cellular noise: distance to the nearest feature point (F1) or F2-F1",
+            PatternKind::Worley => {
+                "cellular noise: distance to the nearest feature point (F1) or F2-F1"
+            }
             PatternKind::Voronoi => "Voronoi crystals: a flat random value per cell",
-            PatternKind::Bricks => "bricks or tiles with mortar, row offset, bevel and per-tile variation",
+            PatternKind::Bricks => {
+                "bricks or tiles with mortar, row offset, bevel and per-tile variation"
+            }
             PatternKind::Wood => "wood: warped growth rings plus fine grain",
             PatternKind::Fibres => "long thin strands along one direction (hair, brushing, grain)",
             PatternKind::Weave => "woven fabric: interlaced warp and weft threads, plain or twill",
@@ -150,96 +154,302 @@ impl PatternKind {
 
 /// An integer parameter.
 const fn int(name: &'static str, doc: &'static str, default: f32, min: f32, max: f32) -> ParamDef {
-    ParamDef { name, doc, default, min, max, integer: true }
+    ParamDef {
+        name,
+        doc,
+        default,
+        min,
+        max,
+        integer: true,
+    }
 }
 
 /// A real parameter.
 const fn real(name: &'static str, doc: &'static str, default: f32, min: f32, max: f32) -> ParamDef {
-    ParamDef { name, doc, default, min, max, integer: false }
+    ParamDef {
+        name,
+        doc,
+        default,
+        min,
+        max,
+        integer: false,
+    }
 }
 
 const OCTAVES: ParamDef = int("octaves", "number of fBm octaves", 5.0, 1.0, 10.0);
-const PERSISTENCE: ParamDef = real("persistence", "amplitude ratio between octaves (gain)", 0.5, 0.0, 1.0);
-const LACUNARITY: ParamDef = int("lacunarity", "frequency ratio between octaves (integer so every octave tiles)", 2.0, 2.0, 4.0);
+const PERSISTENCE: ParamDef = real(
+    "persistence",
+    "amplitude ratio between octaves (gain)",
+    0.5,
+    0.0,
+    1.0,
+);
+const LACUNARITY: ParamDef = int(
+    "lacunarity",
+    "frequency ratio between octaves (integer so every octave tiles)",
+    2.0,
+    2.0,
+    4.0,
+);
 
 const VALUE_PARAMS: &[ParamDef] = &[
     OCTAVES,
-    int("scale", "lattice cells across the tile in the first octave", 4.0, 2.0, 64.0),
+    int(
+        "scale",
+        "lattice cells across the tile in the first octave",
+        4.0,
+        2.0,
+        64.0,
+    ),
     PERSISTENCE,
     LACUNARITY,
 ];
 
 const FBM_PARAMS: &[ParamDef] = &[
     OCTAVES,
-    int("scale", "lattice cells across the tile in the first octave", 4.0, 1.0, 64.0),
+    int(
+        "scale",
+        "lattice cells across the tile in the first octave",
+        4.0,
+        1.0,
+        64.0,
+    ),
     PERSISTENCE,
     LACUNARITY,
 ];
 
 const WORLEY_PARAMS: &[ParamDef] = &[
-    int("cells", "feature-point cells across the tile", 8.0, 1.0, 64.0),
-    real("jitter", "how far points stray from their cell centre (0 = regular grid)", 0.9, 0.0, 1.0),
-    int("mode", "0 = F1 (distance to nearest point), 1 = F2 - F1 (cell borders)", 0.0, 0.0, 1.0),
+    int(
+        "cells",
+        "feature-point cells across the tile",
+        8.0,
+        1.0,
+        64.0,
+    ),
+    real(
+        "jitter",
+        "how far points stray from their cell centre (0 = regular grid)",
+        0.9,
+        0.0,
+        1.0,
+    ),
+    int(
+        "mode",
+        "0 = F1 (distance to nearest point), 1 = F2 - F1 (cell borders)",
+        0.0,
+        0.0,
+        1.0,
+    ),
 ];
 
 const VORONOI_PARAMS: &[ParamDef] = &[
     int("cells", "crystal cells across the tile", 8.0, 2.0, 64.0),
-    real("jitter", "how far cell sites stray from a regular grid", 0.9, 0.0, 1.0),
+    real(
+        "jitter",
+        "how far cell sites stray from a regular grid",
+        0.9,
+        0.0,
+        1.0,
+    ),
 ];
 
 const BRICKS_PARAMS: &[ParamDef] = &[
     int("rows", "brick rows across the tile", 8.0, 1.0, 64.0),
     int("cols", "bricks per row across the tile", 4.0, 1.0, 64.0),
-    real("mortar", "mortar width, as a fraction of the smaller brick side", 0.08, 0.0, 0.45),
-    real("offset", "horizontal shift of every other row, in bricks (0.5 = running bond)", 0.5, 0.0, 1.0),
-    real("bevel", "width of the rounded brick edge, as a fraction of the smaller brick side", 0.1, 0.0, 0.5),
-    real("variation", "random brightness variation between bricks", 0.3, 0.0, 1.0),
+    real(
+        "mortar",
+        "mortar width, as a fraction of the smaller brick side",
+        0.08,
+        0.0,
+        0.45,
+    ),
+    real(
+        "offset",
+        "horizontal shift of every other row, in bricks (0.5 = running bond)",
+        0.5,
+        0.0,
+        1.0,
+    ),
+    real(
+        "bevel",
+        "width of the rounded brick edge, as a fraction of the smaller brick side",
+        0.1,
+        0.0,
+        0.5,
+    ),
+    real(
+        "variation",
+        "random brightness variation between bricks",
+        0.3,
+        0.0,
+        1.0,
+    ),
 ];
 
 const WOOD_PARAMS: &[ParamDef] = &[
     int("rings", "growth rings across the tile", 12.0, 1.0, 64.0),
-    real("warp", "ring distortion (cathedral arches), in tile widths", 0.12, 0.0, 0.5),
-    real("grain", "strength of the fine grain streaks", 0.35, 0.0, 1.0),
-    int("grain_freq", "grain streaks across the tile", 64.0, 8.0, 512.0),
-    int("vertical", "0 = grain runs horizontally, 1 = vertically", 0.0, 0.0, 1.0),
+    real(
+        "warp",
+        "ring distortion (cathedral arches), in tile widths",
+        0.12,
+        0.0,
+        0.5,
+    ),
+    real(
+        "grain",
+        "strength of the fine grain streaks",
+        0.35,
+        0.0,
+        1.0,
+    ),
+    int(
+        "grain_freq",
+        "grain streaks across the tile",
+        64.0,
+        8.0,
+        512.0,
+    ),
+    int(
+        "vertical",
+        "0 = grain runs horizontally, 1 = vertically",
+        0.0,
+        0.0,
+        1.0,
+    ),
 ];
 
 const FIBRES_PARAMS: &[ParamDef] = &[
-    int("density", "number of strands in the tile", 400.0, 1.0, 4000.0),
+    int(
+        "density",
+        "number of strands in the tile",
+        400.0,
+        1.0,
+        3000.0,
+    ),
     real("length", "strand length, in tile widths", 0.3, 0.01, 1.0),
-    real("width", "strand width, in tile widths", 0.006, 0.0005, 0.02),
-    real("angle", "mean strand direction in degrees (0 = horizontal)", 0.0, 0.0, 180.0),
-    real("spread", "random deviation of each strand from the mean direction, in degrees", 5.0, 0.0, 90.0),
+    real("width", "strand width, in tile widths", 0.006, 0.0005, 0.01),
+    real(
+        "angle",
+        "mean strand direction in degrees (0 = horizontal)",
+        0.0,
+        0.0,
+        180.0,
+    ),
+    real(
+        "spread",
+        "random deviation of each strand from the mean direction, in degrees",
+        5.0,
+        0.0,
+        90.0,
+    ),
 ];
 
 const WEAVE_PARAMS: &[ParamDef] = &[
-    int("threads", "threads across the tile each way (rounded up to a multiple of 2 x twill)", 32.0, 2.0, 256.0),
-    int("twill", "threads each float passes over: 1 = plain weave, 2..4 = twill", 1.0, 1.0, 4.0),
-    real("width", "thread width as a fraction of the thread spacing", 0.85, 0.3, 1.0),
-    real("variation", "random brightness variation between threads", 0.3, 0.0, 1.0),
+    int(
+        "threads",
+        "threads across the tile each way (rounded up to a multiple of 2 x twill)",
+        32.0,
+        2.0,
+        256.0,
+    ),
+    int(
+        "twill",
+        "threads each float passes over: 1 = plain weave, 2..4 = twill",
+        1.0,
+        1.0,
+        4.0,
+    ),
+    real(
+        "width",
+        "thread width as a fraction of the thread spacing",
+        0.85,
+        0.3,
+        1.0,
+    ),
+    real(
+        "variation",
+        "random brightness variation between threads",
+        0.3,
+        0.0,
+        1.0,
+    ),
 ];
 
 const SCRATCHES_PARAMS: &[ParamDef] = &[
-    int("count", "number of scratches in the tile", 60.0, 1.0, 2000.0),
+    int(
+        "count",
+        "number of scratches in the tile",
+        60.0,
+        1.0,
+        1000.0,
+    ),
     real("length", "scratch length, in tile widths", 0.2, 0.01, 1.0),
-    real("width", "scratch width, in tile widths", 0.004, 0.0005, 0.02),
-    real("angle", "mean scratch direction in degrees (0 = horizontal)", 30.0, 0.0, 180.0),
-    real("spread", "random deviation from the mean direction, in degrees (90 = any)", 90.0, 0.0, 90.0),
+    real(
+        "width",
+        "scratch width, in tile widths",
+        0.004,
+        0.0005,
+        0.01,
+    ),
+    real(
+        "angle",
+        "mean scratch direction in degrees (0 = horizontal)",
+        30.0,
+        0.0,
+        180.0,
+    ),
+    real(
+        "spread",
+        "random deviation from the mean direction, in degrees (90 = any)",
+        90.0,
+        0.0,
+        90.0,
+    ),
 ];
 
 const GRUNGE_PARAMS: &[ParamDef] = &[
     int("scale", "blotch cells across the tile", 3.0, 1.0, 32.0),
     int("octaves", "fBm octaves of the blotch edges", 6.0, 1.0, 8.0),
-    real("coverage", "fraction of the tile the stains cover, roughly", 0.4, 0.0, 1.0),
-    real("softness", "width of the stain edges (0 = hard)", 0.15, 0.0, 1.0),
-    real("warp", "domain warp of the stains, in tile widths", 0.3, 0.0, 1.0),
+    real(
+        "coverage",
+        "fraction of the tile the stains cover, roughly",
+        0.4,
+        0.0,
+        1.0,
+    ),
+    real(
+        "softness",
+        "width of the stain edges (0 = hard)",
+        0.3,
+        0.0,
+        1.0,
+    ),
+    real(
+        "warp",
+        "domain warp of the stains, in tile widths",
+        0.3,
+        0.0,
+        1.0,
+    ),
 ];
 
 const CLOUDS_PARAMS: &[ParamDef] = &[
-    int("scale", "cloud cells across the tile in the first octave", 2.0, 1.0, 16.0),
+    int(
+        "scale",
+        "cloud cells across the tile in the first octave",
+        2.0,
+        1.0,
+        16.0,
+    ),
     OCTAVES,
     PERSISTENCE,
-    real("turbulence", "mix from smooth fBm (0) to billowy turbulence (1)", 0.5, 0.0, 1.0),
+    real(
+        "turbulence",
+        "mix from smooth fBm (0) to billowy turbulence (1)",
+        0.5,
+        0.0,
+        1.0,
+    ),
 ];
 
 /// One input map of the prior.
@@ -264,7 +474,11 @@ pub enum PatternSpec {
 impl PatternSpec {
     /// A procedural spec of `kind` with every parameter at its default.
     pub fn with_defaults(kind: PatternKind, seed: u64) -> Self {
-        PatternSpec::Procedural { kind, params: kind.default_params(), seed }
+        PatternSpec::Procedural {
+            kind,
+            params: kind.default_params(),
+            seed,
+        }
     }
 
     /// Sets the parameter called `name` of a procedural spec; returns `None` for an image
@@ -291,14 +505,23 @@ mod tests {
             let params = kind.params();
             assert!(!params.is_empty(), "{kind:?}");
             for (i, p) in params.iter().enumerate() {
-                assert!(p.min <= p.default && p.default <= p.max, "{kind:?}.{}", p.name);
+                assert!(
+                    p.min <= p.default && p.default <= p.max,
+                    "{kind:?}.{}",
+                    p.name
+                );
                 assert!(!p.doc.is_empty() && p.name != "seed", "{kind:?}.{}", p.name);
                 if p.integer {
                     for v in [p.min, p.default, p.max] {
                         assert_eq!(v, v.round(), "{kind:?}.{}", p.name);
                     }
                 }
-                assert_eq!(kind.param_index(p.name), Some(i), "duplicate name {}", p.name);
+                assert_eq!(
+                    kind.param_index(p.name),
+                    Some(i),
+                    "duplicate name {}",
+                    p.name
+                );
             }
         }
     }

@@ -33,7 +33,13 @@ impl Weave {
         let period = 2 * k;
         let threads = p[0] as i64;
         let n = (threads + period - 1) / period * period;
-        Self { n, k, half_width: 0.5 * p[2], variation: p[3], seed }
+        Self {
+            n,
+            k,
+            half_width: 0.5 * p[2],
+            variation: p[3],
+            seed,
+        }
     }
 
     /// Threads across the tile after rounding to the weave's repeat.
@@ -56,7 +62,8 @@ impl Weave {
         } else {
             ((phase - k) as f64 + fx) / k as f64
         };
-        let lift = 1.0 - (2.0 * along - 1.0).powi(2);
+        let c = 2.0 * along - 1.0;
+        let lift = 1.0 - c * c;
         let warp_level = 1.0 - self.variation * unit(hash3(i, 0, self.seed, 0x3a4));
         let weft_level = 1.0 - self.variation * unit(hash3(0, j, self.seed, 0x3e5));
         let a_warp = across((fx - 0.5).abs(), self.half_width);

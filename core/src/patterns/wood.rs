@@ -7,7 +7,7 @@
 //! warped coordinate so that it follows the rings.
 
 use super::hash::{derive_seed, fract, smoothstep, to_unit};
-use super::noise::{gradient_noise, value_noise, SIGMA_GRADIENT, SIGMA_VALUE};
+use super::noise::{SIGMA_GRADIENT, SIGMA_VALUE, gradient_noise, value_noise};
 
 /// A prepared wood generator.
 #[derive(Clone, Debug)]
@@ -41,11 +41,12 @@ impl Wood {
         // `u` runs along the grain, `v` across it.
         let (u, v) = if self.vertical { (y, x) } else { (x, y) };
         let ws = derive_seed(self.seed, 1);
-        // Three octaves of anisotropic gradient noise (arches wider than tall), as a z-score.
-        let w = (gradient_noise(u, v, 1, 2, ws, 0)
-            + 0.5 * gradient_noise(u, v, 2, 4, ws, 1)
-            + 0.25 * gradient_noise(u, v, 4, 8, ws, 2))
-            / (SIGMA_GRADIENT * (1.0f64 + 0.25 + 0.0625).sqrt());
+        // Three octaves of gradient noise as a z-score, varying mostly along the grain: a
+        // warp that changed fast across it would fold the rings into closed loops.
+        let w = (gradient_noise(u, v, 1, 1, ws, 0)
+            + 0.35 * gradient_noise(u, v, 2, 1, ws, 1)
+            + 0.12 * gradient_noise(u, v, 4, 2, ws, 2))
+            / (SIGMA_GRADIENT * (1.0f64 + 0.35 * 0.35 + 0.12 * 0.12).sqrt());
         let vw = v + self.warp * w;
         let p = fract(self.rings * vw);
         // Earlywood is light; latewood a dark band at the end of each ring, back to light at
@@ -54,7 +55,8 @@ impl Wood {
         let ring = 1.0 - 0.7 * late;
         let gs = derive_seed(self.seed, 2);
         let (ga, gc) = (self.grain_along, self.grain_across);
-        let g = (value_noise(u, vw, ga, gc, gs, 0) + 0.5 * value_noise(u, vw, 2 * ga, 2 * gc, gs, 1))
+        let g = (value_noise(u, vw, ga, gc, gs, 0)
+            + 0.5 * value_noise(u, vw, 2 * ga, 2 * gc, gs, 1))
             / (SIGMA_VALUE * 1.25f64.sqrt());
         let g = to_unit(1.3 * g);
         (ring * (1.0 - self.grain * (1.0 - g))).clamp(0.0, 1.0)
