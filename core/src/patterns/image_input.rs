@@ -122,7 +122,8 @@ pub fn decode_gray(bytes: &[u8]) -> Result<GrayImage, PatternError> {
     Ok(out)
 }
 
-/// Checks that an image is non-empty, within the size limit, and holds one value per pixel.
+/// Checks that an image is non-empty, within the size limit, and holds one value in [0, 1]
+/// per pixel.
 pub(crate) fn check_image(img: &GrayImage) -> Result<(), PatternError> {
     if img.width == 0 || img.height == 0 {
         return Err(PatternError::InvalidImage("image has no pixels".into()));
@@ -236,6 +237,21 @@ mod tests {
         let mut distinct: Vec<u32> = img.data.iter().map(|v| v.to_bits()).collect();
         distinct.dedup();
         assert_eq!(distinct.len(), 64, "16-bit steps must stay distinct");
+    }
+
+    #[test]
+    fn sixteen_bit_colour_png_keeps_its_precision() {
+        let px: Vec<u16> = (0..16).flat_map(|i| [30_000 + i as u16; 3]).collect();
+        let bytes: Vec<u8> = px.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let mut png = Vec::new();
+        image::codecs::png::PngEncoder::new(&mut png)
+            .write_image(&bytes, 4, 4, image::ExtendedColorType::Rgb16)
+            .unwrap();
+        let img = decode_gray(&png).unwrap();
+        for (i, v) in img.data.iter().enumerate() {
+            let want = (30_000 + i) as f32 / 65535.0;
+            assert!((v - want).abs() < 2e-6, "{i}: {v} vs {want}");
+        }
     }
 
     #[test]
