@@ -154,7 +154,7 @@ impl Grunge {
             warp_fbm,
             fbm,
             threshold: 1.0 - p[2],
-            half_soft: 0.25 * p[3],
+            half_soft: 0.5 * p[3],
             warp: 0.1 * p[4],
             seed,
         }
@@ -683,35 +683,55 @@ mod tests {
             .build()
             .unwrap();
         for kind in PatternKind::ALL {
-            let t = std::time::Instant::now();
-            pool.install(|| map(kind, 1024));
-            let s = t.elapsed().as_secs_f64();
-            println!("{:10} 1024² on one thread: {s:.3} s", kind.name());
-            assert!(s < 1.0, "{kind:?} took {s} s");
+            // Defaults, then every parameter at its costliest end (maximum counts and widths).
+            let heavy: Vec<f32> = kind.params().iter().map(|d| d.max).collect();
+            for (label, params) in [("defaults", kind.default_params()), ("maxima", heavy)] {
+                let spec = PatternSpec::Procedural {
+                    kind,
+                    params,
+                    seed: 1,
+                };
+                let t = std::time::Instant::now();
+                pool.install(|| generate(&spec, 1024, &ImageInputs::new()))
+                    .unwrap();
+                let s = t.elapsed().as_secs_f64();
+                println!("{:10} {label:8} 1024² on one thread: {s:.3} s", kind.name());
+                assert!(s < 1.0, "{kind:?} {label} took {s} s");
+            }
         }
     }
 }
+
 #[cfg(test)]
-mod dump {
+mod golden {
+    use super::*;
+    use crate::patterns::image_input::{hex, sha256};
+
+    /// SHA-256 prefixes of each kind's default map (seed 7, 32 × 32, f32 little-endian),
+    /// recorded on x86-64. Stored materials keep only their specs, so any change to these
+    /// bytes silently changes every saved material: update the table only on purpose, with a
+    /// blob version bump.
+    const FINGERPRINTS: [(PatternKind, &str); 11] = [
+        (PatternKind::Value, "bcb6af829aa926d2"),
+        (PatternKind::Fbm, "092a4c221b729b60"),
+        (PatternKind::Worley, "1301ee8f7f468d51"),
+        (PatternKind::Voronoi, "edbd30e49bd998bc"),
+        (PatternKind::Bricks, "ebec4b43a2c927e0"),
+        (PatternKind::Wood, "9da1d9311af806c2"),
+        (PatternKind::Fibres, "02f9dc121522a211"),
+        (PatternKind::Weave, "176b4a6b94a80dcd"),
+        (PatternKind::Scratches, "982372613bd16ed2"),
+        (PatternKind::Grunge, "f2d2b38bb38b717d"),
+        (PatternKind::Clouds, "216411161e2d4599"),
+    ];
+
     #[test]
-    fn dump_pngs() {
-        use super::*;
-        std::fs::create_dir_all("/tmp/pat").unwrap();
-        for kind in PatternKind::ALL {
-            std::fs::write(
-                format!("/tmp/pat/{}.png", kind.name()),
-                preview_png(&PatternSpec::with_defaults(kind, 1), 512).unwrap(),
-            )
-            .unwrap();
-        }
-        for c in crate::patterns::MaterialClass::ALL {
-            for (i, s) in crate::patterns::class_defaults(c, 1).iter().enumerate() {
-                std::fs::write(
-                    format!("/tmp/pat/class_{}_{i}.png", c.name()),
-                    preview_png(s, 256).unwrap(),
-                )
-                .unwrap();
-            }
+    fn generated_bytes_match_the_recorded_fingerprints() {
+        for (kind, want) in FINGERPRINTS {
+            let spec = PatternSpec::with_defaults(kind, 7);
+            let m = generate(&spec, 32, &ImageInputs::new()).unwrap();
+            let bytes: Vec<u8> = m.iter().flat_map(|v| v.to_le_bytes()).collect();
+            assert_eq!(&hex(&sha256(&bytes))[..16], want, "{kind:?}");
         }
     }
 }

@@ -84,6 +84,17 @@ pub(crate) fn to_unit(z: f64) -> f64 {
     (0.5 + 0.5 * soft_sat(z)).clamp(0.0, 1.0)
 }
 
+/// `x` to a small whole power by repeated multiplication (`powi` may round differently from
+/// one platform to another).
+#[inline]
+pub(crate) fn ipow(x: f64, n: u32) -> f64 {
+    let mut r = 1.0;
+    for _ in 0..n {
+        r *= x;
+    }
+    r
+}
+
 /// Sine and cosine of `x` (radians) by range reduction and Taylor polynomials; error below
 /// 1e-13, and bit-identical on every platform (unlike the libm calls).
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {

@@ -324,10 +324,10 @@ const FIBRES_PARAMS: &[ParamDef] = &[
         "number of strands in the tile",
         400.0,
         1.0,
-        4000.0,
+        3000.0,
     ),
     real("length", "strand length, in tile widths", 0.3, 0.01, 1.0),
-    real("width", "strand width, in tile widths", 0.006, 0.0005, 0.02),
+    real("width", "strand width, in tile widths", 0.006, 0.0005, 0.01),
     real(
         "angle",
         "mean strand direction in degrees (0 = horizontal)",
@@ -381,7 +381,7 @@ const SCRATCHES_PARAMS: &[ParamDef] = &[
         "number of scratches in the tile",
         60.0,
         1.0,
-        2000.0,
+        1000.0,
     ),
     real("length", "scratch length, in tile widths", 0.2, 0.01, 1.0),
     real(
@@ -389,7 +389,7 @@ const SCRATCHES_PARAMS: &[ParamDef] = &[
         "scratch width, in tile widths",
         0.004,
         0.0005,
-        0.02,
+        0.01,
     ),
     real(
         "angle",
@@ -420,7 +420,7 @@ const GRUNGE_PARAMS: &[ParamDef] = &[
     real(
         "softness",
         "width of the stain edges (0 = hard)",
-        0.15,
+        0.3,
         0.0,
         1.0,
     ),

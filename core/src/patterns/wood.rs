@@ -41,11 +41,12 @@ impl Wood {
         // `u` runs along the grain, `v` across it.
         let (u, v) = if self.vertical { (y, x) } else { (x, y) };
         let ws = derive_seed(self.seed, 1);
-        // Three octaves of anisotropic gradient noise (arches wider than tall), as a z-score.
-        let w = (gradient_noise(u, v, 1, 2, ws, 0)
-            + 0.5 * gradient_noise(u, v, 2, 4, ws, 1)
-            + 0.25 * gradient_noise(u, v, 4, 8, ws, 2))
-            / (SIGMA_GRADIENT * (1.0f64 + 0.25 + 0.0625).sqrt());
+        // Three octaves of gradient noise as a z-score, varying mostly along the grain: a
+        // warp that changed fast across it would fold the rings into closed loops.
+        let w = (gradient_noise(u, v, 1, 1, ws, 0)
+            + 0.35 * gradient_noise(u, v, 2, 1, ws, 1)
+            + 0.12 * gradient_noise(u, v, 4, 2, ws, 2))
+            / (SIGMA_GRADIENT * (1.0f64 + 0.35 * 0.35 + 0.12 * 0.12).sqrt());
         let vw = v + self.warp * w;
         let p = fract(self.rings * vw);
         // Earlywood is light; latewood a dark band at the end of each ring, back to light at
