@@ -359,7 +359,13 @@ mod tests {
         let params = kind
             .params()
             .iter()
-            .map(|p| if p.integer { p.max.min(p.min + 1.0) } else { 0.5 * (p.min + p.max) })
+            .map(|p| {
+                if p.integer {
+                    p.max.min(p.min + 1.0)
+                } else {
+                    0.5 * (p.min + p.max)
+                }
+            })
             .collect();
         PatternSpec::Procedural { kind, params, seed }
     }
@@ -492,9 +498,7 @@ mod tests {
             weights: vec![0.0; arch.param_count()],
             height_scale: 1.0,
             light_scale: 1.0,
-            patterns: (0..64)
-                .map(|i| procedural(1 + i % 11, i as u64))
-                .collect(),
+            patterns: (0..64).map(|i| procedural(1 + i % 11, i as u64)).collect(),
         };
         assert_eq!(encode(&m), Err(BlobError::TooLarge));
     }

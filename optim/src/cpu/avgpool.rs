@@ -17,31 +17,56 @@ pub fn out_size(n: usize) -> usize {
 pub fn forward<T: Real>(x: &[T], c: usize, h: usize, w: usize, y: &mut [T]) {
     let (oh, ow) = (out_size(h), out_size(w));
     assert_eq!(x.len(), c * h * w, "pooling input does not match its shape");
-    assert_eq!(y.len(), c * oh * ow, "pooling output does not match its shape");
+    assert_eq!(
+        y.len(),
+        c * oh * ow,
+        "pooling output does not match its shape"
+    );
     if oh == 0 || ow == 0 {
         return;
     }
     let q = T::c(0.25);
-    y.par_chunks_mut(oh * ow).zip(x.par_chunks(h * w)).for_each(|(yp, xp)| {
-        for i in 0..oh {
-            let r0 = &xp[2 * i * w..2 * i * w + w];
-            let r1 = &xp[(2 * i + 1) * w..(2 * i + 1) * w + w];
-            let out = &mut yp[i * ow..(i + 1) * ow];
-            for (j, o) in out.iter_mut().enumerate() {
-                *o = q * ((r0[2 * j] + r0[2 * j + 1]) + (r1[2 * j] + r1[2 * j + 1]));
+    y.par_chunks_mut(oh * ow)
+        .zip(x.par_chunks(h * w))
+        .for_each(|(yp, xp)| {
+            for i in 0..oh {
+                let r0 = &xp[2 * i * w..2 * i * w + w];
+                let r1 = &xp[(2 * i + 1) * w..(2 * i + 1) * w + w];
+                let out = &mut yp[i * ow..(i + 1) * ow];
+                for (j, o) in out.iter_mut().enumerate() {
+                    *o = q * ((r0[2 * j] + r0[2 * j + 1]) + (r1[2 * j] + r1[2 * j + 1]));
+                }
             }
-        }
-    });
+        });
 }
 
 /// Backward: `dy` (`c × h/2 × w/2`) to `dx` (`c × h × w`), multiplied by `[relu_of > 0]`
 /// when `relu_of` (the pooled activation, `c × h × w`) is given.
-pub fn backward<T: Real>(dy: &[T], c: usize, h: usize, w: usize, dx: &mut [T], relu_of: Option<&[T]>) {
+pub fn backward<T: Real>(
+    dy: &[T],
+    c: usize,
+    h: usize,
+    w: usize,
+    dx: &mut [T],
+    relu_of: Option<&[T]>,
+) {
     let (oh, ow) = (out_size(h), out_size(w));
-    assert_eq!(dy.len(), c * oh * ow, "pooling gradient does not match its shape");
-    assert_eq!(dx.len(), c * h * w, "pooling input gradient does not match its shape");
+    assert_eq!(
+        dy.len(),
+        c * oh * ow,
+        "pooling gradient does not match its shape"
+    );
+    assert_eq!(
+        dx.len(),
+        c * h * w,
+        "pooling input gradient does not match its shape"
+    );
     if let Some(a) = relu_of {
-        assert_eq!(a.len(), dx.len(), "ReLU mask does not match the pooling input");
+        assert_eq!(
+            a.len(),
+            dx.len(),
+            "ReLU mask does not match the pooling input"
+        );
     }
     let q = T::c(0.25);
     dx.par_chunks_mut(h * w).enumerate().for_each(|(ch, dp)| {
@@ -60,11 +85,13 @@ pub fn backward<T: Real>(dy: &[T], c: usize, h: usize, w: usize, dx: &mut [T], r
                 *v = if j < ow { q * gr[j] } else { T::zero() };
             }
             if let Some(m) = mask {
-                row.iter_mut().zip(&m[y * w..(y + 1) * w]).for_each(|(v, a)| {
-                    if *a <= T::zero() {
-                        *v = T::zero();
-                    }
-                });
+                row.iter_mut()
+                    .zip(&m[y * w..(y + 1) * w])
+                    .for_each(|(v, a)| {
+                        if *a <= T::zero() {
+                            *v = T::zero();
+                        }
+                    });
             }
         }
     });
@@ -98,7 +125,10 @@ mod tests {
         let x = [1.0f64, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
         let mut y = [0.0; 2];
         forward(&x, 1, 2, 4, &mut y);
-        assert_eq!(y, [(1.0 + 2.0 + 5.0 + 6.0) / 4.0, (3.0 + 4.0 + 7.0 + 8.0) / 4.0]);
+        assert_eq!(
+            y,
+            [(1.0 + 2.0 + 5.0 + 6.0) / 4.0, (3.0 + 4.0 + 7.0 + 8.0) / 4.0]
+        );
     }
 
     #[test]

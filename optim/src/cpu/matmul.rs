@@ -22,7 +22,12 @@ pub(crate) struct Layout {
 impl Layout {
     /// A row-major `rows × cols` matrix.
     pub fn row_major(rows: usize, cols: usize) -> Self {
-        Self { rows, cols, rs: cols, cs: 1 }
+        Self {
+            rows,
+            cols,
+            rs: cols,
+            cs: 1,
+        }
     }
 
     /// One past the largest offset the matrix touches (0 when empty).
@@ -36,7 +41,12 @@ impl Layout {
 
     /// The transposed view of the same storage.
     pub fn t(self) -> Self {
-        Self { rows: self.cols, cols: self.rows, rs: self.cs, cs: self.rs }
+        Self {
+            rows: self.cols,
+            cols: self.rows,
+            rs: self.cs,
+            cs: self.rs,
+        }
     }
 }
 
@@ -57,7 +67,18 @@ pub(crate) fn matmul<T: Real>(
     assert!(dl.extent() <= dst.len() && al.extent() <= a.len() && bl.extent() <= b.len());
     // SAFETY: the three extents were just checked against their slices; `dst` is borrowed
     // mutably, so it cannot alias `a` or `b`.
-    unsafe { matmul_raw(dst.as_mut_ptr(), dl, a.as_ptr(), al, b.as_ptr(), bl, accumulate, scale) }
+    unsafe {
+        matmul_raw(
+            dst.as_mut_ptr(),
+            dl,
+            a.as_ptr(),
+            al,
+            b.as_ptr(),
+            bl,
+            accumulate,
+            scale,
+        )
+    }
 }
 
 /// The unchecked core of [`matmul`], for callers that run several products into disjoint
@@ -136,9 +157,19 @@ mod tests {
         let a: Vec<f64> = (0..m * k).map(|i| (i as f64 * 0.37).sin()).collect();
         let b: Vec<f64> = (0..k * n).map(|i| (i as f64 * 0.91).cos()).collect();
         // a is stored column-major, b row-major, dst column-major.
-        let al = Layout { rows: m, cols: k, rs: 1, cs: m };
+        let al = Layout {
+            rows: m,
+            cols: k,
+            rs: 1,
+            cs: m,
+        };
         let bl = Layout::row_major(k, n);
-        let dl = Layout { rows: m, cols: n, rs: 1, cs: m };
+        let dl = Layout {
+            rows: m,
+            cols: n,
+            rs: 1,
+            cs: m,
+        };
         let mut d = vec![1.0; m * n];
         matmul(&mut d, dl, &a, al, &b, bl, true, 2.0);
         for i in 0..m {

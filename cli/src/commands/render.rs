@@ -1,0 +1,69 @@
+//! `swatch render BLOB --size N --out DIR`: maps from a blob at any resolution.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use swatch_core::maps::{self, MapSet};
+use swatch_core::patterns::{self, ImageInputs};
+use swatch_core::render::{NormalConvention, render};
+use swatch_core::{blob, export};
+
+use crate::outputs::write_maps;
+
+/// Arguments of `swatch render`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The material blob (`material.swatch`).
+    blob: PathBuf,
+    /// Side of the maps in pixels (1 to 8192).
+    #[arg(long, default_value_t = 2048)]
+    size: usize,
+    /// Normal map convention: gl (OpenGL, green up) or dx (DirectX).
+    #[arg(long, default_value = "gl", value_parser = ["gl", "dx"])]
+    normal: String,
+    /// Grayscale images the material uses as inputs (matched by content hash).
+    #[arg(long = "pattern-image")]
+    pattern_images: Vec<PathBuf>,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// Runs `swatch render`.
+pub fn run(args: Args) -> Result<()> {
+    let bytes =
+        std::fs::read(&args.blob).with_context(|| format!("reading {}", args.blob.display()))?;
+    let material =
+        blob::decode(&bytes).with_context(|| format!("decoding {}", args.blob.display()))?;
+    let mut images = ImageInputs::new();
+    for path in &args.pattern_images {
+        let b = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+        let img =
+            patterns::decode_gray(&b).with_context(|| format!("decoding {}", path.display()))?;
+        images.insert(patterns::sha256(&b), img);
+    }
+    let started = Instant::now();
+    let maps = maps::maps_at(&material, args.size, &images).context("synthesising maps")?;
+    let synth = started.elapsed();
+    let conv = if args.normal == "dx" {
+        NormalConvention::DirectX
+    } else {
+        NormalConvention::OpenGl
+    };
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    write_maps(&args.out, &MapSet::new(&material, &maps), conv)?;
+    let image = render(&maps, material.height_scale, material.light_scale);
+    std::fs::write(args.out.join("render.png"), export::png_rgb8(&image)?)
+        .context("writing render.png")?;
+    println!(
+        "{}x{} maps (optimised at {}) synthesised in {:.2} s, written to {}",
+        args.size,
+        args.size,
+        material.r0,
+        synth.as_secs_f64(),
+        args.out.display()
+    );
+    Ok(())
+}
