@@ -59,3 +59,88 @@ pub fn loss_and_grad<T: Real>(
     };
     Ok((terms, grad))
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use swatch_core::prior::init_weights;
+    use swatch_core::{Architecture, Tensor};
+
+    use super::*;
+    use crate::vgg::{Vgg, VggArch};
+
+    fn params(arch: &Architecture, seed: u64, h: f64, s: f64) -> Vec<f64> {
+        let mut p: Vec<f64> = init_weights(arch, seed).iter().map(|&v| v as f64).collect();
+        p.push(h);
+        p.push(s);
+        p
+    }
+
+    fn smooth_inputs(n: usize, r: usize, seed: u64) -> Tensor<f64> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut t = Tensor::zeros(n, r, r);
+        for c in 0..n {
+            let (fx, fy, ph): (f64, f64, f64) = (
+                rng.random_range(1..4) as f64,
+                rng.random_range(1..4) as f64,
+                rng.random(),
+            );
+            for y in 0..r {
+                for x in 0..r {
+                    let (u, v) = (x as f64 / r as f64, y as f64 / r as f64);
+                    let a = std::f64::consts::TAU * (fx * u + fy * v + ph);
+                    t.data[(c * r + y) * r + x] = 0.5 + 0.3 * a.sin() + 0.1 * rng.random::<f64>();
+                }
+            }
+        }
+        t
+    }
+
+    #[test]
+    fn whole_pipeline_gradient_matches_directional_derivatives() {
+        let arch = Architecture::default();
+        let r = 32;
+        let vgg: Vgg<f64> = Vgg::random(VggArch::Vgg16, 3, [4, 8, 8, 8, 8]);
+        let inputs = smooth_inputs(5, r, 1);
+        let target = render_image(&arch, &params(&arch, 9, -6.0, 0.7), &smooth_inputs(5, r, 2));
+        let mut loss = GramLoss::new(vgg, &target).expect("valid target");
+        let p = params(&arch, 4, 8.0, 0.6);
+        // Stay away from the renderer's clamps: every pixel strictly inside them.
+        let image = render_image(&arch, &p, &inputs);
+        assert!(
+            image.data.iter().all(|&v| v > 0.01 && v < 0.99),
+            "image touches a clamp"
+        );
+        let (_, grad) = loss_and_grad(&arch, &p, &inputs, &mut loss).expect("loss");
+        let mut f = |q: &[f64]| -> f64 {
+            loss.value_only(&render_image(&arch, q, &inputs))
+                .expect("loss")
+                .0
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut checked = 0;
+        for _ in 0..10 {
+            let dir: Vec<f64> = (0..p.len()).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let at = |e: f64| -> Vec<f64> { p.iter().zip(&dir).map(|(a, d)| a + e * d).collect() };
+            let fd =
+                |e: f64, f: &mut dyn FnMut(&[f64]) -> f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
+            let (d1, d2) = (fd(1e-6, &mut f), fd(1e-7, &mut f));
+            // Two step sizes that disagree mean a ReLU or |·| kink lies in between: skip.
+            if (d1 - d2).abs() > 1e-6 * d1.abs().max(1e-9) {
+                continue;
+            }
+            let an: f64 = grad.iter().zip(&dir).map(|(g, d)| g * d).sum();
+            let rel = (an - d1).abs() / an.abs().max(d1.abs());
+            assert!(
+                rel < 1e-5,
+                "directional derivative {d1} vs analytic {an} (rel {rel})"
+            );
+            checked += 1;
+        }
+        assert!(
+            checked >= 3,
+            "only {checked} of 10 directions were free of kinks"
+        );
+    }
+}
