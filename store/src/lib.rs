@@ -1,0 +1,33 @@
+//! Persistence for the Swatch service: one [`Store`] over SQLite (default, one embedded file)
+//! or PostgreSQL with embedded migrations; tenants and hashed API keys; the durable job queue
+//! (leases, heartbeats, reclaim, backoff, cancellation, checkpoints, exactly one result);
+//! materials; idempotency keys; the render cache index; and [`ObjectStorage`] for photos,
+//! checkpoints and renders (local folder or S3).
+#![deny(missing_docs)]
+
+mod db;
+mod error;
+mod idempotency;
+mod ids;
+mod materials;
+mod objects;
+mod queue;
+mod renders;
+mod tenants;
+
+pub use db::{Backend, Store, StoreConfig};
+pub use error::{ObjectError, QueueScope, StoreError};
+pub use idempotency::{Enqueued, MAX_IDEMPOTENCY_KEY_LEN, request_hash};
+pub use ids::{JobId, KeyId, MaterialId, TenantId};
+pub use materials::{MAX_MATERIAL_BLOB_BYTES, MAX_METADATA_BYTES, MaterialInput, MaterialRecord};
+pub use objects::{MAX_OBJECT_KEY_LEN, ObjectStorage, S3Config, validate_object_key};
+pub use queue::{
+    CancelOutcome, ClaimedJob, CompleteOutcome, FailOutcome, HeartbeatOutcome, Job, JobKind,
+    JobOutput, JobResult, JobState, LeaseOutcome, MAX_ATTEMPTS_LIMIT, MAX_DEDUPE_KEY_LEN,
+    MAX_ERROR_LEN, MAX_KEY_LEN, MAX_LEASE, MAX_PAYLOAD_BYTES, MAX_WORKER_ID_LEN, NewJob,
+    Progress, QueueDepth, backoff,
+};
+pub use renders::{MAX_VARIANT_LEN, NewRender, RenderEntry};
+pub use tenants::{
+    KEY_PREFIX, KEY_RANDOM_LEN, KeyInfo, MAX_TENANT_NAME_LEN, NewKey, hash_key, is_well_formed_key,
+};
