@@ -197,7 +197,8 @@ impl_col!(PgRow);
 
 /// A stored millisecond timestamp as a UTC date-time.
 pub(crate) fn from_ms(ms: i64) -> Result<DateTime<Utc>, StoreError> {
-    DateTime::from_timestamp_millis(ms).ok_or_else(|| StoreError::Corrupt(format!("timestamp {ms}")))
+    DateTime::from_timestamp_millis(ms)
+        .ok_or_else(|| StoreError::Corrupt(format!("timestamp {ms}")))
 }
 
 /// A duration in whole milliseconds, saturated to the `i64` range used by the columns.
@@ -324,7 +325,9 @@ fn validate_config(c: &StoreConfig) -> Result<(), StoreError> {
         ));
     }
     if c.max_connections == Some(0) {
-        return Err(StoreError::Invalid("max_connections must be at least 1".into()));
+        return Err(StoreError::Invalid(
+            "max_connections must be at least 1".into(),
+        ));
     }
     Ok(())
 }
@@ -395,7 +398,10 @@ mod tests {
     #[test]
     fn migration_files_are_all_embedded() {
         let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../migrations");
-        for (dialect, list) in [("sqlite", SQLITE_MIGRATIONS), ("postgres", POSTGRES_MIGRATIONS)] {
+        for (dialect, list) in [
+            ("sqlite", SQLITE_MIGRATIONS),
+            ("postgres", POSTGRES_MIGRATIONS),
+        ] {
             let mut files: Vec<String> = std::fs::read_dir(format!("{root}/{dialect}"))
                 .unwrap()
                 .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

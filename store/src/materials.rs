@@ -86,7 +86,10 @@ fn decode(r: &impl Col) -> Result<MaterialRecord, StoreError> {
         metadata: serde_json::from_str(&metadata)
             .map_err(|e| StoreError::Corrupt(format!("material metadata: {e}")))?,
         loss: r.real_opt("loss")?,
-        source_job: r.text_opt("source_job")?.map(|s| JobId::from_db(&s)).transpose()?,
+        source_job: r
+            .text_opt("source_job")?
+            .map(|s| JobId::from_db(&s))
+            .transpose()?,
         created_at: from_ms(r.int("created_at")?)?,
     })
 }
@@ -132,7 +135,11 @@ impl Store {
     }
 
     /// Deletes the material (and its render index rows); [`StoreError::NotFound`] if absent.
-    pub async fn delete_material(&self, id: MaterialId, tenant: TenantId) -> Result<(), StoreError> {
+    pub async fn delete_material(
+        &self,
+        id: MaterialId,
+        tenant: TenantId,
+    ) -> Result<(), StoreError> {
         on_pool!(self, p, b => {
             let done = sqlx::query(DELETE_MATERIAL.get(b))
                 .bind(id.to_string())

@@ -9,7 +9,6 @@ use std::sync::Arc;
 use object_store::local::LocalFileSystem;
 use object_store::memory::InMemory;
 use object_store::path::Path;
-use object_store::prefix::PrefixStore;
 use object_store::{ObjectStore, ObjectStoreExt, PutPayload};
 
 use crate::ObjectError;
@@ -40,7 +39,10 @@ impl fmt::Debug for S3Config {
         f.debug_struct("S3Config")
             .field("endpoint", &self.endpoint)
             .field("access_key_id", &self.access_key_id)
-            .field("secret_access_key", &self.secret_access_key.as_ref().map(|_| "***"))
+            .field(
+                "secret_access_key",
+                &self.secret_access_key.as_ref().map(|_| "***"),
+            )
             .field("session_token", &self.session_token.as_ref().map(|_| "***"))
             .field("region", &self.region)
             .field("allow_http", &self.allow_http)
@@ -69,7 +71,7 @@ impl S3Config {
     }
 
     /// True when plain HTTP may be used: an explicit opt-in or a loopback endpoint.
-    fn http_allowed(&self) -> bool {
+    pub fn http_allowed(&self) -> bool {
         self.allow_http
             || self.endpoint.as_deref().is_some_and(|e| {
                 let host = e
@@ -122,7 +124,9 @@ pub fn validate_object_key(key: &str) -> Result<Path, ObjectError> {
         .split('/')
         .any(|seg| seg.is_empty() || seg == "." || seg == "..")
     {
-        return Err(refuse("has an empty, '.' or '..' segment, or a leading '/'"));
+        return Err(refuse(
+            "has an empty, '.' or '..' segment, or a leading '/'",
+        ));
     }
     Path::parse(key).map_err(|_| refuse("is not a valid object path"))
 }
@@ -245,6 +249,7 @@ fn not_found(e: object_store::Error, key: &str) -> ObjectError {
 #[cfg(feature = "s3")]
 fn open_s3(rest: &str, s3: &S3Config) -> Result<ObjectStorage, ObjectError> {
     use object_store::aws::AmazonS3Builder;
+    use object_store::prefix::PrefixStore;
 
     let (bucket, prefix) = rest.split_once('/').unwrap_or((rest, ""));
     let prefix = prefix.trim_end_matches('/');

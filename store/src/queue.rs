@@ -122,7 +122,9 @@ pub struct Progress {
 impl Progress {
     fn to_json(self) -> Result<String, StoreError> {
         let finite = |x: Option<f64>| x.is_none_or(f64::is_finite);
-        if !finite(self.loss) || !finite(self.eta_seconds) || self.eta_seconds.is_some_and(|e| e < 0.0)
+        if !finite(self.loss)
+            || !finite(self.eta_seconds)
+            || self.eta_seconds.is_some_and(|e| e < 0.0)
         {
             return Err(StoreError::Invalid(
                 "progress loss and ETA must be finite (ETA non-negative)".into(),
@@ -410,7 +412,9 @@ pub(crate) static INSERT_JOB: Sql = Sql::both(
 macro_rules! insert_job_tx {
     ($store:expr, $tx:expr, $b:expr, $job:expr, $prepared:expr) => {{
         if $b == $crate::db::Backend::Postgres {
-            sqlx::query($crate::db::ENQUEUE_LOCK.get($b)).execute(&mut *$tx).await?;
+            sqlx::query($crate::db::ENQUEUE_LOCK.get($b))
+                .execute(&mut *$tx)
+                .await?;
         }
         let existing = match &$job.dedupe_key {
             Some(k) => sqlx::query($crate::queue::LIVE_BY_DEDUPE.get($b))
@@ -429,7 +433,8 @@ macro_rules! insert_job_tx {
                     .bind($job.tenant.to_string())
                     .fetch_one(&mut *$tx)
                     .await?;
-                let (total, tenant) = ($crate::db::Col::int(&counts, "total")?,
+                let (total, tenant) = (
+                    $crate::db::Col::int(&counts, "total")?,
                     $crate::db::Col::int(&counts, "tenant")?,
                 );
                 let cfg = &$store.config;
@@ -560,8 +565,7 @@ static CANCEL: Sql = Sql::both(
     "UPDATE jobs SET state = 'cancelled', lease_expires_at = NULL, finished_at = NOW_MS, \
      updated_at = NOW_MS WHERE id = $1 AND tenant_id = $2 AND state IN ('queued', 'running')",
 );
-static TENANT_STATE_OF: Sql =
-    Sql::both("SELECT state FROM jobs WHERE id = $1 AND tenant_id = $2");
+static TENANT_STATE_OF: Sql = Sql::both("SELECT state FROM jobs WHERE id = $1 AND tenant_id = $2");
 static GET_JOB: Sql = Sql::both(concat!(
     "SELECT ",
     job_columns!(),
@@ -688,13 +692,16 @@ impl Store {
     ) -> Result<Option<ClaimedJob>, StoreError> {
         validate_worker(worker)?;
         if kinds.is_empty() {
-            return Err(StoreError::Invalid("claim needs at least one job kind".into()));
+            return Err(StoreError::Invalid(
+                "claim needs at least one job kind".into(),
+            ));
         }
         if lease.is_zero() || lease > MAX_LEASE || ms(lease) == 0 {
             return Err(StoreError::Invalid("lease must be 1 ms ..= 24 h".into()));
         }
-        let kinds_json = serde_json::to_string(&kinds.iter().map(|k| k.as_str()).collect::<Vec<_>>())
-            .map_err(|e| StoreError::Invalid(e.to_string()))?;
+        let kinds_json =
+            serde_json::to_string(&kinds.iter().map(|k| k.as_str()).collect::<Vec<_>>())
+                .map_err(|e| StoreError::Invalid(e.to_string()))?;
         on_pool!(self, p, b => {
             let reaped = sqlx::query(REAP.get(b)).execute(p).await?.rows_affected();
             if reaped > 0 {
@@ -1022,7 +1029,10 @@ mod tests {
             eta_seconds: None,
         };
         assert!(p.to_json().is_err());
-        let ok = Progress { loss: Some(0.5), ..p };
+        let ok = Progress {
+            loss: Some(0.5),
+            ..p
+        };
         assert!(ok.to_json().unwrap().contains("\"iteration\":1"));
     }
 

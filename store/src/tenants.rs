@@ -60,10 +60,12 @@ pub fn hash_key(key: &str) -> String {
 /// Lower-case hex of `bytes`.
 pub(crate) fn hex(bytes: &[u8]) -> String {
     use std::fmt::Write;
-    bytes.iter().fold(String::with_capacity(bytes.len() * 2), |mut s, b| {
-        let _ = write!(s, "{b:02x}");
-        s
-    })
+    bytes
+        .iter()
+        .fold(String::with_capacity(bytes.len() * 2), |mut s, b| {
+            let _ = write!(s, "{b:02x}");
+            s
+        })
 }
 
 /// A new random key from the thread-local CSPRNG (ChaCha, seeded by the OS).
@@ -107,9 +109,8 @@ static ANY_KEY: Sql = Sql::both(
     "SELECT CAST(CASE WHEN EXISTS (SELECT 1 FROM api_keys WHERE revoked_at IS NULL) \
      THEN 1 ELSE 0 END AS BIGINT) AS any_key",
 );
-static REVOKE_KEY: Sql = Sql::both(
-    "UPDATE api_keys SET revoked_at = NOW_MS WHERE id = $1 AND revoked_at IS NULL",
-);
+static REVOKE_KEY: Sql =
+    Sql::both("UPDATE api_keys SET revoked_at = NOW_MS WHERE id = $1 AND revoked_at IS NULL");
 static LIST_KEYS: Sql = Sql::both(
     "SELECT k.id, k.tenant_id, t.name, k.prefix, k.created_at, k.revoked_at \
      FROM api_keys k JOIN tenants t ON t.id = k.tenant_id ORDER BY k.created_at, k.id",
@@ -224,16 +225,25 @@ mod tests {
     fn malformed_keys_are_recognised() {
         assert!(!is_well_formed_key(""));
         assert!(!is_well_formed_key("swk_short"));
-        assert!(!is_well_formed_key(&format!("swk_{}", "a".repeat(31) + "!")));
+        assert!(!is_well_formed_key(&format!(
+            "swk_{}",
+            "a".repeat(31) + "!"
+        )));
         assert!(!is_well_formed_key(&format!("xyz_{}", "a".repeat(32))));
-        assert!(is_well_formed_key(&format!("swk_{}", "aZ9".repeat(10) + "qq")));
+        assert!(is_well_formed_key(&format!(
+            "swk_{}",
+            "aZ9".repeat(10) + "qq"
+        )));
     }
 
     #[test]
     fn key_hashes_are_hex_sha256() {
         let h = hash_key("swk_abc");
         assert_eq!(h.len(), 64);
-        assert!(h.bytes().all(|b| b.is_ascii_hexdigit() && !b.is_ascii_uppercase()));
+        assert!(
+            h.bytes()
+                .all(|b| b.is_ascii_hexdigit() && !b.is_ascii_uppercase())
+        );
         assert_ne!(h, hash_key("swk_abd"));
         // The well-known digest of the empty string pins the encoding.
         assert!(hash_key("").starts_with("e3b0c44298fc1c14"));

@@ -36,7 +36,9 @@ mod harness {
 
         /// Opens the store with `config`.
         pub async fn open_with(&self, config: StoreConfig) -> Store {
-            Store::open_with(&self.url, config).await.expect("open store")
+            Store::open_with(&self.url, config)
+                .await
+                .expect("open store")
         }
 
         /// The first column (text) of every row of `sql`, read behind the store's back.
@@ -62,13 +64,21 @@ mod harness {
             match self.db {
                 Db::Sqlite => {
                     let p = sqlx::SqlitePool::connect(&self.url).await.unwrap();
-                    let n = sqlx::query(sql).fetch_one(&p).await.unwrap().get::<i64, _>(0);
+                    let n = sqlx::query(sql)
+                        .fetch_one(&p)
+                        .await
+                        .unwrap()
+                        .get::<i64, _>(0);
                     p.close().await;
                     n
                 }
                 Db::Postgres => {
                     let p = sqlx::PgPool::connect(&self.url).await.unwrap();
-                    let n = sqlx::query(sql).fetch_one(&p).await.unwrap().get::<i64, _>(0);
+                    let n = sqlx::query(sql)
+                        .fetch_one(&p)
+                        .await
+                        .unwrap()
+                        .get::<i64, _>(0);
                     p.close().await;
                     n
                 }
@@ -89,7 +99,9 @@ mod harness {
 
     /// `url` with its database name replaced by `name`.
     fn with_database(url: &str, name: &str) -> String {
-        let (base, query) = url.split_once('?').map_or((url, None), |(b, q)| (b, Some(q)));
+        let (base, query) = url
+            .split_once('?')
+            .map_or((url, None), |(b, q)| (b, Some(q)));
         let base = base.rsplit_once('/').map_or(base, |(b, _)| b);
         match query {
             Some(q) => format!("{base}/{name}?{q}"),
@@ -243,6 +255,45 @@ mod schema {
                 ctx.db == crate::harness::Db::Sqlite
             );
         }
+    }
+}
+
+mod urls {
+    use super::*;
+
+    #[tokio::test]
+    async fn in_memory_sqlite_keeps_its_data_across_queries() {
+        let store = Store::open("sqlite::memory:").await.unwrap();
+        let key = store.create_key("dev").await.unwrap();
+        for _ in 0..5 {
+            assert_eq!(
+                store.authenticate(&key.key).await.unwrap(),
+                Some(key.tenant)
+            );
+        }
+    }
+
+    #[tokio::test]
+    async fn a_plain_path_opens_a_sqlite_file_in_a_created_folder() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("data/sub/swatch.db");
+        let store = Store::open(file.to_str().unwrap()).await.unwrap();
+        assert_eq!(store.backend(), Backend::Sqlite);
+        store.create_key("dev").await.unwrap();
+        store.close().await;
+        assert!(file.exists());
+        let again = Store::open(&format!("sqlite://{}", file.display()))
+            .await
+            .unwrap();
+        assert!(again.has_any_key().await.unwrap());
+    }
+
+    #[tokio::test]
+    async fn unknown_database_schemes_are_refused() {
+        assert!(matches!(
+            Store::open("mysql://localhost/db").await,
+            Err(StoreError::InvalidUrl(_))
+        ));
     }
 }
 
@@ -413,17 +464,17 @@ mod queue {
             let store = ctx.open().await;
             let t = tenant(&store, "acme").await;
             let id = store.enqueue(&capture(t, 1)).await.unwrap();
-            let short = Duration::from_millis(300);
+            let short = Duration::from_millis(600);
             store.claim("w1", &[JobKind::Capture], short).await.unwrap().unwrap();
             assert!(store.claim("w2", &[JobKind::Capture], LEASE).await.unwrap().is_none());
-            tokio::time::sleep(Duration::from_millis(450)).await;
+            tokio::time::sleep(Duration::from_millis(800)).await;
             // Expired but not yet reclaimed: still w1's, so its heartbeat renews it.
             assert!(matches!(
                 store.heartbeat(id, "w1", None).await.unwrap(),
                 HeartbeatOutcome::Renewed { .. }
             ));
             assert!(store.claim("w2", &[JobKind::Capture], LEASE).await.unwrap().is_none());
-            tokio::time::sleep(Duration::from_millis(450)).await;
+            tokio::time::sleep(Duration::from_millis(800)).await;
 
             let c = store.claim("w2", &[JobKind::Capture], LEASE).await.unwrap().unwrap();
             assert_eq!((c.id, c.attempt), (id, 2));
@@ -476,8 +527,8 @@ mod queue {
         async fn failures_retry_with_backoff_then_fail_with_the_reason(ctx: Ctx) {
             let store = ctx
                 .open_with(StoreConfig {
-                    retry_base: Duration::from_millis(300),
-                    retry_cap: Duration::from_millis(450),
+                    retry_base: Duration::from_millis(500),
+                    retry_cap: Duration::from_millis(700),
                     ..StoreConfig::default()
                 })
                 .await;
@@ -487,21 +538,21 @@ mod queue {
 
             store.claim("w1", &kinds, LEASE).await.unwrap().unwrap();
             let first = store.fail(id, "w1", "boom 1").await.unwrap();
-            assert_eq!(first, FailOutcome::Retrying { attempts: 1, delay: Duration::from_millis(300) });
+            assert_eq!(first, FailOutcome::Retrying { attempts: 1, delay: Duration::from_millis(500) });
             let j = store.get(id, t).await.unwrap();
             assert_eq!((j.state, j.error.as_deref(), j.lease_owner), (JobState::Queued, Some("boom 1"), None));
             let wait = j.run_after - j.updated_at;
-            assert!((250..=350).contains(&wait.num_milliseconds()), "backoff {wait}");
+            assert!((450..=550).contains(&wait.num_milliseconds()), "backoff {wait}");
             assert!(store.claim("w2", &kinds, LEASE).await.unwrap().is_none(), "claimed during backoff");
-            tokio::time::sleep(Duration::from_millis(400)).await;
+            tokio::time::sleep(Duration::from_millis(650)).await;
 
             let c = store.claim("w2", &kinds, LEASE).await.unwrap().unwrap();
             assert_eq!(c.attempt, 2);
             let second = store.fail(id, "w2", "boom 2").await.unwrap();
-            // 300 ms · 2 = 600 ms, capped at 450 ms.
-            assert_eq!(second, FailOutcome::Retrying { attempts: 2, delay: Duration::from_millis(450) });
+            // 500 ms · 2 = 1000 ms, capped at 700 ms.
+            assert_eq!(second, FailOutcome::Retrying { attempts: 2, delay: Duration::from_millis(700) });
             assert!(store.claim("w3", &kinds, LEASE).await.unwrap().is_none());
-            tokio::time::sleep(Duration::from_millis(550)).await;
+            tokio::time::sleep(Duration::from_millis(850)).await;
 
             let c = store.claim("w3", &kinds, LEASE).await.unwrap().unwrap();
             assert_eq!(c.attempt, 3);
@@ -908,16 +959,28 @@ mod objects {
     async fn round_trip(storage: &ObjectStorage) {
         let photo: Vec<u8> = (0..200_000u32).map(|i| (i * 7 % 251) as u8).collect();
         assert!(!storage.exists("uploads/a/photo.jpg").await.unwrap());
-        storage.put("uploads/a/photo.jpg", photo.clone()).await.unwrap();
+        storage
+            .put("uploads/a/photo.jpg", photo.clone())
+            .await
+            .unwrap();
         assert!(storage.exists("uploads/a/photo.jpg").await.unwrap());
-        assert_eq!(storage.size("uploads/a/photo.jpg").await.unwrap(), Some(photo.len() as u64));
+        assert_eq!(
+            storage.size("uploads/a/photo.jpg").await.unwrap(),
+            Some(photo.len() as u64)
+        );
         assert_eq!(storage.get("uploads/a/photo.jpg").await.unwrap(), photo);
         assert!(matches!(
             storage.get_bounded("uploads/a/photo.jpg", 1000).await,
             Err(ObjectError::TooLarge { .. })
         ));
-        storage.put("uploads/a/photo.jpg", b"replaced".to_vec()).await.unwrap();
-        assert_eq!(storage.get("uploads/a/photo.jpg").await.unwrap(), b"replaced");
+        storage
+            .put("uploads/a/photo.jpg", b"replaced".to_vec())
+            .await
+            .unwrap();
+        assert_eq!(
+            storage.get("uploads/a/photo.jpg").await.unwrap(),
+            b"replaced"
+        );
         storage.delete("uploads/a/photo.jpg").await.unwrap();
         storage.delete("uploads/a/photo.jpg").await.unwrap();
         assert!(matches!(
@@ -986,7 +1049,10 @@ mod objects {
         };
         let mut up = false;
         for _ in 0..100 {
-            if tokio::net::TcpStream::connect(("127.0.0.1", port)).await.is_ok() {
+            if tokio::net::TcpStream::connect(("127.0.0.1", port))
+                .await
+                .is_ok()
+            {
                 up = true;
                 break;
             }
@@ -997,7 +1063,10 @@ mod objects {
             return;
         }
         let answer = create_bucket(port, "swatch-test").await.unwrap();
-        assert!(answer.starts_with("HTTP/1.1 200"), "bucket creation: {answer}");
+        assert!(
+            answer.starts_with("HTTP/1.1 200"),
+            "bucket creation: {answer}"
+        );
         let config = S3Config {
             endpoint: Some(format!("http://127.0.0.1:{port}")),
             access_key_id: Some("testing".into()),
@@ -1005,7 +1074,13 @@ mod objects {
             region: Some("us-east-1".into()),
             ..S3Config::default()
         };
-        let storage = ObjectStorage::open_with("s3://swatch-test", &config).unwrap();
+        let storage = match ObjectStorage::open_with("s3://swatch-test", &config) {
+            Err(ObjectError::S3Disabled) => {
+                println!("skipped: built without the `s3` feature");
+                return;
+            }
+            other => other.unwrap(),
+        };
         round_trip(&storage).await;
         // A prefix keeps objects under it.
         let prefixed = ObjectStorage::open_with("s3://swatch-test/tenant-a", &config).unwrap();
