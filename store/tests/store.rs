@@ -11,7 +11,7 @@ mod harness {
     use std::future::Future;
     use std::time::Duration;
 
-    use sqlx::{AssertSqlSafe, Row};
+    use sqlx::{AssertSqlSafe, Connection, Row};
     use swatch_store::{Store, StoreConfig};
 
     /// Which database a test runs on.
@@ -131,15 +131,10 @@ mod harness {
             }
             Db::Postgres => {
                 let admin = admin_url();
-                let pool = match tokio::time::timeout(
-                    Duration::from_secs(5),
-                    sqlx::postgres::PgPoolOptions::new()
-                        .max_connections(1)
-                        .connect(&admin),
-                )
-                .await
-                {
-                    Ok(Ok(p)) => p,
+                // One direct connection (a pool would keep retrying a refused port).
+                let connect = sqlx::postgres::PgConnection::connect(&admin);
+                let mut conn = match tokio::time::timeout(Duration::from_secs(5), connect).await {
+                    Ok(Ok(c)) => c,
                     Ok(Err(e)) => {
                         println!("skipped: PostgreSQL not reachable at {admin}: {e}");
                         return;
@@ -151,7 +146,7 @@ mod harness {
                 };
                 let name = format!("swatch_test_{}", uuid::Uuid::new_v4().simple());
                 sqlx::query(AssertSqlSafe(format!("CREATE DATABASE {name}")))
-                    .execute(&pool)
+                    .execute(&mut conn)
                     .await
                     .expect("create test database");
                 let ctx = Ctx {
@@ -163,9 +158,9 @@ mod harness {
                 let dropped = sqlx::query(AssertSqlSafe(format!(
                     "DROP DATABASE IF EXISTS {name} WITH (FORCE)"
                 )))
-                .execute(&pool)
+                .execute(&mut conn)
                 .await;
-                pool.close().await;
+                let _ = conn.close().await;
                 if let Err(e) = outcome {
                     std::panic::resume_unwind(e.into_panic());
                 }
