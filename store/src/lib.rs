@@ -11,6 +11,7 @@ mod idempotency;
 mod ids;
 mod materials;
 mod objects;
+mod payloads;
 mod queue;
 mod renders;
 mod tenants;
@@ -21,6 +22,7 @@ pub use idempotency::{Enqueued, MAX_IDEMPOTENCY_KEY_LEN, request_hash};
 pub use ids::{JobId, KeyId, MaterialId, TenantId};
 pub use materials::{MAX_MATERIAL_BLOB_BYTES, MAX_METADATA_BYTES, MaterialInput, MaterialRecord};
 pub use objects::{MAX_OBJECT_KEY_LEN, ObjectStorage, S3Config, validate_object_key};
+pub use payloads::{CaptureJob, PatternImageRef, RenderJob};
 pub use queue::{
     CancelOutcome, ClaimedJob, CompleteOutcome, FailOutcome, HeartbeatOutcome, Job, JobKind,
     JobOutput, JobResult, JobState, LeaseOutcome, MAX_ATTEMPTS_LIMIT, MAX_DEDUPE_KEY_LEN,

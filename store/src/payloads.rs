@@ -1,0 +1,56 @@
+//! The JSON payloads of queued jobs: the contract between the API that enqueues them and the
+//! workers that run them. Versioned by field presence: add fields with defaults, never rename.
+
+use serde::{Deserialize, Serialize};
+
+use crate::MaterialId;
+
+/// A user grayscale image used as a prior input, stored in object storage.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PatternImageRef {
+    /// Hex SHA-256 of the uploaded file (what the material blob refers to).
+    pub sha256: String,
+    /// Object key of the file.
+    pub object_key: String,
+}
+
+/// Fit a material to an uploaded photo.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CaptureJob {
+    /// Object key of the uploaded photo.
+    pub photo_key: String,
+    /// Material class (wood, leather, stone, metal, tiles, fabric): picks default patterns.
+    pub class: String,
+    /// Explicit pattern list in the `--patterns` syntax (`image:sha256=…` for user images);
+    /// `None` means the class defaults.
+    #[serde(default)]
+    pub patterns: Option<String>,
+    /// The user images the pattern list refers to.
+    #[serde(default)]
+    pub pattern_images: Vec<PatternImageRef>,
+    /// Optimisation resolution R0.
+    pub resolution: u32,
+    /// Adam iterations.
+    pub iterations: u32,
+    /// Seed of the prior's initialisation and the default noises.
+    pub seed: u64,
+}
+
+/// Render one map of a stored material at a size too large for the request path.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RenderJob {
+    /// The material.
+    pub material: MaterialId,
+    /// `albedo`, `height`, `roughness`, `normal` or `render`.
+    pub map: String,
+    /// Side in pixels.
+    pub size: u32,
+    /// `png`, `png16` or `exr`.
+    pub format: String,
+    /// `gl` or `dx` (normal maps only).
+    pub normal: String,
+    /// Cache variant name under which the result is indexed (see the render cache).
+    pub variant: String,
+    /// Object key to write the encoded map to.
+    pub object_key: String,
+}
