@@ -1,0 +1,196 @@
+//! Capture benchmark: seconds per iteration (VGG16 and VGG19 at 256² and 512²) and, for each
+//! photo in `../shared/photos`, the final TD, L1₃₂ and spectrum distance after a fixed budget.
+//!
+//! `cargo bench -p swatch-cli --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
+//! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
+//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_PHOTOS`,
+//! `SWATCH_VGG_WEIGHTS` (default: the data directory's imported VGG16).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use swatch_core::image_io::{PhotoLimits, load_photo_file};
+use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::{Architecture, Tensor};
+use swatch_optim::capture::{Control, optimise};
+use swatch_optim::engine::{CpuEngine, Engine, initial_state};
+use swatch_optim::metrics::spectrum_distance;
+use swatch_optim::pipeline::render_image;
+use swatch_optim::{GramLoss, Vgg, VggArch};
+
+fn env_usize(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn weights_path() -> PathBuf {
+    if let Some(p) = std::env::var_os("SWATCH_VGG_WEIGHTS") {
+        return p.into();
+    }
+    let data = std::env::var_os("SWATCH_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../data"));
+    data.join("weights/vgg16-hed.safetensors")
+}
+
+fn photos_dir() -> PathBuf {
+    std::env::var_os("SWATCH_PHOTOS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/photos"))
+}
+
+fn photos() -> Vec<(String, PathBuf)> {
+    let mut out = Vec::new();
+    let Ok(classes) = std::fs::read_dir(photos_dir()) else {
+        return out;
+    };
+    for class in classes.flatten().filter(|e| e.path().is_dir()) {
+        let name = class.file_name().to_string_lossy().to_string();
+        for f in std::fs::read_dir(class.path())
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
+            let p = f.path();
+            if p.extension().is_some_and(|e| e == "jpg" || e == "png") {
+                out.push((name.clone(), p));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// A heavily blurred copy: the "flat material" that TD scores almost as well as the photo.
+fn blurred(t: &Tensor<f32>, radius: usize) -> Tensor<f32> {
+    let mut out = t.clone();
+    let (h, w) = (t.h, t.w);
+    let n = (2 * radius + 1) as f32;
+    for c in 0..t.c {
+        let mut tmp = vec![0f32; h * w];
+        for y in 0..h {
+            for x in 0..w {
+                let s: f32 = (0..2 * radius + 1)
+                    .map(|d| t.at(c, y, (x + w + d - radius) % w))
+                    .sum();
+                tmp[y * w + x] = s / n;
+            }
+        }
+        for y in 0..h {
+            for x in 0..w {
+                let s: f32 = (0..2 * radius + 1)
+                    .map(|d| tmp[((y + h + d - radius) % h) * w + x])
+                    .sum();
+                out.data[(c * h + y) * w + x] = s / n;
+            }
+        }
+    }
+    out
+}
+
+fn timing(vgg16: &Vgg<f32>, photo: &Path) {
+    let iters = env_usize("SWATCH_BENCH_TIMING_ITERS", 5) as u64;
+    println!(
+        "== seconds per iteration (CPU engine, {} rayon threads)",
+        rayon::current_num_threads()
+    );
+    let vgg19: Vgg<f32> = Vgg::random(VggArch::Vgg19, 1, [64, 128, 256, 512, 512]);
+    for (name, vgg) in [("VGG16", vgg16), ("VGG19 (random weights)", &vgg19)] {
+        for res in [256usize, 512] {
+            let Ok(target) = load_photo_file(photo, res as u32, &PhotoLimits::default()) else {
+                println!("cannot read {}", photo.display());
+                return;
+            };
+            let specs = class_defaults(MaterialClass::Wood, 0);
+            let inputs = generate_inputs(&specs, res, &ImageInputs::new()).expect("patterns");
+            let arch = Architecture::default();
+            let loss = GramLoss::new(vgg.clone(), &target).expect("loss");
+            let mut engine = CpuEngine::new(arch, inputs, loss, initial_state(&arch, 0));
+            let mut hist = Vec::new();
+            engine.run(1, &mut hist).expect("warm-up");
+            let t0 = Instant::now();
+            engine.run(iters as u32, &mut hist).expect("run");
+            let per = t0.elapsed().as_secs_f64() / iters as f64;
+            println!("{name:<24} {res}x{res}: {per:.3} s/iteration ({iters} iterations)");
+        }
+    }
+}
+
+fn quality(vgg: &Vgg<f32>) {
+    let iters = env_usize("SWATCH_BENCH_ITERS", 200) as u64;
+    let res = env_usize("SWATCH_BENCH_RES", 256);
+    println!(
+        "== quality after {iters} iterations at {res}x{res} (VGG16, class default patterns, seed 0)"
+    );
+    println!(
+        "{:<28} {:>9} {:>8} {:>9} | flat reference: {:>9} {:>9} | {:>6}",
+        "photo", "TD", "L1_32", "spectrum", "TD", "spectrum", "s/it"
+    );
+    let mut sums = [0f64; 5];
+    let mut n = 0;
+    for (class_name, path) in photos() {
+        let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
+        let target = load_photo_file(&path, res as u32, &PhotoLimits::default()).expect("photo");
+        let specs = class_defaults(class, 0);
+        let inputs = generate_inputs(&specs, res, &ImageInputs::new()).expect("patterns");
+        let arch = Architecture {
+            inputs: specs.len() as u16,
+            ..Architecture::default()
+        };
+        let mut loss = GramLoss::new(vgg.clone(), &target).expect("loss");
+        let flat = blurred(&target, res / 16);
+        let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
+        let mut engine = CpuEngine::new(arch, inputs.clone(), loss, initial_state(&arch, 0));
+        let t0 = Instant::now();
+        optimise(&mut engine, iters, 50, |_, _| Control::Continue).expect("optimise");
+        let per = t0.elapsed().as_secs_f64() / iters as f64;
+        let image = render_image(&arch, &engine.state().params, &inputs);
+        let mut eval = GramLoss::new(vgg.clone(), &target).expect("loss");
+        let (_, td, l1) = eval.value_only(&image).expect("loss");
+        let spec = spectrum_distance(&image, &target);
+        let flat_spec = spectrum_distance(&flat, &target);
+        let name = format!(
+            "{class_name}/{}",
+            path.file_name().unwrap_or_default().to_string_lossy()
+        );
+        println!(
+            "{name:<28} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3}",
+            flat_td
+        );
+        for (s, v) in sums
+            .iter_mut()
+            .zip([td as f64, l1 as f64, spec, flat_td as f64, flat_spec])
+        {
+            *s += v;
+        }
+        n += 1;
+    }
+    if n > 0 {
+        let m: Vec<f64> = sums.iter().map(|s| s / n as f64).collect();
+        println!(
+            "{:<28} {:>9.5} {:>8.4} {:>9.4} | {:>25.5} {:>9.4}",
+            "mean", m[0], m[1], m[2], m[3], m[4]
+        );
+    }
+}
+
+fn main() {
+    let path = weights_path();
+    let vgg = match Vgg::<f32>::load_safetensors(&path) {
+        Ok(v) => v,
+        Err(e) => {
+            println!("skipped: {e} ({})", path.display());
+            return;
+        }
+    };
+    let skip = std::env::var("SWATCH_BENCH_SKIP").unwrap_or_default();
+    let photo = photos_dir().join("wood/wood_desk.jpg");
+    if skip != "timing" {
+        timing(&vgg, &photo);
+    }
+    if skip != "quality" {
+        quality(&vgg);
+    }
+}
