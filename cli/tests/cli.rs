@@ -1,0 +1,263 @@
+//! The `swatch` command end to end, as a user runs it (one integration-test binary).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use image::{ImageBuffer, Luma, Rgb};
+
+fn swatch(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_swatch"))
+        .args(args)
+        .output()
+        .expect("swatch runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
+/// The real VGG weights, or `None` (with a printed reason) where they are not installed.
+fn weights() -> Option<String> {
+    match std::env::var("SWATCH_VGG_WEIGHTS") {
+        Ok(p) if Path::new(&p).exists() => Some(p),
+        _ => {
+            println!("skipped: SWATCH_VGG_WEIGHTS is unset (scripts/test.sh imports the weights)");
+            None
+        }
+    }
+}
+
+/// A synthetic "flash photo": a bright centre over a striped texture, not square.
+fn write_photo(dir: &Path) -> PathBuf {
+    let img = ImageBuffer::from_fn(300, 200, |x, y| {
+        let d = ((x as f32 - 150.0).powi(2) + (y as f32 - 100.0).powi(2)).sqrt();
+        let stripe = if (y / 6) % 2 == 0 { 40.0 } else { 0.0 };
+        let v = (200.0 - d * 0.8 + stripe).clamp(0.0, 255.0) as u8;
+        Rgb([v, (v as f32 * 0.7) as u8, (v as f32 * 0.4) as u8])
+    });
+    let path = dir.join("photo.jpg");
+    img.save(&path).expect("write jpeg");
+    path
+}
+
+fn decode(path: &Path) -> image::DynamicImage {
+    image::open(path).unwrap_or_else(|e| panic!("{} does not decode: {e}", path.display()))
+}
+
+#[test]
+fn a_capture_writes_every_promised_file_and_render_scales_the_maps() {
+    let Some(w) = weights() else { return };
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let photo = write_photo(tmp.path());
+    let out = tmp.path().join("out");
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--class",
+        "wood",
+        "--res",
+        "64",
+        "--iters",
+        "10",
+        "--weights",
+        &w,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "capture failed: {}", stderr(&o));
+    for f in [
+        "albedo.png",
+        "height.png",
+        "roughness.png",
+        "normal.png",
+        "render.png",
+    ] {
+        let img = decode(&out.join(f));
+        assert_eq!((img.width(), img.height()), (64, 64), "{f}");
+    }
+    assert!(matches!(
+        decode(&out.join("height.png")),
+        image::DynamicImage::ImageLuma16(_)
+    ));
+    assert!(decode(&out.join("preview.png")).width() > 5 * 64);
+    let exr = std::fs::read(out.join("height.exr")).expect("height.exr");
+    assert_eq!(&exr[..4], &[0x76, 0x2f, 0x31, 0x01], "EXR magic");
+    let blob = std::fs::read(out.join("material.swatch")).expect("blob");
+    assert!(blob.len() < 6 * 1024, "blob is {} bytes", blob.len());
+    let history: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("loss.json")).expect("loss.json"))
+            .expect("json");
+    assert_eq!(history.as_array().map(Vec::len), Some(10));
+
+    let big = tmp.path().join("big");
+    let o = swatch(&[
+        "render",
+        out.join("material.swatch").to_str().unwrap(),
+        "--size",
+        "200",
+        "--normal",
+        "dx",
+        "--out",
+        big.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "render failed: {}", stderr(&o));
+    for f in [
+        "albedo.png",
+        "height.png",
+        "roughness.png",
+        "normal.png",
+        "render.png",
+    ] {
+        let img = decode(&big.join(f));
+        assert_eq!((img.width(), img.height()), (200, 200), "{f}");
+    }
+}
+
+#[test]
+fn a_sixteen_bit_pattern_image_drives_the_capture_instead_of_turning_it_flat() {
+    let Some(w) = weights() else { return };
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let photo = write_photo(tmp.path());
+    // Mid-gray 16-bit bands: read as 8-bit naively they would saturate to one flat value.
+    let pattern = ImageBuffer::from_fn(64, 64, |x, _| Luma([20_000u16 + (x % 16) as u16 * 1500]));
+    let ppath = tmp.path().join("bands16.png");
+    pattern.save(&ppath).expect("png16");
+    let out = tmp.path().join("out");
+    let spec = format!("file:{}", ppath.display());
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--patterns",
+        &spec,
+        "--res",
+        "64",
+        "--iters",
+        "5",
+        "--weights",
+        &w,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "capture failed: {}", stderr(&o));
+    let height = decode(&out.join("height.png")).to_luma16();
+    let row: Vec<f64> = (0..64)
+        .map(|x| height.get_pixel(x, 10).0[0] as f64)
+        .collect();
+    let mean = row.iter().sum::<f64>() / 64.0;
+    let var = row.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 64.0;
+    assert!(
+        var.sqrt() > 10.0,
+        "height is flat along the bands (std {})",
+        var.sqrt()
+    );
+}
+
+#[test]
+fn bad_inputs_give_clear_errors() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let junk = tmp.path().join("junk.jpg");
+    std::fs::write(&junk, b"this is not an image").expect("write");
+    let out = tmp.path().join("o");
+    let o = swatch(&[
+        "capture",
+        junk.to_str().unwrap(),
+        "--weights",
+        "/nonexistent",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("photo"), "{}", stderr(&o));
+
+    let photo = write_photo(tmp.path());
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--res",
+        "100",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("multiple of 32"),
+        "{}",
+        stderr(&o)
+    );
+
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--res",
+        "64",
+        "--weights",
+        "/nonexistent.safetensors",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("swatch weights import"),
+        "{}",
+        stderr(&o)
+    );
+
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--class",
+        "plastic",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("unknown class"),
+        "{}",
+        stderr(&o)
+    );
+
+    let blob = tmp.path().join("bad.swatch");
+    std::fs::write(&blob, b"SWCH\x01\x00").expect("write");
+    let o = swatch(&[
+        "render",
+        blob.to_str().unwrap(),
+        "--size",
+        "64",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("decoding"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn patterns_lists_kinds_and_writes_previews() {
+    let o = swatch(&["patterns"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    for kind in ["fbm", "worley", "bricks", "wood", "weave", "scratches"] {
+        assert!(text.contains(kind), "{kind} missing from the listing");
+    }
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let p = tmp.path().join("p.png");
+    let o = swatch(&[
+        "patterns",
+        "--preview",
+        "bricks:rows=8,cols=4,seed=1",
+        "--size",
+        "96",
+        "--out",
+        p.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(decode(&p).width(), 96);
+    let o = swatch(&[
+        "patterns",
+        "--preview",
+        "bricks:rows=0",
+        "--out",
+        p.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+}
