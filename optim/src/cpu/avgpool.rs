@@ -21,17 +21,23 @@ pub fn forward<T: Real>(x: &[T], c: usize, h: usize, w: usize, y: &mut [T]) {
     if oh == 0 || ow == 0 {
         return;
     }
+    y.par_chunks_mut(oh * ow).zip(x.par_chunks(h * w)).for_each(|(yp, xp)| forward_plane(xp, w, yp, ow));
+}
+
+dispatched! {
+/// One channel of [`forward`].
+fn forward_plane<T: Real>(xp: &[T], w: usize, yp: &mut [T], ow: usize) => forward_plane_body }
+
+#[inline(always)]
+fn forward_plane_body<T: Real>(xp: &[T], w: usize, yp: &mut [T], ow: usize) {
     let q = T::c(0.25);
-    y.par_chunks_mut(oh * ow).zip(x.par_chunks(h * w)).for_each(|(yp, xp)| {
-        for i in 0..oh {
-            let r0 = &xp[2 * i * w..2 * i * w + w];
-            let r1 = &xp[(2 * i + 1) * w..(2 * i + 1) * w + w];
-            let out = &mut yp[i * ow..(i + 1) * ow];
-            for (j, o) in out.iter_mut().enumerate() {
-                *o = q * ((r0[2 * j] + r0[2 * j + 1]) + (r1[2 * j] + r1[2 * j + 1]));
-            }
+    for (i, out) in yp.chunks_exact_mut(ow).enumerate() {
+        let r0 = &xp[2 * i * w..2 * i * w + 2 * ow];
+        let r1 = &xp[(2 * i + 1) * w..(2 * i + 1) * w + 2 * ow];
+        for ((o, a), b) in out.iter_mut().zip(r0.chunks_exact(2)).zip(r1.chunks_exact(2)) {
+            *o = q * ((a[0] + a[1]) + (b[0] + b[1]));
         }
-    });
+    }
 }
 
 /// Backward: `dy` (`c × h/2 × w/2`) to `dx` (`c × h × w`), multiplied by `[relu_of > 0]`
@@ -43,31 +49,50 @@ pub fn backward<T: Real>(dy: &[T], c: usize, h: usize, w: usize, dx: &mut [T], r
     if let Some(a) = relu_of {
         assert_eq!(a.len(), dx.len(), "ReLU mask does not match the pooling input");
     }
-    let q = T::c(0.25);
     dx.par_chunks_mut(h * w).enumerate().for_each(|(ch, dp)| {
         let g = &dy[ch * oh * ow..(ch + 1) * oh * ow];
         let mask = relu_of.map(|a| &a[ch * h * w..(ch + 1) * h * w]);
-        for y in 0..h {
-            let row = &mut dp[y * w..(y + 1) * w];
-            let i = y / 2;
-            if i >= oh {
-                row.fill(T::zero());
-                continue;
+        backward_plane(g, ow, dp, h, w, mask);
+    });
+}
+
+dispatched! {
+/// One channel of [`backward`].
+fn backward_plane<T: Real>(g: &[T], ow: usize, dp: &mut [T], h: usize, w: usize, mask: Option<&[T]>) => backward_plane_body }
+
+#[inline(always)]
+fn backward_plane_body<T: Real>(g: &[T], ow: usize, dp: &mut [T], h: usize, w: usize, mask: Option<&[T]>) {
+    let q = T::c(0.25);
+    let zero = T::zero();
+    let oh = g.len() / ow.max(1);
+    for y in 0..h {
+        let row = &mut dp[y * w..(y + 1) * w];
+        let i = y / 2;
+        if i >= oh {
+            row.fill(zero);
+            continue;
+        }
+        let gr = &g[i * ow..(i + 1) * ow];
+        let (body, tail) = row.split_at_mut(2 * ow);
+        tail.fill(zero);
+        match mask {
+            Some(m) => {
+                let mr = &m[y * w..y * w + 2 * ow];
+                for ((pair, mp), gv) in body.chunks_exact_mut(2).zip(mr.chunks_exact(2)).zip(gr) {
+                    let v = q * *gv;
+                    pair[0] = if mp[0] > zero { v } else { zero };
+                    pair[1] = if mp[1] > zero { v } else { zero };
+                }
             }
-            let gr = &g[i * ow..(i + 1) * ow];
-            for (x, v) in row.iter_mut().enumerate() {
-                let j = x / 2;
-                *v = if j < ow { q * gr[j] } else { T::zero() };
-            }
-            if let Some(m) = mask {
-                row.iter_mut().zip(&m[y * w..(y + 1) * w]).for_each(|(v, a)| {
-                    if *a <= T::zero() {
-                        *v = T::zero();
-                    }
-                });
+            None => {
+                for (pair, gv) in body.chunks_exact_mut(2).zip(gr) {
+                    let v = q * *gv;
+                    pair[0] = v;
+                    pair[1] = v;
+                }
             }
         }
-    });
+    }
 }
 
 #[cfg(test)]

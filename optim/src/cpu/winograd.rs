@@ -22,41 +22,6 @@ use swatch_core::Real;
 
 use super::matmul::{Layout, SendPtr, matmul, matmul_raw};
 
-/// Defines `$name` as a call of the `#[inline(always)]` kernel `$body` compiled for the widest
-/// vector unit the CPU has. The crate is built for baseline x86-64 (SSE2), so without this the
-/// tile transforms would run on 128-bit vectors even on an AVX-512 machine; `gemm` does the
-/// same runtime dispatch for its own kernels.
-macro_rules! dispatched {
-    ($(#[$m:meta])* fn $name:ident <$($gp:ident : $gb:path),*> ($($a:ident : $t:ty),* $(,)?) => $body:ident) => {
-        $(#[$m])*
-        fn $name<$($gp: $gb),*>($($a: $t),*) {
-            #[cfg(target_arch = "x86_64")]
-            {
-                #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
-                fn v4<$($gp: $gb),*>($($a: $t),*) {
-                    $body::<$($gp),*>($($a),*)
-                }
-                #[target_feature(enable = "avx2,fma")]
-                fn v3<$($gp: $gb),*>($($a: $t),*) {
-                    $body::<$($gp),*>($($a),*)
-                }
-                if std::arch::is_x86_feature_detected!("avx512f")
-                    && std::arch::is_x86_feature_detected!("avx512vl")
-                    && std::arch::is_x86_feature_detected!("avx512dq")
-                {
-                    // SAFETY: the CPU has every feature `v4` is compiled for.
-                    return unsafe { v4::<$($gp),*>($($a),*) };
-                }
-                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                    // SAFETY: the CPU has every feature `v3` is compiled for.
-                    return unsafe { v3::<$($gp),*>($($a),*) };
-                }
-            }
-            $body::<$($gp),*>($($a),*)
-        }
-    };
-}
-
 /// Which Winograd tile a convolution uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum WinogradKind {
@@ -195,7 +160,7 @@ impl<T: Real> Filters<T> {
     /// Transforms the filters `weight` (`[cout][cin][3][3]`) of a forward convolution.
     pub fn forward(kind: WinogradKind, weight: &[T], cout: usize, cin: usize) -> Self {
         assert_eq!(weight.len(), cout * cin * 9, "filter bank size does not match its shape");
-        Self::build(kind, cout, cin, |o, i, r, s| weight[((o * cin + i) * 3 + r) * 3 + s])
+        Self::build(kind, cout, cin, |o, i, rs| weight[(o * cin + i) * 9 + rs])
     }
 
     /// Transforms the filters of the convolution that maps an output gradient of the forward
@@ -203,33 +168,45 @@ impl<T: Real> Filters<T> {
     /// rotated by 180° and input and output channels trade places.
     pub fn input_gradient(kind: WinogradKind, weight: &[T], cout: usize, cin: usize) -> Self {
         assert_eq!(weight.len(), cout * cin * 9, "filter bank size does not match its shape");
-        Self::build(kind, cin, cout, |o, i, r, s| weight[((i * cin + o) * 3 + 2 - r) * 3 + 2 - s])
+        Self::build(kind, cin, cout, |o, i, rs| weight[(i * cin + o) * 9 + 8 - rs])
     }
 
-    fn build(kind: WinogradKind, cout: usize, cin: usize, g: impl Fn(usize, usize, usize, usize) -> T) -> Self {
+    /// `U_ξ[o][i] = Σ_{r,s} G[x][r] · G[y][s] · g(o, i, 3r + s)` for ξ = (x, y), in f64.
+    fn build(kind: WinogradKind, cout: usize, cin: usize, g: impl Fn(usize, usize, usize) -> T + Sync) -> Self {
         let gm = match kind {
             WinogradKind::F2 => F2::G,
             WinogradKind::F4 => F4::G,
         };
         let a = kind.alpha();
-        let mut u = vec![T::zero(); a * a * cout * cin];
-        for o in 0..cout {
-            for i in 0..cin {
-                // U = G g Gᵀ, in f64 whatever T is.
-                let mut gg = [[0.0f64; 3]; 6];
-                for x in 0..a {
-                    for s in 0..3 {
-                        gg[x][s] = (0..3).map(|r| gm[x * 3 + r] * g(o, i, r, s).f64()).sum();
-                    }
-                }
-                for x in 0..a {
-                    for y in 0..a {
-                        let v: f64 = (0..3).map(|s| gg[x][s] * gm[y * 3 + s]).sum();
-                        u[((x * a + y) * cout + o) * cin + i] = T::c(v);
-                    }
+        // Filters regrouped as wt[o][rs][i] so the inner loop runs over contiguous i.
+        let mut wt = vec![0.0f64; cout * 9 * cin];
+        wt.par_chunks_mut(9 * cin.max(1)).enumerate().for_each(|(o, blk)| {
+            for rs in 0..9 {
+                for i in 0..cin {
+                    blk[rs * cin + i] = g(o, i, rs).f64();
                 }
             }
-        }
+        });
+        let mut u = vec![T::zero(); a * a * cout * cin];
+        let n = (cout * cin).max(1);
+        u.par_chunks_mut(n).enumerate().for_each(|(xi, ub)| {
+            let (x, y) = (xi / a, xi % a);
+            let mut coef = [0.0f64; 9];
+            for (rs, c) in coef.iter_mut().enumerate() {
+                *c = gm[x * 3 + rs / 3] * gm[y * 3 + rs % 3];
+            }
+            let mut acc = vec![0.0f64; cin];
+            for o in 0..cout {
+                acc.fill(0.0);
+                for (rs, c) in coef.iter().enumerate() {
+                    if *c != 0.0 {
+                        let src = &wt[(o * 9 + rs) * cin..(o * 9 + rs + 1) * cin];
+                        acc.iter_mut().zip(src).for_each(|(a, s)| *a += c * s);
+                    }
+                }
+                ub[o * cin..(o + 1) * cin].iter_mut().zip(&acc).for_each(|(d, s)| *d = T::c(*s));
+            }
+        });
         Self { kind, cout, cin, u }
     }
 
