@@ -22,7 +22,42 @@ fn image(r: usize, seed: u64) -> Tensor<f32> {
     Tensor::from_vec(3, r, r, data)
 }
 
+/// Single-layer timings (minimum over repetitions, robust to a busy machine):
+/// `VGG_BENCH_CONV=1`, with `VGG_CHUNK_TILES` to try chunk sizes.
+fn conv_layers() {
+    use swatch_optim::cpu::conv3x3::Conv3x3;
+    use swatch_optim::cpu::winograd::{Scratch, WinogradKind};
+    let chunk = std::env::var("VGG_CHUNK_TILES").ok().and_then(|v| v.parse().ok());
+    let shapes = [(3usize, 64usize, 256usize), (64, 64, 256), (128, 128, 128), (256, 256, 64), (512, 512, 32), (512, 512, 16)];
+    for &(c, k, h) in &shapes {
+        let w: Vec<f32> = (0..k * c * 9).map(|i| ((i * 7919) % 1000) as f32 / 1000.0 - 0.5).collect();
+        let l = Conv3x3::new(c, k, w, vec![0.1f32; k]).expect("shape");
+        let x: Vec<f32> = (0..c * h * h).map(|i| ((i * 104729) % 1000) as f32 / 1000.0).collect();
+        let mut y = vec![0.0f32; k * h * h];
+        let mut dx = vec![0.0f32; c * h * h];
+        for kind in [WinogradKind::F2, WinogradKind::F4] {
+            let mut s = Scratch::new();
+            s.set_chunk_tiles(chunk);
+            let (mut tf, mut tb) = (f64::INFINITY, f64::INFINITY);
+            for _ in 0..8 {
+                let t = Instant::now();
+                l.forward(kind, &x, h, h, &mut y, true, &mut s);
+                tf = tf.min(t.elapsed().as_secs_f64());
+                let t = Instant::now();
+                l.input_grad(kind, &y, h, h, &mut dx, None, &mut s);
+                tb = tb.min(t.elapsed().as_secs_f64());
+            }
+            let gf = 2.0 * l.macs(h, h) / 1e9;
+            println!("{c:4}->{k:4} {h:4}² {kind:?}: fwd {:7.2} ms ({:6.1} GFLOP/s)  bwd {:7.2} ms ({:6.1})", tf * 1e3, gf / tf, tb * 1e3, gf / tb);
+        }
+    }
+}
+
 fn main() {
+    if std::env::var("VGG_BENCH_CONV").is_ok() {
+        conv_layers();
+        return;
+    }
     let quick = std::env::var("VGG_BENCH_QUICK").is_ok();
     let layers = std::env::var("VGG_BENCH_LAYERS").is_ok();
     let reps: usize = std::env::var("VGG_BENCH_REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(5);

@@ -334,4 +334,66 @@ mod tests {
         let err = crate::cpu::testutil::max_rel_err(&g32, &e64.grad.data);
         assert!(err < 1e-2, "gradient relative error {err}");
     }
+
+    /// A photo, square-cropped at its centre and resized to `r × r`, in [0, 1].
+    fn photo(path: &std::path::Path, r: u32) -> Option<Tensor<f32>> {
+        let img = image::open(path).ok()?.to_rgb8();
+        let side = img.width().min(img.height());
+        let (x0, y0) = ((img.width() - side) / 2, (img.height() - side) / 2);
+        let crop = image::imageops::crop_imm(&img, x0, y0, side, side).to_image();
+        let small = image::imageops::resize(&crop, r, r, image::imageops::FilterType::Triangle);
+        let n = (r * r) as usize;
+        let mut data = vec![0.0f32; 3 * n];
+        for (i, p) in small.pixels().enumerate() {
+            for c in 0..3 {
+                data[c * n + i] = p[c] as f32 / 255.0;
+            }
+        }
+        Some(Tensor::from_vec(3, r as usize, r as usize, data))
+    }
+
+    /// With the HED VGG16 and its Gram scale, two different real photos are about 0.004 apart
+    /// (SPEC.md); a photo is closer to a shifted crop of itself than to another material.
+    /// Skipped unless `SWATCH_VGG_WEIGHTS` is set and the shared photos are present.
+    #[test]
+    fn real_photos_are_a_few_thousandths_apart_with_the_hed_weights() {
+        let Ok(weights) = std::env::var("SWATCH_VGG_WEIGHTS") else {
+            eprintln!("skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py");
+            return;
+        };
+        let dir = std::path::Path::new("/work/shared/photos");
+        let (Some(a), Some(b), Some(c)) = (
+            photo(&dir.join("stone/granite_floor.jpg"), 256),
+            photo(&dir.join("fabric/jeans.jpg"), 256),
+            photo(&dir.join("tiles/bricks10.png"), 256),
+        ) else {
+            eprintln!("skipped: photos not found under {}", dir.display());
+            return;
+        };
+        let vgg = std::sync::Arc::new(Vgg::load_safetensors(&weights).expect("weights load"));
+        let mut loss = GramLoss::new(vgg.clone(), &a).expect("valid");
+        let (_, td_ab, l1_ab) = loss.value_only(&b).expect("valid");
+        let (_, td_ac, _) = loss.value_only(&c).expect("valid");
+        // The same granite, cropped from the photo's other corner at the same scale.
+        let a2 = {
+            let img = image::open(dir.join("stone/granite_floor.jpg")).expect("read").to_rgb8();
+            let side = img.width().min(img.height()) / 2;
+            let crop = image::imageops::crop_imm(&img, img.width() - side, img.height() - side, side, side).to_image();
+            let tmp = std::env::temp_dir().join(format!("swatch-granite-{}.png", std::process::id()));
+            crop.save(&tmp).expect("write");
+            let t = photo(&tmp, 256).expect("read back");
+            let _ = std::fs::remove_file(&tmp);
+            t
+        };
+        let (_, td_aa, _) = loss.value_only(&a2).expect("valid");
+        eprintln!("TD granite-jeans {td_ab:.5} granite-bricks {td_ac:.5} granite-granite crop {td_aa:.5}; L1 {l1_ab:.4}");
+        for td in [td_ab, td_ac] {
+            assert!((4e-4..4e-2).contains(&td), "TD {td} is not of the order of 0.004");
+        }
+        assert!(td_aa < td_ab.min(td_ac), "a crop of the same stone should be closest: {td_aa}");
+        // The gradient at a real photo is finite and not zero.
+        let e = loss.evaluate(&b).expect("valid");
+        assert!(e.grad.data.iter().all(|g| g.is_finite()));
+        assert!(e.grad.data.iter().any(|g| *g != 0.0));
+    }
 }

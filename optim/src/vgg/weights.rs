@@ -275,4 +275,36 @@ mod tests {
         let err = Vgg::from_safetensors_bytes(&bytes).expect_err("does not chain");
         assert!(matches!(err, WeightsError::BadTensor { ref name, .. } if name == "features.5.weight"), "{err:?}");
     }
+
+    /// Checks a real converted HED file (`scripts/import_hed_weights.py`) against values read
+    /// from `hed_bsds500.weights.h5` with h5py (kernel `[:, :, in, out]`, so torch
+    /// `[out][in][r][s]` is h5 `[r][s][in][out]`). Skipped unless `SWATCH_VGG_WEIGHTS` is set.
+    #[test]
+    fn imported_hed_weights_hold_the_numbers_h5py_reads() {
+        let Ok(path) = std::env::var("SWATCH_VGG_WEIGHTS") else {
+            eprintln!("skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py");
+            return;
+        };
+        let vgg = Vgg::load_safetensors(&path).expect("weights load");
+        assert_eq!(vgg.arch(), VggArch::Vgg16);
+        assert_eq!(vgg.preprocess(), Preprocess::Caffe);
+        assert!((vgg.gram_scale() - 1.0 / (255.0f64 * 0.226).powi(2)).abs() < 1e-12);
+        let widths: Vec<usize> = vgg.convs().iter().map(|c| c.cout()).collect();
+        assert_eq!(widths, vec![64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512]);
+        // block1/layers/conv2d/vars/0[:, :, 0, 0] and [:, :, 2, 5].
+        let first: [f32; 9] =
+            [0.38976404, 0.32390952, -0.05974345, 0.24112347, 0.03296976, -0.32783952, -0.05343985, -0.23035051, -0.31402108];
+        let other: [f32; 9] =
+            [-0.02204924, -0.05912904, -0.01509844, -0.05297879, -0.08230375, -0.06145106, -0.0284633, -0.04130369, -0.02969984];
+        let w0 = vgg.convs()[0].weight();
+        for k in 0..9 {
+            assert!((w0[k] - first[k]).abs() < 1e-7, "features.0.weight[0][0] tap {k}");
+            assert!((w0[(5 * 3 + 2) * 9 + k] - other[k]).abs() < 1e-7, "features.0.weight[5][2] tap {k}");
+        }
+        assert!((vgg.convs()[0].bias()[0] - 0.6998734).abs() < 1e-6);
+        // block5/layers/conv2d_2/vars/0[1, 2, 100, 7] and vars/1[511].
+        let last = &vgg.convs()[12];
+        assert!((last.weight()[((7 * 512 + 100) * 3 + 1) * 3 + 2] - -0.0030769645).abs() < 1e-9);
+        assert!((last.bias()[511] - -0.022572141).abs() < 1e-8);
+    }
 }
