@@ -12,10 +12,14 @@ use swatch_core::Tensor;
 use swatch_optim::{GramLoss, Vgg, VggArch};
 
 fn image(r: usize, seed: u64) -> Tensor<f32> {
-    let mut s = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut s = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     let data = (0..3 * r * r)
         .map(|_| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 40) as f32 / (1u64 << 24) as f32
         })
         .collect();
@@ -27,12 +31,25 @@ fn image(r: usize, seed: u64) -> Tensor<f32> {
 fn conv_layers() {
     use swatch_optim::cpu::conv3x3::Conv3x3;
     use swatch_optim::cpu::winograd::{Scratch, WinogradKind};
-    let chunk = std::env::var("VGG_CHUNK_TILES").ok().and_then(|v| v.parse().ok());
-    let shapes = [(3usize, 64usize, 256usize), (64, 64, 256), (128, 128, 128), (256, 256, 64), (512, 512, 32), (512, 512, 16)];
+    let chunk = std::env::var("VGG_CHUNK_TILES")
+        .ok()
+        .and_then(|v| v.parse().ok());
+    let shapes = [
+        (3usize, 64usize, 256usize),
+        (64, 64, 256),
+        (128, 128, 128),
+        (256, 256, 64),
+        (512, 512, 32),
+        (512, 512, 16),
+    ];
     for &(c, k, h) in &shapes {
-        let w: Vec<f32> = (0..k * c * 9).map(|i| ((i * 7919) % 1000) as f32 / 1000.0 - 0.5).collect();
+        let w: Vec<f32> = (0..k * c * 9)
+            .map(|i| ((i * 7919) % 1000) as f32 / 1000.0 - 0.5)
+            .collect();
         let l = Conv3x3::new(c, k, w, vec![0.1f32; k]).expect("shape");
-        let x: Vec<f32> = (0..c * h * h).map(|i| ((i * 104729) % 1000) as f32 / 1000.0).collect();
+        let x: Vec<f32> = (0..c * h * h)
+            .map(|i| ((i * 104729) % 1000) as f32 / 1000.0)
+            .collect();
         let mut y = vec![0.0f32; k * h * h];
         let mut dx = vec![0.0f32; c * h * h];
         for kind in [WinogradKind::F2, WinogradKind::F4] {
@@ -48,7 +65,13 @@ fn conv_layers() {
                 tb = tb.min(t.elapsed().as_secs_f64());
             }
             let gf = 2.0 * l.macs(h, h) / 1e9;
-            println!("{c:4}->{k:4} {h:4}² {kind:?}: fwd {:7.2} ms ({:6.1} GFLOP/s)  bwd {:7.2} ms ({:6.1})", tf * 1e3, gf / tf, tb * 1e3, gf / tb);
+            println!(
+                "{c:4}->{k:4} {h:4}² {kind:?}: fwd {:7.2} ms ({:6.1} GFLOP/s)  bwd {:7.2} ms ({:6.1})",
+                tf * 1e3,
+                gf / tf,
+                tb * 1e3,
+                gf / tb
+            );
         }
     }
 }
@@ -60,9 +83,16 @@ fn main() {
     }
     let quick = std::env::var("VGG_BENCH_QUICK").is_ok();
     let layers = std::env::var("VGG_BENCH_LAYERS").is_ok();
-    let reps: usize = std::env::var("VGG_BENCH_REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
+    let reps: usize = std::env::var("VGG_BENCH_REPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(5);
     println!("threads: {}", rayon::current_num_threads());
-    let archs: &[VggArch] = if quick { &[VggArch::Vgg16] } else { &[VggArch::Vgg16, VggArch::Vgg19] };
+    let archs: &[VggArch] = if quick {
+        &[VggArch::Vgg16]
+    } else {
+        &[VggArch::Vgg16, VggArch::Vgg19]
+    };
     let sizes: &[usize] = if quick { &[256] } else { &[256, 512] };
     for &arch in archs {
         let vgg = match (arch, std::env::var("SWATCH_VGG_WEIGHTS")) {
@@ -84,7 +114,9 @@ fn main() {
             let x = image(r, 2);
             let t = Instant::now();
             let mut loss = GramLoss::new(vgg.clone(), &target).expect("valid target");
-            let chunk = std::env::var("VGG_CHUNK_TILES").ok().and_then(|v| v.parse().ok());
+            let chunk = std::env::var("VGG_CHUNK_TILES")
+                .ok()
+                .and_then(|v| v.parse().ok());
             loss.workspace_mut().scratch_mut().set_chunk_tiles(chunk);
             let setup = t.elapsed().as_secs_f64();
             // Warm-up (first use transforms the filters for this size's tile kinds).
@@ -116,14 +148,33 @@ fn main() {
                 flops / 1e9,
                 flops / best / 1e9
             );
-            let conv_f: f64 = best_timings.iter().filter(|t| t.name.ends_with("fwd") && t.direct_flops > 0.0).map(|t| t.seconds).sum();
-            let conv_b: f64 = best_timings.iter().filter(|t| t.name.ends_with("bwd") && t.direct_flops > 0.0).map(|t| t.seconds).sum();
-            let other: f64 = best_timings.iter().filter(|t| t.direct_flops == 0.0).map(|t| t.seconds).sum();
-            println!("  conv fwd {conv_f:.3} s, conv bwd {conv_b:.3} s, pool/gram/other {other:.3} s");
+            let conv_f: f64 = best_timings
+                .iter()
+                .filter(|t| t.name.ends_with("fwd") && t.direct_flops > 0.0)
+                .map(|t| t.seconds)
+                .sum();
+            let conv_b: f64 = best_timings
+                .iter()
+                .filter(|t| t.name.ends_with("bwd") && t.direct_flops > 0.0)
+                .map(|t| t.seconds)
+                .sum();
+            let other: f64 = best_timings
+                .iter()
+                .filter(|t| t.direct_flops == 0.0)
+                .map(|t| t.seconds)
+                .sum();
+            println!(
+                "  conv fwd {conv_f:.3} s, conv bwd {conv_b:.3} s, pool/gram/other {other:.3} s"
+            );
             if layers || (r == 256 && arch == VggArch::Vgg16) {
                 for t in &best_timings {
                     if t.direct_flops > 0.0 {
-                        println!("    {:14} {:7.2} ms {:7.1} GFLOP/s", t.name, t.seconds * 1e3, t.direct_flops / t.seconds / 1e9);
+                        println!(
+                            "    {:14} {:7.2} ms {:7.1} GFLOP/s",
+                            t.name,
+                            t.seconds * 1e3,
+                            t.direct_flops / t.seconds / 1e9
+                        );
                     } else {
                         println!("    {:14} {:7.2} ms", t.name, t.seconds * 1e3);
                     }

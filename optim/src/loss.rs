@@ -87,11 +87,17 @@ fn check_image<T: Real>(image: &Tensor<T>) -> Result<(), LossError> {
         return Err(LossError::NotRgb(image.c));
     }
     if !(MIN_SIDE..=MAX_SIDE).contains(&image.h) || !(MIN_SIDE..=MAX_SIDE).contains(&image.w) {
-        return Err(LossError::BadSize { h: image.h, w: image.w });
+        return Err(LossError::BadSize {
+            h: image.h,
+            w: image.w,
+        });
     }
     let want = 3 * image.h * image.w;
     if image.data.len() != want {
-        return Err(LossError::BadLength { len: image.data.len(), want });
+        return Err(LossError::BadLength {
+            len: image.data.len(),
+            want,
+        });
     }
     if image.data.par_iter().any(|v| !v.is_finite()) {
         return Err(LossError::NonFinite);
@@ -167,7 +173,12 @@ impl<T: Real> GramLoss<T> {
         let s: f64 = grams
             .iter()
             .zip(&self.target_grams)
-            .map(|(g, t)| g.iter().zip(t).map(|(a, b)| (*a - *b).abs().f64()).sum::<f64>())
+            .map(|(g, t)| {
+                g.iter()
+                    .zip(t)
+                    .map(|(a, b)| (*a - *b).abs().f64())
+                    .sum::<f64>()
+            })
             .sum();
         s / n.max(1) as f64
     }
@@ -232,9 +243,17 @@ impl<T: Real> GramLoss<T> {
         let mut grad = vgg.preprocess().backward(grad_pre);
         let (thumb, l1v) = self.l1_of(image);
         let mut dthumb = Tensor::zeros(3, THUMB_SIDE, THUMB_SIDE);
-        l1::backward(&thumb.data, &self.target_thumb.data, T::c(self.l1_weight), &mut dthumb.data);
+        l1::backward(
+            &thumb.data,
+            &self.target_thumb.data,
+            T::c(self.l1_weight),
+            &mut dthumb.data,
+        );
         let up = resize::adjoint(&dthumb, image.h, image.w);
-        grad.data.iter_mut().zip(&up.data).for_each(|(g, u)| *g += *u);
+        grad.data
+            .iter_mut()
+            .zip(&up.data)
+            .for_each(|(g, u)| *g += *u);
         let total = self.td_weight * td + self.l1_weight * l1v.f64();
         self.timings = self.ws.timings().to_vec();
         let extra = [
@@ -242,8 +261,17 @@ impl<T: Real> GramLoss<T> {
             ("gram bwd", gram_bwd),
             ("preprocess+l1 bwd", t1.elapsed().as_secs_f64()),
         ];
-        self.timings.extend(extra.iter().map(|(n, s)| LayerTiming { name: n.to_string(), seconds: *s, direct_flops: 0.0 }));
-        Ok(LossEval { total: T::c(total), td: T::c(td), l1: l1v, grad })
+        self.timings.extend(extra.iter().map(|(n, s)| LayerTiming {
+            name: n.to_string(),
+            seconds: *s,
+            direct_flops: 0.0,
+        }));
+        Ok(LossEval {
+            total: T::c(total),
+            td: T::c(td),
+            l1: l1v,
+            grad,
+        })
     }
 }
 
@@ -264,7 +292,11 @@ mod tests {
             (VggArch::Vgg16, crate::vgg::Preprocess::Torchvision),
             (VggArch::Vgg19, crate::vgg::Preprocess::Caffe),
         ] {
-            let scale = if pre == crate::vgg::Preprocess::Caffe { 3.0e-4 } else { 1.0 };
+            let scale = if pre == crate::vgg::Preprocess::Caffe {
+                3.0e-4
+            } else {
+                1.0
+            };
             let vgg = Vgg::<f64>::random(arch, 7, [4, 8, 8, 8, 8]).with_preprocess(pre, scale);
             let (h, w) = (32, 48);
             let target = image(h, w, 1);
@@ -311,13 +343,30 @@ mod tests {
         let vgg = Vgg::<f32>::random(VggArch::Vgg16, 1, [4, 8, 8, 8, 8]);
         let target: Tensor<f32> = image(32, 32, 7).cast();
         let mut loss = GramLoss::new(vgg, &target).expect("valid");
-        assert_eq!(loss.evaluate(&Tensor::zeros(1, 32, 32)).err(), Some(LossError::NotRgb(1)));
-        assert_eq!(loss.evaluate(&Tensor::zeros(3, 16, 64)).err(), Some(LossError::BadSize { h: 16, w: 64 }));
+        assert_eq!(
+            loss.evaluate(&Tensor::zeros(1, 32, 32)).err(),
+            Some(LossError::NotRgb(1))
+        );
+        assert_eq!(
+            loss.evaluate(&Tensor::zeros(3, 16, 64)).err(),
+            Some(LossError::BadSize { h: 16, w: 64 })
+        );
         let mut nan = target.clone();
         nan.data[5] = f32::NAN;
         assert_eq!(loss.value_only(&nan).err(), Some(LossError::NonFinite));
-        let bad = Tensor { c: 3, h: 32, w: 32, data: vec![0.0; 10] };
-        assert_eq!(loss.evaluate(&bad).err(), Some(LossError::BadLength { len: 10, want: 3072 }));
+        let bad = Tensor {
+            c: 3,
+            h: 32,
+            w: 32,
+            data: vec![0.0; 10],
+        };
+        assert_eq!(
+            loss.evaluate(&bad).err(),
+            Some(LossError::BadLength {
+                len: 10,
+                want: 3072
+            })
+        );
     }
 
     #[test]
@@ -329,7 +378,12 @@ mod tests {
         let mut l32 = GramLoss::new(vgg.cast::<f32>(), &target.cast()).expect("valid");
         let e64 = l64.evaluate(&x).expect("valid");
         let e32 = l32.evaluate(&x.cast()).expect("valid");
-        assert!(((e32.td as f64) - e64.td).abs() < 1e-3 * e64.td, "{} vs {}", e32.td, e64.td);
+        assert!(
+            ((e32.td as f64) - e64.td).abs() < 1e-3 * e64.td,
+            "{} vs {}",
+            e32.td,
+            e64.td
+        );
         let g32: Vec<f64> = e32.grad.data.iter().map(|v| *v as f64).collect();
         let err = crate::cpu::testutil::max_rel_err(&g32, &e64.grad.data);
         assert!(err < 1e-2, "gradient relative error {err}");
@@ -358,7 +412,9 @@ mod tests {
     #[test]
     fn real_photos_are_a_few_thousandths_apart_with_the_hed_weights() {
         let Ok(weights) = std::env::var("SWATCH_VGG_WEIGHTS") else {
-            eprintln!("skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py");
+            eprintln!(
+                "skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py"
+            );
             return;
         };
         let dir = std::path::Path::new("/work/shared/photos");
@@ -376,21 +432,39 @@ mod tests {
         let (_, td_ac, _) = loss.value_only(&c).expect("valid");
         // The same granite, cropped from the photo's other corner at the same scale.
         let a2 = {
-            let img = image::open(dir.join("stone/granite_floor.jpg")).expect("read").to_rgb8();
+            let img = image::open(dir.join("stone/granite_floor.jpg"))
+                .expect("read")
+                .to_rgb8();
             let side = img.width().min(img.height()) / 2;
-            let crop = image::imageops::crop_imm(&img, img.width() - side, img.height() - side, side, side).to_image();
-            let tmp = std::env::temp_dir().join(format!("swatch-granite-{}.png", std::process::id()));
+            let crop = image::imageops::crop_imm(
+                &img,
+                img.width() - side,
+                img.height() - side,
+                side,
+                side,
+            )
+            .to_image();
+            let tmp =
+                std::env::temp_dir().join(format!("swatch-granite-{}.png", std::process::id()));
             crop.save(&tmp).expect("write");
             let t = photo(&tmp, 256).expect("read back");
             let _ = std::fs::remove_file(&tmp);
             t
         };
         let (_, td_aa, _) = loss.value_only(&a2).expect("valid");
-        eprintln!("TD granite-jeans {td_ab:.5} granite-bricks {td_ac:.5} granite-granite crop {td_aa:.5}; L1 {l1_ab:.4}");
+        eprintln!(
+            "TD granite-jeans {td_ab:.5} granite-bricks {td_ac:.5} granite-granite crop {td_aa:.5}; L1 {l1_ab:.4}"
+        );
         for td in [td_ab, td_ac] {
-            assert!((4e-4..4e-2).contains(&td), "TD {td} is not of the order of 0.004");
+            assert!(
+                (4e-4..4e-2).contains(&td),
+                "TD {td} is not of the order of 0.004"
+            );
         }
-        assert!(td_aa < td_ab.min(td_ac), "a crop of the same stone should be closest: {td_aa}");
+        assert!(
+            td_aa < td_ab.min(td_ac),
+            "a crop of the same stone should be closest: {td_aa}"
+        );
         // The gradient at a real photo is finite and not zero.
         let e = loss.evaluate(&b).expect("valid");
         assert!(e.grad.data.iter().all(|g| g.is_finite()));

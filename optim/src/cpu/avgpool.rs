@@ -17,11 +17,17 @@ pub fn out_size(n: usize) -> usize {
 pub fn forward<T: Real>(x: &[T], c: usize, h: usize, w: usize, y: &mut [T]) {
     let (oh, ow) = (out_size(h), out_size(w));
     assert_eq!(x.len(), c * h * w, "pooling input does not match its shape");
-    assert_eq!(y.len(), c * oh * ow, "pooling output does not match its shape");
+    assert_eq!(
+        y.len(),
+        c * oh * ow,
+        "pooling output does not match its shape"
+    );
     if oh == 0 || ow == 0 {
         return;
     }
-    y.par_chunks_mut(oh * ow).zip(x.par_chunks(h * w)).for_each(|(yp, xp)| forward_plane(xp, w, yp, ow));
+    y.par_chunks_mut(oh * ow)
+        .zip(x.par_chunks(h * w))
+        .for_each(|(yp, xp)| forward_plane(xp, w, yp, ow));
 }
 
 dispatched! {
@@ -34,7 +40,11 @@ fn forward_plane_body<T: Real>(xp: &[T], w: usize, yp: &mut [T], ow: usize) {
     for (i, out) in yp.chunks_exact_mut(ow).enumerate() {
         let r0 = &xp[2 * i * w..2 * i * w + 2 * ow];
         let r1 = &xp[(2 * i + 1) * w..(2 * i + 1) * w + 2 * ow];
-        for ((o, a), b) in out.iter_mut().zip(r0.chunks_exact(2)).zip(r1.chunks_exact(2)) {
+        for ((o, a), b) in out
+            .iter_mut()
+            .zip(r0.chunks_exact(2))
+            .zip(r1.chunks_exact(2))
+        {
             *o = q * ((a[0] + a[1]) + (b[0] + b[1]));
         }
     }
@@ -42,12 +52,31 @@ fn forward_plane_body<T: Real>(xp: &[T], w: usize, yp: &mut [T], ow: usize) {
 
 /// Backward: `dy` (`c × h/2 × w/2`) to `dx` (`c × h × w`), multiplied by `[relu_of > 0]`
 /// when `relu_of` (the pooled activation, `c × h × w`) is given.
-pub fn backward<T: Real>(dy: &[T], c: usize, h: usize, w: usize, dx: &mut [T], relu_of: Option<&[T]>) {
+pub fn backward<T: Real>(
+    dy: &[T],
+    c: usize,
+    h: usize,
+    w: usize,
+    dx: &mut [T],
+    relu_of: Option<&[T]>,
+) {
     let (oh, ow) = (out_size(h), out_size(w));
-    assert_eq!(dy.len(), c * oh * ow, "pooling gradient does not match its shape");
-    assert_eq!(dx.len(), c * h * w, "pooling input gradient does not match its shape");
+    assert_eq!(
+        dy.len(),
+        c * oh * ow,
+        "pooling gradient does not match its shape"
+    );
+    assert_eq!(
+        dx.len(),
+        c * h * w,
+        "pooling input gradient does not match its shape"
+    );
     if let Some(a) = relu_of {
-        assert_eq!(a.len(), dx.len(), "ReLU mask does not match the pooling input");
+        assert_eq!(
+            a.len(),
+            dx.len(),
+            "ReLU mask does not match the pooling input"
+        );
     }
     dx.par_chunks_mut(h * w).enumerate().for_each(|(ch, dp)| {
         let g = &dy[ch * oh * ow..(ch + 1) * oh * ow];
@@ -61,7 +90,14 @@ dispatched! {
 fn backward_plane<T: Real>(g: &[T], ow: usize, dp: &mut [T], h: usize, w: usize, mask: Option<&[T]>) => backward_plane_body }
 
 #[inline(always)]
-fn backward_plane_body<T: Real>(g: &[T], ow: usize, dp: &mut [T], h: usize, w: usize, mask: Option<&[T]>) {
+fn backward_plane_body<T: Real>(
+    g: &[T],
+    ow: usize,
+    dp: &mut [T],
+    h: usize,
+    w: usize,
+    mask: Option<&[T]>,
+) {
     let q = T::c(0.25);
     let zero = T::zero();
     let oh = g.len() / ow.max(1);
@@ -123,7 +159,10 @@ mod tests {
         let x = [1.0f64, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
         let mut y = [0.0; 2];
         forward(&x, 1, 2, 4, &mut y);
-        assert_eq!(y, [(1.0 + 2.0 + 5.0 + 6.0) / 4.0, (3.0 + 4.0 + 7.0 + 8.0) / 4.0]);
+        assert_eq!(
+            y,
+            [(1.0 + 2.0 + 5.0 + 6.0) / 4.0, (3.0 + 4.0 + 7.0 + 8.0) / 4.0]
+        );
     }
 
     #[test]

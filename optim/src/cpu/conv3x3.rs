@@ -39,7 +39,13 @@ impl<T: Real> Conv3x3<T> {
         if weight.len() != cout * cin * 9 || bias.len() != cout {
             return None;
         }
-        Some(Self { cin, cout, weight, bias, cache: Default::default() })
+        Some(Self {
+            cin,
+            cout,
+            weight,
+            bias,
+            cache: Default::default(),
+        })
     }
 
     /// Input channels.
@@ -103,7 +109,11 @@ impl<T: Real> Conv3x3<T> {
         relu: bool,
         scratch: &mut Scratch<T>,
     ) {
-        let epi = if relu { Epilogue::BiasRelu(&self.bias) } else { Epilogue::Bias(&self.bias) };
+        let epi = if relu {
+            Epilogue::BiasRelu(&self.bias)
+        } else {
+            Epilogue::Bias(&self.bias)
+        };
         winograd::conv(x, h, w, self.filters(kind, false), out, epi, scratch);
     }
 
@@ -137,7 +147,11 @@ impl<T: Real> Conv3x3<T> {
 /// The tile kind the fast path uses at a given feature-map size: F(4×4) where the map is large
 /// enough that its 4× saving is not eaten by tile padding and by the larger filter transforms.
 pub fn kind_for(h: usize, w: usize) -> WinogradKind {
-    if h.min(w) >= 32 { WinogradKind::F4 } else { WinogradKind::F2 }
+    if h.min(w) >= 32 {
+        WinogradKind::F4
+    } else {
+        WinogradKind::F2
+    }
 }
 
 /// Slow direct forward convolution (plain loops), the reference for tests.
@@ -153,9 +167,11 @@ pub fn direct_forward<T: Real>(x: &Tensor<T>, weight: &[T], bias: &[T], cout: us
                 for c in 0..cin {
                     for r in 0..3 {
                         for q in 0..3 {
-                            let (yy, xx) = (i as isize + r as isize - 1, j as isize + q as isize - 1);
+                            let (yy, xx) =
+                                (i as isize + r as isize - 1, j as isize + q as isize - 1);
                             if yy >= 0 && xx >= 0 && (yy as usize) < h && (xx as usize) < w {
-                                s += weight[((k * cin + c) * 3 + r) * 3 + q] * x.at(c, yy as usize, xx as usize);
+                                s += weight[((k * cin + c) * 3 + r) * 3 + q]
+                                    * x.at(c, yy as usize, xx as usize);
                             }
                         }
                     }
@@ -179,7 +195,8 @@ pub fn direct_input_grad<T: Real>(dy: &Tensor<T>, weight: &[T], cin: usize) -> T
                 for c in 0..cin {
                     for r in 0..3 {
                         for q in 0..3 {
-                            let (yy, xx) = (i as isize + r as isize - 1, j as isize + q as isize - 1);
+                            let (yy, xx) =
+                                (i as isize + r as isize - 1, j as isize + q as isize - 1);
                             if yy >= 0 && xx >= 0 && (yy as usize) < h && (xx as usize) < w {
                                 dx.data[(c * h + yy as usize) * w + xx as usize] +=
                                     weight[((k * cin + c) * 3 + r) * 3 + q] * g;
@@ -224,7 +241,12 @@ mod tests {
         let l = layer(cin, cout, 4);
         let x = rand_tensor(cin, h, w, 5);
         let dy = rand_tensor(cout, h, w, 6);
-        let f = |x: &Tensor<f64>| dot(&dy.data, &direct_forward(x, l.weight(), l.bias(), cout).data);
+        let f = |x: &Tensor<f64>| {
+            dot(
+                &dy.data,
+                &direct_forward(x, l.weight(), l.bias(), cout).data,
+            )
+        };
         let dx = direct_input_grad(&dy, l.weight(), cin);
         let eps = 1e-6;
         for i in 0..x.data.len() {
@@ -232,17 +254,31 @@ mod tests {
             xp.data[i] += eps;
             xm.data[i] -= eps;
             let fd = (f(&xp) - f(&xm)) / (2.0 * eps);
-            assert!((fd - dx.data[i]).abs() <= 1e-5 * fd.abs().max(1.0), "entry {i}: {fd} vs {}", dx.data[i]);
+            assert!(
+                (fd - dx.data[i]).abs() <= 1e-5 * fd.abs().max(1.0),
+                "entry {i}: {fd} vs {}",
+                dx.data[i]
+            );
         }
     }
 
-    fn check_winograd_matches_direct(kind: WinogradKind, cin: usize, cout: usize, h: usize, w: usize, threads: usize) {
+    fn check_winograd_matches_direct(
+        kind: WinogradKind,
+        cin: usize,
+        cout: usize,
+        h: usize,
+        w: usize,
+        threads: usize,
+    ) {
         let l = layer(cin, cout, 7);
         let x = rand_tensor(cin, h, w, 8);
         let dy = rand_tensor(cout, h, w, 9);
         let want = direct_forward(&x, l.weight(), l.bias(), cout);
         let want_dx = direct_input_grad(&dy, l.weight(), cin);
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
         pool.install(|| {
             for chunk in [None, Some(1), Some(5)] {
                 let mut s = Scratch::new();
@@ -250,11 +286,17 @@ mod tests {
                 let mut y = vec![0.0; cout * h * w];
                 l.forward(kind, &x.data, h, w, &mut y, false, &mut s);
                 let e = max_rel_err(&y, &want.data);
-                assert!(e < 1e-10, "{kind:?} forward {cin}->{cout} {h}x{w} chunk {chunk:?}: {e}");
+                assert!(
+                    e < 1e-10,
+                    "{kind:?} forward {cin}->{cout} {h}x{w} chunk {chunk:?}: {e}"
+                );
                 let mut dx = vec![0.0; cin * h * w];
                 l.input_grad(kind, &dy.data, h, w, &mut dx, None, &mut s);
                 let e = max_rel_err(&dx, &want_dx.data);
-                assert!(e < 1e-10, "{kind:?} input grad {h}x{w} chunk {chunk:?}: {e}");
+                assert!(
+                    e < 1e-10,
+                    "{kind:?} input grad {h}x{w} chunk {chunk:?}: {e}"
+                );
             }
         });
     }
@@ -309,8 +351,18 @@ mod tests {
         // VGG-like magnitudes: 64 channels, He-scaled weights, inputs in [0, 1].
         let (cin, cout, h, w) = (64, 32, 20, 20);
         let bound = (6.0 / (cin as f64 * 9.0)).sqrt();
-        let l64 = Conv3x3::new(cin, cout, rand_vec(cout * cin * 9, 14, bound), rand_vec(cout, 15, 0.1)).expect("shapes");
-        let x64 = rand_tensor::<f64>(cin, h, w, 16).data.iter().map(|v| 0.5 + 0.5 * v).collect::<Vec<_>>();
+        let l64 = Conv3x3::new(
+            cin,
+            cout,
+            rand_vec(cout * cin * 9, 14, bound),
+            rand_vec(cout, 15, 0.1),
+        )
+        .expect("shapes");
+        let x64 = rand_tensor::<f64>(cin, h, w, 16)
+            .data
+            .iter()
+            .map(|v| 0.5 + 0.5 * v)
+            .collect::<Vec<_>>();
         let x64 = Tensor::from_vec(cin, h, w, x64);
         let want = direct_forward(&x64, l64.weight(), l64.bias(), cout);
         let l32: Conv3x3<f32> = l64.cast();

@@ -13,22 +13,42 @@ pub fn forward<T: Real>(f: &[T], c: usize, n: usize, scale: T, g: &mut [T]) {
     assert_eq!(f.len(), c * n, "Gram input does not match its shape");
     assert_eq!(g.len(), c * c, "Gram output does not match its shape");
     let fl = Layout::row_major(c, n);
-    let k = if n == 0 { T::zero() } else { scale / T::c(n as f64) };
+    let k = if n == 0 {
+        T::zero()
+    } else {
+        scale / T::c(n as f64)
+    };
     matmul(g, Layout::row_major(c, c), f, fl, f, fl.t(), false, k);
 }
 
 /// `df = (scale / n) · (dg + dgᵀ) · F` (or `df +=` that when `accumulate`).
-pub fn backward<T: Real>(f: &[T], c: usize, n: usize, scale: T, dg: &[T], df: &mut [T], accumulate: bool) {
+pub fn backward<T: Real>(
+    f: &[T],
+    c: usize,
+    n: usize,
+    scale: T,
+    dg: &[T],
+    df: &mut [T],
+    accumulate: bool,
+) {
     assert_eq!(f.len(), c * n, "Gram input does not match its shape");
     assert_eq!(dg.len(), c * c, "Gram gradient does not match its shape");
-    assert_eq!(df.len(), c * n, "Gram input gradient does not match its shape");
+    assert_eq!(
+        df.len(),
+        c * n,
+        "Gram input gradient does not match its shape"
+    );
     let mut sym = vec![T::zero(); c * c];
     for i in 0..c {
         for j in 0..c {
             sym[i * c + j] = dg[i * c + j] + dg[j * c + i];
         }
     }
-    let k = if n == 0 { T::zero() } else { scale / T::c(n as f64) };
+    let k = if n == 0 {
+        T::zero()
+    } else {
+        scale / T::c(n as f64)
+    };
     let fl = Layout::row_major(c, n);
     matmul(df, fl, &sym, Layout::row_major(c, c), f, fl, accumulate, k);
 }

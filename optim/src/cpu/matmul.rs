@@ -22,7 +22,12 @@ pub(crate) struct Layout {
 impl Layout {
     /// A row-major `rows × cols` matrix.
     pub fn row_major(rows: usize, cols: usize) -> Self {
-        Self { rows, cols, rs: cols, cs: 1 }
+        Self {
+            rows,
+            cols,
+            rs: cols,
+            cs: 1,
+        }
     }
 
     /// One past the largest offset the matrix touches (0 when empty).
@@ -36,7 +41,12 @@ impl Layout {
 
     /// The transposed view of the same storage.
     pub fn t(self) -> Self {
-        Self { rows: self.cols, cols: self.rows, rs: self.cs, cs: self.rs }
+        Self {
+            rows: self.cols,
+            cols: self.rows,
+            rs: self.cs,
+            cs: self.rs,
+        }
     }
 }
 
@@ -44,6 +54,7 @@ impl Layout {
 ///
 /// Panics if a layout does not fit its slice or the shapes do not chain: both are bugs in
 /// this crate, never consequences of user input.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn matmul<T: Real>(
     dst: &mut [T],
     dl: Layout,
@@ -57,7 +68,18 @@ pub(crate) fn matmul<T: Real>(
     assert!(dl.extent() <= dst.len() && al.extent() <= a.len() && bl.extent() <= b.len());
     // SAFETY: the three extents were just checked against their slices; `dst` is borrowed
     // mutably, so it cannot alias `a` or `b`.
-    unsafe { matmul_raw(dst.as_mut_ptr(), dl, a.as_ptr(), al, b.as_ptr(), bl, accumulate, scale) }
+    unsafe {
+        matmul_raw(
+            dst.as_mut_ptr(),
+            dl,
+            a.as_ptr(),
+            al,
+            b.as_ptr(),
+            bl,
+            accumulate,
+            scale,
+        )
+    }
 }
 
 /// The unchecked core of [`matmul`], for callers that run several products into disjoint
@@ -121,6 +143,13 @@ pub(crate) unsafe fn matmul_raw<T: Real>(
 /// A raw pointer that may cross threads; users promise disjoint access.
 #[derive(Clone, Copy)]
 pub(crate) struct SendPtr<T>(pub *mut T);
+
+impl<T> SendPtr<T> {
+    /// The pointer (a method, so closures capture the whole `Send` wrapper).
+    pub fn get(self) -> *mut T {
+        self.0
+    }
+}
 // SAFETY: only used for writes to disjoint elements from different threads (see users).
 unsafe impl<T: Send> Send for SendPtr<T> {}
 // SAFETY: as above.
@@ -136,9 +165,19 @@ mod tests {
         let a: Vec<f64> = (0..m * k).map(|i| (i as f64 * 0.37).sin()).collect();
         let b: Vec<f64> = (0..k * n).map(|i| (i as f64 * 0.91).cos()).collect();
         // a is stored column-major, b row-major, dst column-major.
-        let al = Layout { rows: m, cols: k, rs: 1, cs: m };
+        let al = Layout {
+            rows: m,
+            cols: k,
+            rs: 1,
+            cs: m,
+        };
         let bl = Layout::row_major(k, n);
-        let dl = Layout { rows: m, cols: n, rs: 1, cs: m };
+        let dl = Layout {
+            rows: m,
+            cols: n,
+            rs: 1,
+            cs: m,
+        };
         let mut d = vec![1.0; m * n];
         matmul(&mut d, dl, &a, al, &b, bl, true, 2.0);
         for i in 0..m {

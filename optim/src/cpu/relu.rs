@@ -9,19 +9,26 @@ use swatch_core::Real;
 
 /// `x ← max(x, 0)`.
 pub fn forward_in_place<T: Real>(x: &mut [T]) {
-    x.par_chunks_mut(1 << 14).for_each(|c| c.iter_mut().for_each(|v| *v = v.max(T::zero())));
+    x.par_chunks_mut(1 << 14)
+        .for_each(|c| c.iter_mut().for_each(|v| *v = v.max(T::zero())));
 }
 
 /// `grad ← grad · [y > 0]`, where `y` is the ReLU's output.
 pub fn backward_in_place<T: Real>(y: &[T], grad: &mut [T]) {
-    assert_eq!(y.len(), grad.len(), "ReLU gradient does not match its activation");
-    grad.par_chunks_mut(1 << 14).zip(y.par_chunks(1 << 14)).for_each(|(g, y)| {
-        g.iter_mut().zip(y).for_each(|(g, y)| {
-            if *y <= T::zero() {
-                *g = T::zero();
-            }
-        })
-    });
+    assert_eq!(
+        y.len(),
+        grad.len(),
+        "ReLU gradient does not match its activation"
+    );
+    grad.par_chunks_mut(1 << 14)
+        .zip(y.par_chunks(1 << 14))
+        .for_each(|(g, y)| {
+            g.iter_mut().zip(y).for_each(|(g, y)| {
+                if *y <= T::zero() {
+                    *g = T::zero();
+                }
+            })
+        });
 }
 
 #[cfg(test)]
@@ -32,7 +39,10 @@ mod tests {
     #[test]
     fn relu_backward_matches_central_finite_differences() {
         // Keep entries away from the kink so that the central difference is exact.
-        let x: Vec<f64> = rand_vec::<f64>(40, 1, 1.0).iter().map(|v| if v.abs() < 0.1 { 0.5 } else { *v }).collect();
+        let x: Vec<f64> = rand_vec::<f64>(40, 1, 1.0)
+            .iter()
+            .map(|v| if v.abs() < 0.1 { 0.5 } else { *v })
+            .collect();
         let dy: Vec<f64> = rand_vec(40, 2, 1.0);
         let f = |x: &[f64]| {
             let mut y = x.to_vec();

@@ -11,7 +11,11 @@ use swatch_core::{Real, Tensor};
 fn taps(n: usize, d: usize) -> Vec<(usize, usize, f64)> {
     (0..d)
         .map(|o| {
-            let u = if d <= 1 || n <= 1 { 0.0 } else { o as f64 * (n - 1) as f64 / (d - 1) as f64 };
+            let u = if d <= 1 || n <= 1 {
+                0.0
+            } else {
+                o as f64 * (n - 1) as f64 / (d - 1) as f64
+            };
             let i0 = (u.floor() as usize).min(n.saturating_sub(1));
             let i1 = (i0 + 1).min(n.saturating_sub(1));
             (i0, i1, u - i0 as f64)
@@ -97,7 +101,14 @@ mod tests {
     #[test]
     fn resizing_a_linear_ramp_samples_it_exactly() {
         let (h, w) = (11, 6);
-        let x = Tensor::from_vec(1, h, w, (0..h * w).map(|i| (i / w) as f64 * 2.0 + (i % w) as f64).collect());
+        let x = Tensor::from_vec(
+            1,
+            h,
+            w,
+            (0..h * w)
+                .map(|i| (i / w) as f64 * 2.0 + (i % w) as f64)
+                .collect(),
+        );
         let y = forward(&x, 5);
         for o in 0..5 {
             for k in 0..5 {
@@ -114,7 +125,12 @@ mod tests {
         let dy = rand_tensor::<f64>(c, d, d, 3);
         let f = |v: &[f64]| {
             let t = Tensor::from_vec(c, h, w, v.to_vec());
-            forward(&t, d).data.iter().zip(&dy.data).map(|(a, b)| a * b).sum::<f64>()
+            forward(&t, d)
+                .data
+                .iter()
+                .zip(&dy.data)
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
         };
         let g = adjoint(&dy, h, w);
         check_all_entries(&f, &x.data, &g.data, 1e-8);

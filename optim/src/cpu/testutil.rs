@@ -6,7 +6,9 @@ use swatch_core::{Real, Tensor};
 /// `n` values uniform in `[−scale, scale]`, from a seed.
 pub fn rand_vec<T: Real>(n: usize, seed: u64, scale: f64) -> Vec<T> {
     let mut rng = StdRng::seed_from_u64(seed);
-    (0..n).map(|_| T::c(rng.random_range(-scale..=scale))).collect()
+    (0..n)
+        .map(|_| T::c(rng.random_range(-scale..=scale)))
+        .collect()
 }
 
 /// A tensor of values uniform in `[−1, 1]`.
@@ -23,12 +25,22 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 pub fn max_rel_err(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
 }
 
 /// Checks `grad` (the claimed gradient of `f` at `x`) against central differences along a
 /// few random directions: `(f(x + εd) − f(x − εd)) / 2ε ≈ <grad, d>`.
-pub fn check_directional(f: &dyn Fn(&[f64]) -> f64, x: &[f64], grad: &[f64], dirs: usize, seed: u64, tol: f64) {
+pub fn check_directional(
+    f: &dyn Fn(&[f64]) -> f64,
+    x: &[f64],
+    grad: &[f64],
+    dirs: usize,
+    seed: u64,
+    tol: f64,
+) {
     let eps = 1e-6;
     for k in 0..dirs {
         let d: Vec<f64> = rand_vec(x.len(), seed + k as u64, 1.0);
@@ -37,7 +49,10 @@ pub fn check_directional(f: &dyn Fn(&[f64]) -> f64, x: &[f64], grad: &[f64], dir
         let fd = (f(&xp) - f(&xm)) / (2.0 * eps);
         let an = dot(grad, &d);
         let err = (fd - an).abs() / fd.abs().max(an.abs()).max(1e-12);
-        assert!(err < tol, "direction {k}: finite difference {fd} vs analytic {an} (rel {err:e})");
+        assert!(
+            err < tol,
+            "direction {k}: finite difference {fd} vs analytic {an} (rel {err:e})"
+        );
     }
 }
 
@@ -52,6 +67,10 @@ pub fn check_all_entries(f: &dyn Fn(&[f64]) -> f64, x: &[f64], grad: &[f64], tol
         xm[i] -= eps;
         let fd = (f(&xp) - f(&xm)) / (2.0 * eps);
         let err = (fd - grad[i]).abs() / scale;
-        assert!(err < tol, "entry {i}: finite difference {fd} vs analytic {} (rel {err:e})", grad[i]);
+        assert!(
+            err < tol,
+            "entry {i}: finite difference {fd} vs analytic {} (rel {err:e})",
+            grad[i]
+        );
     }
 }

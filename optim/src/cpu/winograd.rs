@@ -17,6 +17,10 @@
 //! over the α² products, over output channels). The split depends only on the layer shape and
 //! the thread count, so results are reproducible for a given thread count.
 
+// The tile kernels index small constant-size arrays by position on purpose: the loops unroll
+// and the indices make the transforms readable.
+#![allow(clippy::needless_range_loop)]
+
 use rayon::prelude::*;
 use swatch_core::Real;
 
@@ -142,7 +146,12 @@ impl Tile for F4 {
         let b = v[1] - v[2];
         let c = v[3] + v[4];
         let d = v[3] - v[4];
-        [v[0] + a + c, b + two * d, a + four * c, b + eight * d + v[5]]
+        [
+            v[0] + a + c,
+            b + two * d,
+            a + four * c,
+            b + eight * d + v[5],
+        ]
     }
 }
 
@@ -159,7 +168,11 @@ pub struct Filters<T> {
 impl<T: Real> Filters<T> {
     /// Transforms the filters `weight` (`[cout][cin][3][3]`) of a forward convolution.
     pub fn forward(kind: WinogradKind, weight: &[T], cout: usize, cin: usize) -> Self {
-        assert_eq!(weight.len(), cout * cin * 9, "filter bank size does not match its shape");
+        assert_eq!(
+            weight.len(),
+            cout * cin * 9,
+            "filter bank size does not match its shape"
+        );
         Self::build(kind, cout, cin, |o, i, rs| weight[(o * cin + i) * 9 + rs])
     }
 
@@ -167,12 +180,23 @@ impl<T: Real> Filters<T> {
     /// convolution `weight` (`[cout][cin][3][3]`) to its input gradient: each 3×3 filter is
     /// rotated by 180° and input and output channels trade places.
     pub fn input_gradient(kind: WinogradKind, weight: &[T], cout: usize, cin: usize) -> Self {
-        assert_eq!(weight.len(), cout * cin * 9, "filter bank size does not match its shape");
-        Self::build(kind, cin, cout, |o, i, rs| weight[(i * cin + o) * 9 + 8 - rs])
+        assert_eq!(
+            weight.len(),
+            cout * cin * 9,
+            "filter bank size does not match its shape"
+        );
+        Self::build(kind, cin, cout, |o, i, rs| {
+            weight[(i * cin + o) * 9 + 8 - rs]
+        })
     }
 
     /// `U_ξ[o][i] = Σ_{r,s} G[x][r] · G[y][s] · g(o, i, 3r + s)` for ξ = (x, y), in f64.
-    fn build(kind: WinogradKind, cout: usize, cin: usize, g: impl Fn(usize, usize, usize) -> T + Sync) -> Self {
+    fn build(
+        kind: WinogradKind,
+        cout: usize,
+        cin: usize,
+        g: impl Fn(usize, usize, usize) -> T + Sync,
+    ) -> Self {
         let gm = match kind {
             WinogradKind::F2 => F2::G,
             WinogradKind::F4 => F4::G,
@@ -180,13 +204,15 @@ impl<T: Real> Filters<T> {
         let a = kind.alpha();
         // Filters regrouped as wt[o][rs][i] so the inner loop runs over contiguous i.
         let mut wt = vec![0.0f64; cout * 9 * cin];
-        wt.par_chunks_mut(9 * cin.max(1)).enumerate().for_each(|(o, blk)| {
-            for rs in 0..9 {
-                for i in 0..cin {
-                    blk[rs * cin + i] = g(o, i, rs).f64();
+        wt.par_chunks_mut(9 * cin.max(1))
+            .enumerate()
+            .for_each(|(o, blk)| {
+                for rs in 0..9 {
+                    for i in 0..cin {
+                        blk[rs * cin + i] = g(o, i, rs).f64();
+                    }
                 }
-            }
-        });
+            });
         let mut u = vec![T::zero(); a * a * cout * cin];
         let n = (cout * cin).max(1);
         u.par_chunks_mut(n).enumerate().for_each(|(xi, ub)| {
@@ -204,7 +230,10 @@ impl<T: Real> Filters<T> {
                         acc.iter_mut().zip(src).for_each(|(a, s)| *a += c * s);
                     }
                 }
-                ub[o * cin..(o + 1) * cin].iter_mut().zip(&acc).for_each(|(d, s)| *d = T::c(*s));
+                ub[o * cin..(o + 1) * cin]
+                    .iter_mut()
+                    .zip(&acc)
+                    .for_each(|(d, s)| *d = T::c(*s));
             }
         });
         Self { kind, cout, cin, u }
@@ -268,7 +297,10 @@ struct TaskBufs<T> {
 impl<T: Real> Scratch<T> {
     /// Empty buffers; they grow on first use.
     pub fn new() -> Self {
-        Self { tasks: Vec::new(), chunk_tiles: None }
+        Self {
+            tasks: Vec::new(),
+            chunk_tiles: None,
+        }
     }
 
     /// Overrides the number of tiles a band task transforms at once (default: chosen so the
@@ -300,8 +332,16 @@ pub fn conv<T: Real>(
     epi: Epilogue<'_, T>,
     scratch: &mut Scratch<T>,
 ) {
-    assert_eq!(x.len(), f.cin * h * w, "convolution input does not match its shape");
-    assert_eq!(out.len(), f.cout * h * w, "convolution output does not match its shape");
+    assert_eq!(
+        x.len(),
+        f.cin * h * w,
+        "convolution input does not match its shape"
+    );
+    assert_eq!(
+        out.len(),
+        f.cout * h * w,
+        "convolution output does not match its shape"
+    );
     match epi {
         Epilogue::Bias(b) | Epilogue::BiasRelu(b) => assert_eq!(b.len(), f.cout),
         Epilogue::ReluMask(mk) => assert_eq!(mk.len(), out.len()),
@@ -326,7 +366,13 @@ struct Geom {
     cout: usize,
 }
 
-fn chan_epi<'a, T: Real>(epi: Epilogue<'a, T>, k: usize, plane: usize, y0: usize, w: usize) -> ChanEpi<'a, T> {
+fn chan_epi<'a, T: Real>(
+    epi: Epilogue<'a, T>,
+    k: usize,
+    plane: usize,
+    y0: usize,
+    w: usize,
+) -> ChanEpi<'a, T> {
     match epi {
         Epilogue::Plain => ChanEpi::Plain,
         Epilogue::Bias(b) => ChanEpi::Bias(b[k]),
@@ -346,17 +392,28 @@ fn conv_tiles<T: Real, W: Tile>(
 ) {
     let (m, a2) = (W::M, W::A * W::A);
     let (th, tw) = (h.div_ceil(m), w.div_ceil(m));
-    let g = Geom { h, w, tw, cin: f.cin, cout: f.cout };
+    let g = Geom {
+        h,
+        w,
+        tw,
+        cin: f.cin,
+        cout: f.cout,
+    };
     let plane = h * w;
     let threads = rayon::current_num_threads().max(1);
-    let chunk_tiles = scratch.chunk_tiles.unwrap_or_else(|| default_chunk_tiles::<T>(f.kind, f.cin, f.cout));
+    let chunk_tiles = scratch
+        .chunk_tiles
+        .unwrap_or_else(|| default_chunk_tiles::<T>(f.kind, f.cin, f.cout));
     let rows_per_chunk = chunk_tiles.div_ceil(tw).max(1);
 
     if threads == 1 || th >= threads * rows_per_chunk {
         // Band mode: each task owns a band of tile rows and every output row in it.
         let tasks = threads.min(th);
-        let bounds: Vec<(usize, usize)> = (0..tasks).map(|b| (th * b / tasks, th * (b + 1) / tasks)).collect();
-        let mut pieces: Vec<Vec<&mut [T]>> = (0..tasks).map(|_| Vec::with_capacity(f.cout)).collect();
+        let bounds: Vec<(usize, usize)> = (0..tasks)
+            .map(|b| (th * b / tasks, th * (b + 1) / tasks))
+            .collect();
+        let mut pieces: Vec<Vec<&mut [T]>> =
+            (0..tasks).map(|_| Vec::with_capacity(f.cout)).collect();
         for pl in out.chunks_mut(plane) {
             let mut rest = pl;
             for (b, &(_, t1)) in bounds.iter().enumerate() {
@@ -370,15 +427,16 @@ fn conv_tiles<T: Real, W: Tile>(
         if scratch.tasks.len() < tasks {
             scratch.tasks.resize_with(tasks, TaskBufs::default);
         }
-        let work = |(pieces, bufs, &(t0, t1)): (Vec<&mut [T]>, &mut TaskBufs<T>, &(usize, usize))| {
-            let mut pieces = pieces;
-            let mut ty = t0;
-            while ty < t1 {
-                let ty1 = (ty + rows_per_chunk).min(t1);
-                chunk::<T, W>(x, g, ty, ty1, t0, f, &mut pieces, epi, bufs);
-                ty = ty1;
-            }
-        };
+        let work =
+            |(pieces, bufs, &(t0, t1)): (Vec<&mut [T]>, &mut TaskBufs<T>, &(usize, usize))| {
+                let mut pieces = pieces;
+                let mut ty = t0;
+                while ty < t1 {
+                    let ty1 = (ty + rows_per_chunk).min(t1);
+                    chunk::<T, W>(x, g, ty, ty1, t0, f, &mut pieces, epi, bufs);
+                    ty = ty1;
+                }
+            };
         if tasks == 1 {
             let p = pieces.pop().unwrap_or_default();
             work((p, &mut scratch.tasks[0], &bounds[0]));
@@ -400,16 +458,20 @@ fn conv_tiles<T: Real, W: Tile>(
     let bufs = &mut scratch.tasks[0];
     bufs.v.resize(f.cin * a2 * pl, T::zero());
     bufs.m.resize(f.cout * a2 * pl, T::zero());
-    bufs.v.par_chunks_mut(a2 * pl).enumerate().for_each_init(Vec::new, |ph, (ci, dst)| {
-        input_transform::<T, W>(&x[ci * plane..(ci + 1) * plane], g, 0, th, dst, ph);
-    });
+    bufs.v
+        .par_chunks_mut(a2 * pl)
+        .enumerate()
+        .for_each_init(Vec::new, |ph, (ci, dst)| {
+            input_transform::<T, W>(&x[ci * plane..(ci + 1) * plane], g, 0, th, dst, ph);
+        });
     products::<T, W>(&mut bufs.m, &bufs.v, f, pl, true);
-    bufs.m.par_chunks(a2 * pl).zip(out.par_chunks_mut(plane)).enumerate().for_each_init(
-        Vec::new,
-        |orow, (k, (src, dst))| {
+    bufs.m
+        .par_chunks(a2 * pl)
+        .zip(out.par_chunks_mut(plane))
+        .enumerate()
+        .for_each_init(Vec::new, |orow, (k, (src, dst))| {
             output_transform::<T, W>(src, g, 0, th, dst, chan_epi(epi, k, plane, 0, w), orow);
-        },
-    );
+        });
 }
 
 /// One chunk of tile rows `ty0..ty1` of a band that starts at tile row `band0`.
@@ -431,14 +493,29 @@ fn chunk<T: Real, W: Tile>(
     bufs.v.resize(g.cin * a2 * pl, T::zero());
     bufs.m.resize(g.cout * a2 * pl, T::zero());
     for (ci, dst) in bufs.v.chunks_mut(a2 * pl).enumerate() {
-        input_transform::<T, W>(&x[ci * plane..(ci + 1) * plane], g, ty0, ty1, dst, &mut bufs.ph);
+        input_transform::<T, W>(
+            &x[ci * plane..(ci + 1) * plane],
+            g,
+            ty0,
+            ty1,
+            dst,
+            &mut bufs.ph,
+        );
     }
     products::<T, W>(&mut bufs.m, &bufs.v, f, pl, false);
     let y0 = ty0 * m;
     let off = (y0 - band0 * m) * g.w;
     for (k, (src, piece)) in bufs.m.chunks(a2 * pl).zip(pieces.iter_mut()).enumerate() {
         let dst = &mut piece[off..];
-        output_transform::<T, W>(src, g, ty0, ty1, dst, chan_epi(epi, k, plane, y0, g.w), &mut bufs.orow);
+        output_transform::<T, W>(
+            src,
+            g,
+            ty0,
+            ty1,
+            dst,
+            chan_epi(epi, k, plane, y0, g.w),
+            &mut bufs.orow,
+        );
     }
 }
 
@@ -446,25 +523,61 @@ fn chunk<T: Real, W: Tile>(
 fn products<T: Real, W: Tile>(mbuf: &mut [T], v: &[T], f: &Filters<T>, pl: usize, parallel: bool) {
     let a2 = W::A * W::A;
     let (cin, cout) = (f.cin, f.cout);
-    let dl = Layout { rows: pl, cols: cout, rs: 1, cs: a2 * pl };
-    let vl = Layout { rows: pl, cols: cin, rs: 1, cs: a2 * pl };
-    let ul = Layout { rows: cin, cols: cout, rs: 1, cs: cin };
-    assert!(mbuf.len() >= cout * a2 * pl && v.len() >= cin * a2 * pl && f.u.len() == a2 * cout * cin);
+    let dl = Layout {
+        rows: pl,
+        cols: cout,
+        rs: 1,
+        cs: a2 * pl,
+    };
+    let vl = Layout {
+        rows: pl,
+        cols: cin,
+        rs: 1,
+        cs: a2 * pl,
+    };
+    let ul = Layout {
+        rows: cin,
+        cols: cout,
+        rs: 1,
+        cs: cin,
+    };
+    assert!(
+        mbuf.len() >= cout * a2 * pl && v.len() >= cin * a2 * pl && f.u.len() == a2 * cout * cin
+    );
     if !parallel {
         for xi in 0..a2 {
             let u = &f.u[xi * cout * cin..(xi + 1) * cout * cin];
-            matmul(&mut mbuf[xi * pl..], dl, &v[xi * pl..], vl, u, ul, false, T::one());
+            matmul(
+                &mut mbuf[xi * pl..],
+                dl,
+                &v[xi * pl..],
+                vl,
+                u,
+                ul,
+                false,
+                T::one(),
+            );
         }
         return;
     }
     let mp = SendPtr(mbuf.as_mut_ptr());
     (0..a2).into_par_iter().for_each(|xi| {
-        let mp = mp;
         let u = &f.u[xi * cout * cin..(xi + 1) * cout * cin];
         // SAFETY: product ξ writes exactly the elements `k·α²·P + ξ·P + p`, disjoint from every
         // other ξ, and all of them lie inside `mbuf` (length checked above); `v` and `u` are
         // only read.
-        unsafe { matmul_raw(mp.0.add(xi * pl), dl, v[xi * pl..].as_ptr(), vl, u.as_ptr(), ul, false, T::one()) };
+        unsafe {
+            matmul_raw(
+                mp.get().add(xi * pl),
+                dl,
+                v[xi * pl..].as_ptr(),
+                vl,
+                u.as_ptr(),
+                ul,
+                false,
+                T::one(),
+            )
+        };
     });
 }
 
@@ -478,7 +591,14 @@ fn input_transform<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1: usiz
 /// `tx` reads `ph[j mod m][tx + j / m]` contiguously) and transformed along x into
 /// `hb[row][ν][tx]`; then columns of α such rows are transformed along y into `dst`.
 #[inline(always)]
-fn input_transform_body<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1: usize, dst: &mut [T], tmp: &mut Vec<T>) {
+fn input_transform_body<T: Real, W: Tile>(
+    plane: &[T],
+    g: Geom,
+    ty0: usize,
+    ty1: usize,
+    dst: &mut [T],
+    tmp: &mut Vec<T>,
+) {
     let (m, a) = (W::M, W::A);
     let (h, w, tw) = (g.h, g.w, g.tw);
     let nt = ty1 - ty0;
@@ -510,7 +630,11 @@ fn input_transform_body<T: Real, W: Tile>(plane: &[T], g: Geom, ty0: usize, ty1:
         for t in std::iter::once(0).chain(t_hi..pw) {
             for q in 0..m {
                 let xp = t * m + q;
-                ph[q * pw + t] = if xp >= 1 && xp <= w { row[xp - 1] } else { T::zero() };
+                ph[q * pw + t] = if xp >= 1 && xp <= w {
+                    row[xp - 1]
+                } else {
+                    T::zero()
+                };
             }
         }
         let (php, hp) = (ph.as_ptr(), hrow.as_mut_ptr());
@@ -629,7 +753,13 @@ fn output_transform_body<T: Real, W: Tile>(
 /// Writes one output row from its m phase rows (`q[b][tx]` is column `tx·m + b`), applying
 /// the epilogue.
 #[inline(always)]
-fn store_row<T: Real, W: Tile>(d: &mut [T], q: &[T], tw: usize, epi: ChanEpi<'_, T>, mask: Option<&[T]>) {
+fn store_row<T: Real, W: Tile>(
+    d: &mut [T],
+    q: &[T],
+    tw: usize,
+    epi: ChanEpi<'_, T>,
+    mask: Option<&[T]>,
+) {
     let m = W::M;
     let w = d.len();
     assert!(q.len() >= m * tw && tw * m >= w);
@@ -641,7 +771,11 @@ fn store_row<T: Real, W: Tile>(d: &mut [T], q: &[T], tw: usize, epi: ChanEpi<'_,
     let zero = T::zero();
     match (epi, mask) {
         (ChanEpi::Mask(_), Some(mk)) => {
-            for (tx, (ch, mc)) in d[..full].chunks_exact_mut(m).zip(mk[..full].chunks_exact(m)).enumerate() {
+            for (tx, (ch, mc)) in d[..full]
+                .chunks_exact_mut(m)
+                .zip(mk[..full].chunks_exact(m))
+                .enumerate()
+            {
                 for b in 0..m {
                     ch[b] = if mc[b] > zero { at(tx * m + b) } else { zero };
                 }
@@ -688,14 +822,18 @@ mod tests {
     use super::*;
 
     /// Bᵀ and Aᵀ as matrices, to check the hand-written 1-D transforms against.
-    const F2_BT: [f64; 16] = [1., 0., -1., 0., 0., 1., 1., 0., 0., -1., 1., 0., 0., 1., 0., -1.];
+    const F2_BT: [f64; 16] = [
+        1., 0., -1., 0., 0., 1., 1., 0., 0., -1., 1., 0., 0., 1., 0., -1.,
+    ];
     const F2_AT: [f64; 8] = [1., 1., 1., 0., 0., 1., -1., -1.];
     const F4_BT: [f64; 36] = [
-        4., 0., -5., 0., 1., 0., 0., -4., -4., 1., 1., 0., 0., 4., -4., -1., 1., 0., 0., -2., -1., 2., 1., 0.,
-        0., 2., -1., -2., 1., 0., 0., 4., 0., -5., 0., 1.,
+        4., 0., -5., 0., 1., 0., 0., -4., -4., 1., 1., 0., 0., 4., -4., -1., 1., 0., 0., -2., -1.,
+        2., 1., 0., 0., 2., -1., -2., 1., 0., 0., 4., 0., -5., 0., 1.,
     ];
-    const F4_AT: [f64; 24] =
-        [1., 1., 1., 1., 1., 0., 0., 1., -1., 2., -2., 0., 0., 1., 1., 4., 4., 0., 0., 1., -1., 8., -8., 1.];
+    const F4_AT: [f64; 24] = [
+        1., 1., 1., 1., 1., 0., 0., 1., -1., 2., -2., 0., 0., 1., 1., 4., 4., 0., 0., 1., -1., 8.,
+        -8., 1.,
+    ];
 
     fn check_1d<W: Tile>(bt: &[f64], at: &[f64]) {
         let (m, a) = (W::M, W::A);
@@ -717,7 +855,11 @@ mod tests {
             assert!((y[i] - want_at).abs() < 1e-12, "output transform row {i}");
             // F(m, 3) computes the correlation y[i] = Σ_k d[i + k] g[k].
             let corr: f64 = (0..3).map(|k| d[i + k] * g[k]).sum();
-            assert!((y[i] - corr).abs() < 1e-12, "F({m},3) output {i}: {} vs {corr}", y[i]);
+            assert!(
+                (y[i] - corr).abs() < 1e-12,
+                "F({m},3) output {i}: {} vs {corr}",
+                y[i]
+            );
         }
     }
 

@@ -131,7 +131,10 @@ impl Preprocess {
             let (a, b) = (T::c(a), T::c(b));
             let n = image.plane_len();
             let s = &image.data[src * n..(src + 1) * n];
-            out.data[k * n..(k + 1) * n].iter_mut().zip(s).for_each(|(o, x)| *o = a * *x + b);
+            out.data[k * n..(k + 1) * n]
+                .iter_mut()
+                .zip(s)
+                .for_each(|(o, x)| *o = a * *x + b);
         }
     }
 
@@ -175,8 +178,14 @@ pub struct LayerTiming {
 /// One step of the network: a convolution (with its ReLU) or a block's pooling.
 #[derive(Clone, Copy, Debug)]
 enum Node {
-    Conv { layer: usize, block: usize, index: usize },
-    Pool { block: usize },
+    Conv {
+        layer: usize,
+        block: usize,
+        index: usize,
+    },
+    Pool {
+        block: usize,
+    },
 }
 
 /// Activations and buffers of one network evaluation, reused across calls.
@@ -241,8 +250,18 @@ impl<T: Real> VggWorkspace<T> {
 
 impl<T: Real> Vgg<T> {
     /// Assembles a network without checking that the layers chain (the loaders check).
-    pub(crate) fn from_parts(arch: VggArch, preprocess: Preprocess, gram_scale: f64, convs: Vec<Conv3x3<T>>) -> Self {
-        Self { arch, preprocess, gram_scale, convs }
+    pub(crate) fn from_parts(
+        arch: VggArch,
+        preprocess: Preprocess,
+        gram_scale: f64,
+        convs: Vec<Conv3x3<T>>,
+    ) -> Self {
+        Self {
+            arch,
+            preprocess,
+            gram_scale,
+            convs,
+        }
     }
 
     /// A network of random He-uniform filters (`U(±√(6 / 9·cin))`, so activations keep their
@@ -257,13 +276,24 @@ impl<T: Real> Vgg<T> {
             let cout = widths[b].max(1);
             for _ in 0..n {
                 let bound = (6.0 / (9.0 * cin as f64)).sqrt();
-                let w = (0..cout * cin * 9).map(|_| T::c(rng.random_range(-bound..=bound))).collect();
-                let bias = (0..cout).map(|_| T::c(rng.random_range(-0.05..=0.05))).collect();
-                convs.push(Conv3x3::new(cin, cout, w, bias).expect("lengths are built from the shape"));
+                let w = (0..cout * cin * 9)
+                    .map(|_| T::c(rng.random_range(-bound..=bound)))
+                    .collect();
+                let bias = (0..cout)
+                    .map(|_| T::c(rng.random_range(-0.05..=0.05)))
+                    .collect();
+                convs.push(
+                    Conv3x3::new(cin, cout, w, bias).expect("lengths are built from the shape"),
+                );
                 cin = cout;
             }
         }
-        Self { arch, preprocess: Preprocess::Torchvision, gram_scale: 1.0, convs }
+        Self {
+            arch,
+            preprocess: Preprocess::Torchvision,
+            gram_scale: 1.0,
+            convs,
+        }
     }
 
     /// The same network in another scalar type (e.g. f64 for gradient checks).
@@ -309,7 +339,11 @@ impl<T: Real> Vgg<T> {
         let mut layer = 0;
         for (block, n) in self.arch.block_sizes().into_iter().enumerate() {
             for index in 0..n {
-                out.push(Node::Conv { layer, block, index });
+                out.push(Node::Conv {
+                    layer,
+                    block,
+                    index,
+                });
                 layer += 1;
             }
             out.push(Node::Pool { block });
@@ -346,13 +380,20 @@ impl<T: Real> Vgg<T> {
             let input: &[T] = if i == 0 { &x.data } else { &before[i - 1] };
             let out = &mut after[0];
             let (name, flops) = match *node {
-                Node::Conv { layer, block, index } => {
+                Node::Conv {
+                    layer,
+                    block,
+                    index,
+                } => {
                     let conv = &self.convs[layer];
                     assert_eq!(conv.cin(), c, "VGG layers do not chain");
                     c = conv.cout();
                     out.resize(c * h * w, T::zero());
                     conv.forward(kind_for(h, w), input, h, w, out, true, &mut ws.scratch);
-                    (format!("conv{}_{} fwd", block + 1, index + 1), 2.0 * conv.macs(h, w))
+                    (
+                        format!("conv{}_{} fwd", block + 1, index + 1),
+                        2.0 * conv.macs(h, w),
+                    )
                 }
                 Node::Pool { block } => {
                     let (oh, ow) = (avgpool::out_size(h), avgpool::out_size(w));
@@ -364,7 +405,11 @@ impl<T: Real> Vgg<T> {
                 }
             };
             ws.shapes.push((c, h, w));
-            ws.timings.push(LayerTiming { name, seconds: t0.elapsed().as_secs_f64(), direct_flops: flops });
+            ws.timings.push(LayerTiming {
+                name,
+                seconds: t0.elapsed().as_secs_f64(),
+                direct_flops: flops,
+            });
         }
     }
 
@@ -379,14 +424,27 @@ impl<T: Real> Vgg<T> {
         mut tap_grad: impl FnMut(usize, &[T], &mut [T]),
     ) -> &'w Tensor<T> {
         let nodes = self.nodes();
-        assert_eq!(ws.shapes.len(), nodes.len(), "VGG backward needs a forward pass first");
-        let max = ws.fmaps.iter().map(Vec::len).max().unwrap_or(0).max(x.data.len());
+        assert_eq!(
+            ws.shapes.len(),
+            nodes.len(),
+            "VGG backward needs a forward pass first"
+        );
+        let max = ws
+            .fmaps
+            .iter()
+            .map(Vec::len)
+            .max()
+            .unwrap_or(0)
+            .max(x.data.len());
         ws.grad_a.resize(max, T::zero());
         ws.grad_b.resize(max, T::zero());
         let ntaps = ws.taps.len();
         // `cur` holds the gradient w.r.t. the output of node i (w.r.t. the pre-activation when
         // node i is a convolution).
-        let (mut cur, mut next) = (std::mem::take(&mut ws.grad_a), std::mem::take(&mut ws.grad_b));
+        let (mut cur, mut next) = (
+            std::mem::take(&mut ws.grad_a),
+            std::mem::take(&mut ws.grad_b),
+        );
         let last = nodes.len() - 1;
         {
             let n = ws.fmaps[last].len();
@@ -399,10 +457,18 @@ impl<T: Real> Vgg<T> {
         ws.grad_input.data.resize(x.data.len(), T::zero());
         for i in (0..nodes.len()).rev() {
             let t0 = Instant::now();
-            let (in_c, in_h, in_w) = if i == 0 { (x.c, x.h, x.w) } else { ws.shapes[i - 1] };
+            let (in_c, in_h, in_w) = if i == 0 {
+                (x.c, x.h, x.w)
+            } else {
+                ws.shapes[i - 1]
+            };
             let (oc, oh, ow) = ws.shapes[i];
             let n_in = in_c * in_h * in_w;
-            let dst: &mut [T] = if i == 0 { &mut ws.grad_input.data } else { &mut next[..n_in] };
+            let dst: &mut [T] = if i == 0 {
+                &mut ws.grad_input.data
+            } else {
+                &mut next[..n_in]
+            };
             let g = &cur[..oc * oh * ow];
             let (name, flops) = match nodes[i] {
                 Node::Pool { block } => {
@@ -410,14 +476,29 @@ impl<T: Real> Vgg<T> {
                     avgpool::backward(g, in_c, in_h, in_w, dst, Some(&ws.fmaps[i - 1]));
                     (format!("pool{} bwd", block + 1), 0.0)
                 }
-                Node::Conv { layer, block, index } => {
+                Node::Conv {
+                    layer,
+                    block,
+                    index,
+                } => {
                     let conv = &self.convs[layer];
                     let relu_of = match (i, index) {
                         (0, _) | (_, 0) => None,
                         _ => Some(&ws.fmaps[i - 1][..]),
                     };
-                    conv.input_grad(kind_for(in_h, in_w), g, in_h, in_w, dst, relu_of, &mut ws.scratch);
-                    (format!("conv{}_{} bwd", block + 1, index + 1), 2.0 * conv.macs(in_h, in_w))
+                    conv.input_grad(
+                        kind_for(in_h, in_w),
+                        g,
+                        in_h,
+                        in_w,
+                        dst,
+                        relu_of,
+                        &mut ws.scratch,
+                    );
+                    (
+                        format!("conv{}_{} bwd", block + 1, index + 1),
+                        2.0 * conv.macs(in_h, in_w),
+                    )
                 }
             };
             if i > 0 {
@@ -426,7 +507,11 @@ impl<T: Real> Vgg<T> {
                 }
                 std::mem::swap(&mut cur, &mut next);
             }
-            ws.timings.push(LayerTiming { name, seconds: t0.elapsed().as_secs_f64(), direct_flops: flops });
+            ws.timings.push(LayerTiming {
+                name,
+                seconds: t0.elapsed().as_secs_f64(),
+                direct_flops: flops,
+            });
         }
         ws.grad_a = cur;
         ws.grad_b = next;
@@ -441,7 +526,10 @@ mod tests {
 
     #[test]
     fn torchvision_feature_indices_match_the_published_layouts() {
-        assert_eq!(VggArch::Vgg16.conv_indices(), vec![0, 2, 5, 7, 10, 12, 14, 17, 19, 21, 24, 26, 28]);
+        assert_eq!(
+            VggArch::Vgg16.conv_indices(),
+            vec![0, 2, 5, 7, 10, 12, 14, 17, 19, 21, 24, 26, 28]
+        );
         assert_eq!(
             VggArch::Vgg19.conv_indices(),
             vec![0, 2, 5, 7, 10, 12, 14, 16, 19, 21, 23, 25, 28, 30, 32, 34]
@@ -457,10 +545,18 @@ mod tests {
             p.apply(&x, &mut y);
             p.apply(&zero, &mut y0);
             let d = rand_tensor::<f64>(3, 4, 5, 2);
-            let lhs: f64 = d.data.iter().zip(y.data.iter().zip(&y0.data)).map(|(d, (a, b))| d * (a - b)).sum();
+            let lhs: f64 = d
+                .data
+                .iter()
+                .zip(y.data.iter().zip(&y0.data))
+                .map(|(d, (a, b))| d * (a - b))
+                .sum();
             let g = p.backward(&d);
             let rhs: f64 = g.data.iter().zip(&x.data).map(|(a, b)| a * b).sum();
-            assert!((lhs - rhs).abs() < 1e-9 * lhs.abs().max(1.0), "{p:?}: {lhs} vs {rhs}");
+            assert!(
+                (lhs - rhs).abs() < 1e-9 * lhs.abs().max(1.0),
+                "{p:?}: {lhs} vs {rhs}"
+            );
         }
     }
 
@@ -483,14 +579,27 @@ mod tests {
             let x = rand_tensor::<f64>(3, h, w, 6);
             let mut ws = VggWorkspace::new();
             vgg.forward(&x, &mut ws);
-            let weights: Vec<Vec<f64>> = (0..5).map(|i| rand_tensor::<f64>(1, 1, ws.tap(i).0.len(), 10 + i as u64).data).collect();
+            let weights: Vec<Vec<f64>> = (0..5)
+                .map(|i| rand_tensor::<f64>(1, 1, ws.tap(i).0.len(), 10 + i as u64).data)
+                .collect();
             let f = |v: &[f64]| {
                 let mut ws = VggWorkspace::new();
                 vgg.forward(&Tensor::from_vec(3, h, w, v.to_vec()), &mut ws);
-                (0..5).map(|i| ws.tap(i).0.iter().zip(&weights[i]).map(|(a, b)| a * b).sum::<f64>()).sum::<f64>()
+                (0..5)
+                    .map(|i| {
+                        ws.tap(i)
+                            .0
+                            .iter()
+                            .zip(&weights[i])
+                            .map(|(a, b)| a * b)
+                            .sum::<f64>()
+                    })
+                    .sum::<f64>()
             };
             let g = vgg
-                .backward(&x, &mut ws, |i, _, grad| grad.iter_mut().zip(&weights[i]).for_each(|(g, r)| *g += *r))
+                .backward(&x, &mut ws, |i, _, grad| {
+                    grad.iter_mut().zip(&weights[i]).for_each(|(g, r)| *g += *r)
+                })
                 .clone();
             check_directional(&f, &x.data, &g.data, 4, 20, 1e-5);
         }
@@ -504,8 +613,8 @@ mod tests {
         vgg.forward(&x, &mut ws);
         assert_eq!(ws.tap_count(), 5);
         let widths = [4, 8, 8, 8, 8];
-        for i in 0..5 {
-            assert_eq!(ws.tap(i).1, (widths[i], 64 >> (i + 1), 32 >> (i + 1)));
+        for (i, w) in widths.into_iter().enumerate() {
+            assert_eq!(ws.tap(i).1, (w, 64 >> (i + 1), 32 >> (i + 1)));
         }
     }
 }

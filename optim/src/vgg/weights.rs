@@ -41,7 +41,9 @@ pub enum WeightsError {
         source: std::io::Error,
     },
     /// The file is larger than [`MAX_WEIGHTS_BYTES`].
-    #[error("VGG weights file is {bytes} bytes, more than the {MAX_WEIGHTS_BYTES} accepted; {HINT}")]
+    #[error(
+        "VGG weights file is {bytes} bytes, more than the {MAX_WEIGHTS_BYTES} accepted; {HINT}"
+    )]
     TooLarge {
         /// Its size.
         bytes: u64,
@@ -75,30 +77,47 @@ impl Vgg<f32> {
     pub fn load_safetensors(path: impl AsRef<Path>) -> Result<Self, WeightsError> {
         let path = path.as_ref();
         let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound => WeightsError::NotFound { path: path.to_path_buf() },
-            _ => WeightsError::Io { path: path.to_path_buf(), source: e },
+            std::io::ErrorKind::NotFound => WeightsError::NotFound {
+                path: path.to_path_buf(),
+            },
+            _ => WeightsError::Io {
+                path: path.to_path_buf(),
+                source: e,
+            },
         })?;
         if meta.len() > MAX_WEIGHTS_BYTES {
             return Err(WeightsError::TooLarge { bytes: meta.len() });
         }
-        let bytes = std::fs::read(path).map_err(|e| WeightsError::Io { path: path.to_path_buf(), source: e })?;
+        let bytes = std::fs::read(path).map_err(|e| WeightsError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
         Self::from_safetensors_bytes(&bytes)
     }
 
     /// Loads weights from the bytes of a safetensors file.
     pub fn from_safetensors_bytes(bytes: &[u8]) -> Result<Self, WeightsError> {
         if bytes.len() as u64 > MAX_WEIGHTS_BYTES {
-            return Err(WeightsError::TooLarge { bytes: bytes.len() as u64 });
+            return Err(WeightsError::TooLarge {
+                bytes: bytes.len() as u64,
+            });
         }
-        let (_, header) = SafeTensors::read_metadata(bytes).map_err(|e| WeightsError::Format(e.to_string()))?;
-        let st = SafeTensors::deserialize(bytes).map_err(|e| WeightsError::Format(e.to_string()))?;
+        let (_, header) =
+            SafeTensors::read_metadata(bytes).map_err(|e| WeightsError::Format(e.to_string()))?;
+        let st =
+            SafeTensors::deserialize(bytes).map_err(|e| WeightsError::Format(e.to_string()))?;
         let md = header.metadata().clone().unwrap_or_default();
         let get = |key: &'static str| {
-            md.get(key).ok_or(WeightsError::Metadata { key, problem: "missing".into() })
+            md.get(key).ok_or(WeightsError::Metadata {
+                key,
+                problem: "missing".into(),
+            })
         };
         let arch_s = get("arch")?;
-        let arch = VggArch::parse(arch_s)
-            .ok_or_else(|| WeightsError::Metadata { key: "arch", problem: format!("`{arch_s}`, not vgg16 or vgg19") })?;
+        let arch = VggArch::parse(arch_s).ok_or_else(|| WeightsError::Metadata {
+            key: "arch",
+            problem: format!("`{arch_s}`, not vgg16 or vgg19"),
+        })?;
         let pre_s = get("preprocess")?;
         let preprocess = Preprocess::parse(pre_s).ok_or_else(|| WeightsError::Metadata {
             key: "preprocess",
@@ -110,7 +129,10 @@ impl Vgg<f32> {
             .parse::<f64>()
             .ok()
             .filter(|v| v.is_finite() && *v > 0.0)
-            .ok_or_else(|| WeightsError::Metadata { key: "gram_scale", problem: format!("`{gs}`, not a positive number") })?;
+            .ok_or_else(|| WeightsError::Metadata {
+                key: "gram_scale",
+                problem: format!("`{gs}`, not a positive number"),
+            })?;
 
         let mut convs = Vec::new();
         let mut cin = 3;
@@ -119,18 +141,28 @@ impl Vgg<f32> {
             let bname = format!("features.{idx}.bias");
             let (wshape, w) = read_f32(&st, &wname)?;
             let (bshape, b) = read_f32(&st, &bname)?;
-            let bad = |name: &str, problem: String| WeightsError::BadTensor { name: name.to_string(), problem };
+            let bad = |name: &str, problem: String| WeightsError::BadTensor {
+                name: name.to_string(),
+                problem,
+            };
             if wshape.len() != 4 || wshape[2] != 3 || wshape[3] != 3 {
-                return Err(bad(&wname, format!("shape {wshape:?}, expected [out, {cin}, 3, 3]")));
+                return Err(bad(
+                    &wname,
+                    format!("shape {wshape:?}, expected [out, {cin}, 3, 3]"),
+                ));
             }
             let cout = wshape[0];
             if wshape[1] != cin || cout == 0 || cout > MAX_CHANNELS {
-                return Err(bad(&wname, format!("shape {wshape:?}, expected [out, {cin}, 3, 3]")));
+                return Err(bad(
+                    &wname,
+                    format!("shape {wshape:?}, expected [out, {cin}, 3, 3]"),
+                ));
             }
             if bshape != [cout] {
                 return Err(bad(&bname, format!("shape {bshape:?}, expected [{cout}]")));
             }
-            let layer = Conv3x3::new(cin, cout, w, b).ok_or_else(|| bad(&wname, "inconsistent sizes".into()))?;
+            let layer = Conv3x3::new(cin, cout, w, b)
+                .ok_or_else(|| bad(&wname, "inconsistent sizes".into()))?;
             convs.push(layer);
             cin = cout;
         }
@@ -140,11 +172,19 @@ impl Vgg<f32> {
 
 /// Reads one tensor as f32 values with its shape; rejects other types and non-finite values.
 fn read_f32(st: &SafeTensors<'_>, name: &str) -> Result<(Vec<usize>, Vec<f32>), WeightsError> {
-    let view = st.tensor(name).map_err(|_| WeightsError::MissingTensor(name.to_string()))?;
-    let bad = |problem: String| WeightsError::BadTensor { name: name.to_string(), problem };
+    let view = st
+        .tensor(name)
+        .map_err(|_| WeightsError::MissingTensor(name.to_string()))?;
+    let bad = |problem: String| WeightsError::BadTensor {
+        name: name.to_string(),
+        problem,
+    };
     let data = view.data();
     let values: Vec<f32> = match view.dtype() {
-        Dtype::F32 => data.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect(),
+        Dtype::F32 => data
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect(),
         Dtype::F64 => data
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]) as f32)
@@ -168,20 +208,34 @@ mod tests {
 
     /// A safetensors file of `vgg`'s tensors, written by hand (8-byte header length, JSON
     /// header, raw little-endian data) like `scripts/import_hed_weights.py` does.
-    pub(crate) fn to_safetensors(vgg: &Vgg<f32>, meta: &HashMap<&str, &str>, skip: Option<&str>) -> Vec<u8> {
+    pub(crate) fn to_safetensors(
+        vgg: &Vgg<f32>,
+        meta: &HashMap<&str, &str>,
+        skip: Option<&str>,
+    ) -> Vec<u8> {
         let mut header = serde_json::Map::new();
         let mut data: Vec<u8> = Vec::new();
         for (layer, idx) in vgg.convs().iter().zip(vgg.arch().conv_indices()) {
             let tensors = [
-                (format!("features.{idx}.weight"), vec![layer.cout(), layer.cin(), 3, 3], layer.weight()),
-                (format!("features.{idx}.bias"), vec![layer.cout()], layer.bias()),
+                (
+                    format!("features.{idx}.weight"),
+                    vec![layer.cout(), layer.cin(), 3, 3],
+                    layer.weight(),
+                ),
+                (
+                    format!("features.{idx}.bias"),
+                    vec![layer.cout()],
+                    layer.bias(),
+                ),
             ];
             for (name, shape, values) in tensors {
                 if skip == Some(name.as_str()) {
                     continue;
                 }
                 let start = data.len();
-                values.iter().for_each(|v| data.extend_from_slice(&v.to_le_bytes()));
+                values
+                    .iter()
+                    .for_each(|v| data.extend_from_slice(&v.to_le_bytes()));
                 header.insert(
                     name,
                     serde_json::json!({"dtype": "F32", "shape": shape, "data_offsets": [start, data.len()]}),
@@ -190,7 +244,7 @@ mod tests {
         }
         header.insert("__metadata__".into(), serde_json::json!(meta));
         let mut h = serde_json::to_vec(&serde_json::Value::Object(header)).expect("json");
-        while h.len() % 8 != 0 {
+        while !h.len().is_multiple_of(8) {
             h.push(b' ');
         }
         let mut out = (h.len() as u64).to_le_bytes().to_vec();
@@ -200,7 +254,11 @@ mod tests {
     }
 
     fn good_meta() -> HashMap<&'static str, &'static str> {
-        HashMap::from([("arch", "vgg16"), ("preprocess", "caffe"), ("gram_scale", "0.0003")])
+        HashMap::from([
+            ("arch", "vgg16"),
+            ("preprocess", "caffe"),
+            ("gram_scale", "0.0003"),
+        ])
     }
 
     #[test]
@@ -230,29 +288,74 @@ mod tests {
         let vgg = Vgg::<f32>::random(VggArch::Vgg16, 3, [4, 8, 8, 8, 8]);
         let cases: Vec<(Vec<u8>, &str)> = vec![
             (b"not a safetensors file".to_vec(), "format"),
-            (to_safetensors(&vgg, &good_meta(), Some("features.7.bias")), "missing tensor"),
-            (to_safetensors(&vgg, &HashMap::from([("arch", "vgg16"), ("preprocess", "caffe")]), None), "gram_scale"),
             (
-                to_safetensors(&vgg, &HashMap::from([("arch", "vgg11"), ("preprocess", "caffe"), ("gram_scale", "1")]), None),
+                to_safetensors(&vgg, &good_meta(), Some("features.7.bias")),
+                "missing tensor",
+            ),
+            (
+                to_safetensors(
+                    &vgg,
+                    &HashMap::from([("arch", "vgg16"), ("preprocess", "caffe")]),
+                    None,
+                ),
+                "gram_scale",
+            ),
+            (
+                to_safetensors(
+                    &vgg,
+                    &HashMap::from([
+                        ("arch", "vgg11"),
+                        ("preprocess", "caffe"),
+                        ("gram_scale", "1"),
+                    ]),
+                    None,
+                ),
                 "arch",
             ),
             (
-                to_safetensors(&vgg, &HashMap::from([("arch", "vgg16"), ("preprocess", "bgr"), ("gram_scale", "1")]), None),
+                to_safetensors(
+                    &vgg,
+                    &HashMap::from([
+                        ("arch", "vgg16"),
+                        ("preprocess", "bgr"),
+                        ("gram_scale", "1"),
+                    ]),
+                    None,
+                ),
                 "preprocess",
             ),
             (
-                to_safetensors(&vgg, &HashMap::from([("arch", "vgg16"), ("preprocess", "caffe"), ("gram_scale", "-1")]), None),
+                to_safetensors(
+                    &vgg,
+                    &HashMap::from([
+                        ("arch", "vgg16"),
+                        ("preprocess", "caffe"),
+                        ("gram_scale", "-1"),
+                    ]),
+                    None,
+                ),
                 "gram_scale",
             ),
             // VGG19 needs more layers than this VGG16 file has.
             (
-                to_safetensors(&vgg, &HashMap::from([("arch", "vgg19"), ("preprocess", "caffe"), ("gram_scale", "1")]), None),
+                to_safetensors(
+                    &vgg,
+                    &HashMap::from([
+                        ("arch", "vgg19"),
+                        ("preprocess", "caffe"),
+                        ("gram_scale", "1"),
+                    ]),
+                    None,
+                ),
                 "missing tensor",
             ),
         ];
         for (bytes, what) in cases {
             let err = Vgg::from_safetensors_bytes(&bytes).expect_err(what);
-            assert!(err.to_string().contains("swatch weights import"), "{what}: {err}");
+            assert!(
+                err.to_string().contains("swatch weights import"),
+                "{what}: {err}"
+            );
             let ok = match what {
                 "format" => matches!(err, WeightsError::Format(_)),
                 "missing tensor" => matches!(err, WeightsError::MissingTensor(_)),
@@ -273,7 +376,10 @@ mod tests {
         let mixed = Vgg::from_parts(VggArch::Vgg16, Preprocess::Caffe, 1.0, convs);
         let bytes = to_safetensors(&mixed, &good_meta(), None);
         let err = Vgg::from_safetensors_bytes(&bytes).expect_err("does not chain");
-        assert!(matches!(err, WeightsError::BadTensor { ref name, .. } if name == "features.5.weight"), "{err:?}");
+        assert!(
+            matches!(err, WeightsError::BadTensor { ref name, .. } if name == "features.5.weight"),
+            "{err:?}"
+        );
     }
 
     /// Checks a real converted HED file (`scripts/import_hed_weights.py`) against values read
@@ -282,7 +388,9 @@ mod tests {
     #[test]
     fn imported_hed_weights_hold_the_numbers_h5py_reads() {
         let Ok(path) = std::env::var("SWATCH_VGG_WEIGHTS") else {
-            eprintln!("skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py");
+            eprintln!(
+                "skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py"
+            );
             return;
         };
         let vgg = Vgg::load_safetensors(&path).expect("weights load");
@@ -290,16 +398,45 @@ mod tests {
         assert_eq!(vgg.preprocess(), Preprocess::Caffe);
         assert!((vgg.gram_scale() - 1.0 / (255.0f64 * 0.226).powi(2)).abs() < 1e-12);
         let widths: Vec<usize> = vgg.convs().iter().map(|c| c.cout()).collect();
-        assert_eq!(widths, vec![64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512]);
+        assert_eq!(
+            widths,
+            vec![
+                64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512
+            ]
+        );
         // block1/layers/conv2d/vars/0[:, :, 0, 0] and [:, :, 2, 5].
-        let first: [f32; 9] =
-            [0.38976404, 0.32390952, -0.05974345, 0.24112347, 0.03296976, -0.32783952, -0.05343985, -0.23035051, -0.31402108];
-        let other: [f32; 9] =
-            [-0.02204924, -0.05912904, -0.01509844, -0.05297879, -0.08230375, -0.06145106, -0.0284633, -0.04130369, -0.02969984];
+        let first: [f32; 9] = [
+            0.38976404,
+            0.32390952,
+            -0.05974345,
+            0.24112347,
+            0.03296976,
+            -0.32783952,
+            -0.05343985,
+            -0.23035051,
+            -0.31402108,
+        ];
+        let other: [f32; 9] = [
+            -0.02204924,
+            -0.05912904,
+            -0.01509844,
+            -0.05297879,
+            -0.08230375,
+            -0.06145106,
+            -0.0284633,
+            -0.04130369,
+            -0.02969984,
+        ];
         let w0 = vgg.convs()[0].weight();
         for k in 0..9 {
-            assert!((w0[k] - first[k]).abs() < 1e-7, "features.0.weight[0][0] tap {k}");
-            assert!((w0[(5 * 3 + 2) * 9 + k] - other[k]).abs() < 1e-7, "features.0.weight[5][2] tap {k}");
+            assert!(
+                (w0[k] - first[k]).abs() < 1e-7,
+                "features.0.weight[0][0] tap {k}"
+            );
+            assert!(
+                (w0[(5 * 3 + 2) * 9 + k] - other[k]).abs() < 1e-7,
+                "features.0.weight[5][2] tap {k}"
+            );
         }
         assert!((vgg.convs()[0].bias()[0] - 0.6998734).abs() < 1e-6);
         // block5/layers/conv2d_2/vars/0[1, 2, 100, 7] and vars/1[511].
