@@ -54,6 +54,7 @@ impl Layout {
 ///
 /// Panics if a layout does not fit its slice or the shapes do not chain: both are bugs in
 /// this crate, never consequences of user input.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn matmul<T: Real>(
     dst: &mut [T],
     dl: Layout,
@@ -142,6 +143,13 @@ pub(crate) unsafe fn matmul_raw<T: Real>(
 /// A raw pointer that may cross threads; users promise disjoint access.
 #[derive(Clone, Copy)]
 pub(crate) struct SendPtr<T>(pub *mut T);
+
+impl<T> SendPtr<T> {
+    /// The pointer (a method, so closures capture the whole `Send` wrapper).
+    pub fn get(self) -> *mut T {
+        self.0
+    }
+}
 // SAFETY: only used for writes to disjoint elements from different threads (see users).
 unsafe impl<T: Send> Send for SendPtr<T> {}
 // SAFETY: as above.

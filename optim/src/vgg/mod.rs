@@ -613,8 +613,8 @@ mod tests {
         vgg.forward(&x, &mut ws);
         assert_eq!(ws.tap_count(), 5);
         let widths = [4, 8, 8, 8, 8];
-        for i in 0..5 {
-            assert_eq!(ws.tap(i).1, (widths[i], 64 >> (i + 1), 32 >> (i + 1)));
+        for (i, w) in widths.into_iter().enumerate() {
+            assert_eq!(ws.tap(i).1, (w, 64 >> (i + 1), 32 >> (i + 1)));
         }
     }
 }
