@@ -38,10 +38,11 @@ pub fn write_capture(
     inputs: &Tensor<f32>,
     photo: &Tensor<f32>,
     history: &[LossRecord],
+    normals: NormalConvention,
 ) -> Result<()> {
     let maps = synthesize(material, inputs);
     let set = MapSet::new(material, &maps);
-    write_maps(dir, &set, NormalConvention::OpenGl)?;
+    write_maps(dir, &set, normals)?;
     let image = render(&maps, material.height_scale, material.light_scale);
     write(dir, "render.png", &export::png_rgb8(&image)?)?;
     // photo | re-render | albedo | normal | roughness | height
@@ -56,7 +57,7 @@ pub fn write_capture(
         photo.clone(),
         image,
         srgb_albedo,
-        encode_normal_map(&set.normal, NormalConvention::OpenGl),
+        encode_normal_map(&set.normal, normals),
         gray(&set.roughness),
         gray(&set.height),
     ];
@@ -67,4 +68,13 @@ pub fn write_capture(
     )?;
     let json = serde_json::to_vec_pretty(history).context("serialising the loss history")?;
     write(dir, "loss.json", &json)
+}
+
+/// Parses a `--normal` value (already restricted to `gl` or `dx` by clap).
+pub fn normal_convention(s: &str) -> NormalConvention {
+    if s == "dx" {
+        NormalConvention::DirectX
+    } else {
+        NormalConvention::OpenGl
+    }
 }

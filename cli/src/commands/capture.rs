@@ -42,6 +42,9 @@ pub struct Args {
     /// VGG weights (safetensors); imported on first use when absent.
     #[arg(long)]
     weights: Option<PathBuf>,
+    /// Normal map convention: gl (OpenGL, green up) or dx (DirectX).
+    #[arg(long, default_value = "gl", value_parser = ["gl", "dx"])]
+    normal: String,
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
@@ -87,7 +90,7 @@ pub fn resolve_patterns(
 
 /// Checks R0 against SPEC.md's rule.
 pub fn check_res(res: u32) -> Result<()> {
-    if !(64..=1024).contains(&res) || res % 32 != 0 {
+    if !(64..=1024).contains(&res) || !res.is_multiple_of(32) {
         bail!("--res must be a multiple of 32 between 64 and 1024 (got {res})");
     }
     Ok(())
@@ -141,7 +144,8 @@ pub fn run(args: Args) -> Result<()> {
     let material = capture::material(arch, args.res, &state, specs);
     let bytes = blob::encode(&material).context("encoding the material blob")?;
     write(&args.out.join("material.swatch"), &bytes)?;
-    outputs::write_capture(&args.out, &material, &inputs, &photo, &history)?;
+    let conv = outputs::normal_convention(&args.normal);
+    outputs::write_capture(&args.out, &material, &inputs, &photo, &history, conv)?;
     let last = history.last().map(|h| h.terms.total).unwrap_or(f64::NAN);
     println!(
         "{} iterations in {seconds:.1} s ({:.3} s/it), final loss {last:.5}; blob {} bytes; wrote {}",

@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use swatch_core::maps::{self, MapSet};
 use swatch_core::patterns::{self, ImageInputs};
-use swatch_core::render::{NormalConvention, render};
+use swatch_core::render::render;
 use swatch_core::{blob, export};
 
 use crate::outputs::write_maps;
@@ -46,11 +46,7 @@ pub fn run(args: Args) -> Result<()> {
     let started = Instant::now();
     let maps = maps::maps_at(&material, args.size, &images).context("synthesising maps")?;
     let synth = started.elapsed();
-    let conv = if args.normal == "dx" {
-        NormalConvention::DirectX
-    } else {
-        NormalConvention::OpenGl
-    };
+    let conv = crate::outputs::normal_convention(&args.normal);
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     write_maps(&args.out, &MapSet::new(&material, &maps), conv)?;
