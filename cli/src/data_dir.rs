@@ -1,23 +1,4 @@
-//! Where Swatch keeps its files: `$SWATCH_DATA_DIR`, else `$XDG_DATA_HOME/swatch`, else
-//! `~/.local/share/swatch`.
+//! Where Swatch keeps its files (shared with the server and workers, see
+//! [`swatch_core::paths`]).
 
-use std::path::PathBuf;
-
-/// The data directory (not created here).
-pub fn data_dir() -> PathBuf {
-    if let Some(d) = std::env::var_os("SWATCH_DATA_DIR") {
-        return PathBuf::from(d);
-    }
-    if let Some(d) = std::env::var_os("XDG_DATA_HOME") {
-        return PathBuf::from(d).join("swatch");
-    }
-    let home = std::env::var_os("HOME")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("."));
-    home.join(".local/share/swatch")
-}
-
-/// The default VGG weights file.
-pub fn default_weights() -> PathBuf {
-    data_dir().join("weights").join("vgg16-hed.safetensors")
-}
+pub use swatch_core::paths::default_weights;

@@ -14,6 +14,7 @@ pub mod export;
 pub mod image_io;
 pub mod maps;
 pub mod material;
+pub mod paths;
 pub mod patterns;
 pub mod prior;
 mod real;

@@ -33,6 +33,42 @@ pub enum Control {
     Stop,
 }
 
+/// Largest iteration count a capture may ask for.
+pub const MAX_ITERATIONS: u32 = 100_000;
+/// Smallest optimisation resolution R0 (SPEC.md).
+pub const MIN_RESOLUTION: u32 = 64;
+/// Largest optimisation resolution R0 (SPEC.md).
+pub const MAX_RESOLUTION: u32 = 1024;
+
+/// Capture parameters outside what SPEC.md allows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ParamError {
+    /// R0 is not a multiple of 32 in [`MIN_RESOLUTION`]..=[`MAX_RESOLUTION`].
+    #[error(
+        "resolution must be a multiple of 32 between {MIN_RESOLUTION} and {MAX_RESOLUTION} (got {0})"
+    )]
+    Resolution(u32),
+    /// The iteration count is 0 or above [`MAX_ITERATIONS`].
+    #[error("iterations must be between 1 and {MAX_ITERATIONS} (got {0})")]
+    Iterations(u32),
+}
+
+/// Checks R0 against SPEC.md's rule: a multiple of 32 from 64 to 1024.
+pub fn check_resolution(res: u32) -> Result<(), ParamError> {
+    if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res) || res % 32 != 0 {
+        return Err(ParamError::Resolution(res));
+    }
+    Ok(())
+}
+
+/// Checks an iteration count: 1 to [`MAX_ITERATIONS`].
+pub fn check_iterations(iterations: u32) -> Result<(), ParamError> {
+    if iterations == 0 || iterations > MAX_ITERATIONS {
+        return Err(ParamError::Iterations(iterations));
+    }
+    Ok(())
+}
+
 /// Runs the engine until `total` iterations are done (counting those already in its state),
 /// reporting every `report_every` iterations. Returns the loss history of this run.
 pub fn optimise(
@@ -41,13 +77,29 @@ pub fn optimise(
     report_every: u32,
     mut on_progress: impl FnMut(&Progress, &dyn Engine) -> Control,
 ) -> Result<Vec<LossRecord>, EngineError> {
+    let mut history = Vec::new();
+    optimise_into(engine, total, report_every, &mut history, |p, e, _| {
+        on_progress(p, e)
+    })?;
+    Ok(history)
+}
+
+/// [`optimise`] appending to a caller-held `history` (which may already hold the records of
+/// a checkpointed earlier run) and showing it to `on_progress`, so that a checkpoint taken in
+/// the callback can store the history so far.
+pub fn optimise_into(
+    engine: &mut dyn Engine,
+    total: u64,
+    report_every: u32,
+    history: &mut Vec<LossRecord>,
+    mut on_progress: impl FnMut(&Progress, &dyn Engine, &[LossRecord]) -> Control,
+) -> Result<(), EngineError> {
     let start = Instant::now();
     let first = engine.state().iteration();
-    let mut history = Vec::new();
     let mut done = first;
     while done < total {
         let n = (report_every.max(1) as u64).min(total - done) as u32;
-        let loss = engine.run(n, &mut history)?;
+        let loss = engine.run(n, history)?;
         done += n as u64;
         let elapsed = start.elapsed();
         let per = elapsed.as_secs_f64() / (done - first) as f64;
@@ -59,11 +111,11 @@ pub fn optimise(
             elapsed,
             eta,
         };
-        if on_progress(&p, engine) == Control::Stop {
+        if on_progress(&p, engine, history) == Control::Stop {
             break;
         }
     }
-    Ok(history)
+    Ok(())
 }
 
 /// The material described by an optimisation state.
@@ -81,5 +133,108 @@ pub fn material(
         height_scale: h,
         light_scale: s,
         patterns,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::adam::{Adam, AdamConfig};
+
+    /// An engine whose loss is its step count, to test the driver without a network.
+    struct Counter(OptimState);
+
+    impl Engine for Counter {
+        fn name(&self) -> &'static str {
+            "counter"
+        }
+        fn run(&mut self, n: u32, history: &mut Vec<LossRecord>) -> Result<LossTerms, EngineError> {
+            let mut terms = LossTerms {
+                total: 0.0,
+                td: 0.0,
+                l1: 0.0,
+            };
+            for _ in 0..n {
+                self.0.adam.step += 1;
+                let v = self.0.adam.step as f64;
+                terms = LossTerms {
+                    total: v,
+                    td: v,
+                    l1: 0.0,
+                };
+                history.push(LossRecord {
+                    iteration: self.0.adam.step,
+                    terms,
+                });
+            }
+            Ok(terms)
+        }
+        fn state(&self) -> OptimState {
+            self.0.clone()
+        }
+        fn set_state(&mut self, state: OptimState) -> Result<(), EngineError> {
+            self.0 = state;
+            Ok(())
+        }
+    }
+
+    fn counter() -> Counter {
+        Counter(OptimState {
+            params: vec![0.0; 3],
+            adam: Adam::new(3, AdamConfig::default()),
+        })
+    }
+
+    #[test]
+    fn resolutions_follow_the_multiple_of_32_rule() {
+        for ok in [64, 96, 256, 1024] {
+            assert_eq!(check_resolution(ok), Ok(()));
+        }
+        for bad in [0, 32, 65, 100, 1056, 2048] {
+            assert_eq!(check_resolution(bad), Err(ParamError::Resolution(bad)));
+        }
+    }
+
+    #[test]
+    fn iteration_counts_must_be_positive_and_bounded() {
+        assert!(check_iterations(1).is_ok());
+        assert!(check_iterations(MAX_ITERATIONS).is_ok());
+        assert!(check_iterations(0).is_err());
+        assert!(check_iterations(MAX_ITERATIONS + 1).is_err());
+    }
+
+    #[test]
+    fn optimise_into_appends_to_an_earlier_history_and_shows_it() {
+        let mut engine = counter();
+        let mut history = Vec::new();
+        optimise_into(&mut engine, 25, 10, &mut history, |p, _, h| {
+            assert_eq!(h.len() as u64, p.iteration);
+            if p.iteration >= 10 {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        })
+        .unwrap();
+        assert_eq!(history.len(), 10);
+        // Resuming carries on from the state's step and keeps the old records.
+        let mut seen = Vec::new();
+        optimise_into(&mut engine, 25, 10, &mut history, |p, _, _| {
+            seen.push(p.iteration);
+            Control::Continue
+        })
+        .unwrap();
+        assert_eq!(seen, vec![20, 25]);
+        let its: Vec<u64> = history.iter().map(|r| r.iteration).collect();
+        assert_eq!(its, (1..=25).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn optimise_returns_only_this_runs_history() {
+        let mut engine = counter();
+        engine.0.adam.step = 5;
+        let h = optimise(&mut engine, 12, 4, |_, _| Control::Continue).unwrap();
+        let its: Vec<u64> = h.iter().map(|r| r.iteration).collect();
+        assert_eq!(its, (6..=12).collect::<Vec<_>>());
     }
 }

@@ -16,7 +16,7 @@ use super::weights::load_vgg;
 use crate::outputs;
 
 /// Largest iteration count accepted.
-const MAX_ITERS: u32 = 100_000;
+const MAX_ITERS: u32 = capture::MAX_ITERATIONS;
 
 /// Arguments of `swatch capture`.
 #[derive(clap::Args)]
@@ -87,7 +87,7 @@ pub fn resolve_patterns(
 
 /// Checks R0 against SPEC.md's rule.
 pub fn check_res(res: u32) -> Result<()> {
-    if !(64..=1024).contains(&res) || res % 32 != 0 {
+    if capture::check_resolution(res).is_err() {
         bail!("--res must be a multiple of 32 between 64 and 1024 (got {res})");
     }
     Ok(())

@@ -1,0 +1,128 @@
+//! `swatch-worker`: a queue worker process. Any number may run, on any machine that reaches
+//! the database and the object storage.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::Parser;
+use swatch_store::JobKind;
+use swatch_worker::{Device, VggSource, Worker, WorkerConfig, default_worker_id};
+use tracing_subscriber::EnvFilter;
+
+/// Runs Swatch capture and render jobs from the queue.
+#[derive(Parser)]
+#[command(name = "swatch-worker", version)]
+struct Args {
+    /// Database: `sqlite://PATH`, a file path, or `postgres://...`.
+    #[arg(long, env = "SWATCH_DATABASE_URL")]
+    database_url: String,
+    /// Object storage: a folder, `file:///PATH`, or `s3://bucket[/prefix]`.
+    #[arg(long, env = "SWATCH_STORAGE")]
+    storage: String,
+    /// Where captures run: auto, cpu or gpu.
+    #[arg(long, default_value = "auto", env = "SWATCH_DEVICE")]
+    device: Device,
+    /// VGG weights (safetensors); default: the data directory's `weights/vgg16-hed.safetensors`.
+    #[arg(long, env = "SWATCH_WEIGHTS")]
+    weights: Option<PathBuf>,
+    /// Lease-owner id (default: hostname-pid-random).
+    #[arg(long, env = "SWATCH_WORKER_ID")]
+    worker_id: Option<String>,
+    /// Job kinds to take: capture, render, or both (comma-separated).
+    #[arg(long, default_value = "capture,render", value_delimiter = ',')]
+    kinds: Vec<String>,
+    /// Lease length in seconds.
+    #[arg(long, default_value_t = 30.0)]
+    lease: f64,
+    /// Seconds between heartbeats (shorter than the lease).
+    #[arg(long, default_value_t = 5.0)]
+    heartbeat: f64,
+    /// Iterations between checkpoints.
+    #[arg(long, default_value_t = 100)]
+    checkpoint_every: u32,
+    /// Seconds between polls of an empty queue.
+    #[arg(long, default_value_t = 1.0)]
+    poll_interval: f64,
+    /// Compute threads (default: one per core).
+    #[arg(long, env = "SWATCH_THREADS")]
+    threads: Option<usize>,
+}
+
+fn seconds(name: &str, v: f64) -> Result<Duration> {
+    Duration::try_from_secs_f64(v).with_context(|| format!("--{name} must be a positive number of seconds"))
+}
+
+fn kind(name: &str) -> Result<JobKind> {
+    match name.trim() {
+        "capture" => Ok(JobKind::Capture),
+        "render" => Ok(JobKind::Render),
+        other => bail!("unknown job kind {other:?}: expected capture or render"),
+    }
+}
+
+fn config(args: Args) -> Result<WorkerConfig> {
+    let weights = args
+        .weights
+        .unwrap_or_else(swatch_core::paths::default_weights);
+    if !weights.exists() {
+        bail!(
+            "VGG weights not found at {} (run `swatch weights import` or pass --weights)",
+            weights.display()
+        );
+    }
+    let mut c = WorkerConfig::new(args.database_url, args.storage, VggSource::File(weights));
+    c.worker_id = args.worker_id.unwrap_or_else(default_worker_id);
+    c.device = args.device;
+    c.kinds = args.kinds.iter().map(|k| kind(k)).collect::<Result<_>>()?;
+    c.kinds.dedup();
+    c.lease = seconds("lease", args.lease)?;
+    c.heartbeat = seconds("heartbeat", args.heartbeat)?;
+    c.checkpoint_every = args.checkpoint_every;
+    c.poll_interval = seconds("poll-interval", args.poll_interval)?;
+    c.threads = args.threads;
+    c.validate()?;
+    Ok(c)
+}
+
+/// Completes on SIGTERM or ctrl-c.
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        if let Err(e) = tokio::signal::ctrl_c().await {
+            tracing::error!(error = %e, "cannot listen for ctrl-c");
+            std::future::pending::<()>().await;
+        }
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(e) => {
+                tracing::error!(error = %e, "cannot listen for SIGTERM");
+                std::future::pending::<()>().await;
+            }
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {}
+        _ = term => {}
+    }
+}
+
+#[tokio::main]
+async fn main() -> Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let config = config(Args::parse())?;
+    let worker = Worker::new(config).await.context("starting the worker")?;
+    worker.run(shutdown_signal()).await?;
+    Ok(())
+}
