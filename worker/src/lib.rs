@@ -435,14 +435,14 @@ impl Worker {
                         Ok(LeaseOutcome::Applied) => {
                             tracing::info!(iteration = c.state.iteration(), "checkpoint saved for hand-back");
                         }
-                        Ok(LeaseOutcome::LeaseLost) => return Ok(ExecutionOutcome::LeaseLost { job }),
+                        Ok(LeaseOutcome::LeaseLost) => return Ok(self.lost(job).await),
                         // The last periodic checkpoint (if any) still stands.
                         Err(e) => tracing::warn!(error = %e, "final checkpoint failed"),
                     }
                 }
                 match inner.store.release(job, worker).await? {
                     LeaseOutcome::Applied => Ok(ExecutionOutcome::Released { job }),
-                    LeaseOutcome::LeaseLost => Ok(ExecutionOutcome::LeaseLost { job }),
+                    LeaseOutcome::LeaseLost => Ok(self.lost(job).await),
                 }
             }
             Err(e) => self.record_failure(claimed, e).await,
@@ -471,6 +471,17 @@ impl Worker {
                 let outcome = inner.store.fail(job, worker, &reason).await?;
                 Ok(failed(job, reason, outcome))
             }
+        }
+    }
+
+    /// The outcome for a job this worker found it no longer holds.
+    async fn lost(&self, job: JobId) -> ExecutionOutcome {
+        match supervise::why_lost(&self.inner, job).await {
+            StopReason::Cancelled => {
+                self.drop_checkpoint(job).await;
+                ExecutionOutcome::Cancelled { job }
+            }
+            _ => ExecutionOutcome::LeaseLost { job },
         }
     }
 

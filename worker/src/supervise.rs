@@ -104,6 +104,15 @@ pub(crate) async fn store_checkpoint(
         .map_err(|e| format!("recording checkpoint: {e}"))
 }
 
+/// After a lease-guarded update found the job no longer held: was it cancelled, or taken over?
+/// (A heartbeat tells them apart without changing anything when the job is not held.)
+pub(crate) async fn why_lost(inner: &Inner, job: JobId) -> StopReason {
+    match inner.store.heartbeat(job, &inner.config.worker_id, None).await {
+        Ok(HeartbeatOutcome::Cancelled) => StopReason::Cancelled,
+        _ => StopReason::LeaseLost,
+    }
+}
+
 /// Runs heartbeats and serves checkpoints until `task` ends; returns its result.
 pub(crate) async fn supervise<T>(
     inner: &Inner,
@@ -138,7 +147,7 @@ pub(crate) async fn supervise<T>(
                         Control::Continue
                     }
                     Ok(LeaseOutcome::LeaseLost) => {
-                        shared.stop(StopReason::LeaseLost);
+                        shared.stop(why_lost(inner, job).await);
                         Control::Stop
                     }
                     // A failed checkpoint only costs rework after a crash: carry on.
