@@ -55,7 +55,7 @@ pub enum ParamError {
 
 /// Checks R0 against SPEC.md's rule: a multiple of 32 from 64 to 1024.
 pub fn check_resolution(res: u32) -> Result<(), ParamError> {
-    if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res) || res % 32 != 0 {
+    if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res) || !res.is_multiple_of(32) {
         return Err(ParamError::Resolution(res));
     }
     Ok(())

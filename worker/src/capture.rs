@@ -60,8 +60,9 @@ async fn prepare(inner: &Inner, claimed: &ClaimedJob) -> Result<Prepared, JobErr
     })?;
     let specs = match &job.patterns {
         None => patterns::class_defaults(class, job.seed),
-        Some(list) => patterns::parse_list(list)
-            .map_err(|e| JobError::permanent(format!("patterns: {e}")))?,
+        Some(list) => {
+            patterns::parse_list(list).map_err(|e| JobError::permanent(format!("patterns: {e}")))?
+        }
     };
     let images = fetch_pattern_images(&inner.storage, &specs, &job.pattern_images)
         .await
@@ -95,7 +96,11 @@ async fn load_checkpoint(
 ) -> Result<Option<Checkpoint>, JobError> {
     let bytes = match inner.storage.get_bounded(key, MAX_CHECKPOINT_BYTES).await {
         Ok(b) => b,
-        Err(e @ (ObjectError::NotFound(_) | ObjectError::InvalidKey { .. } | ObjectError::TooLarge { .. })) => {
+        Err(
+            e @ (ObjectError::NotFound(_)
+            | ObjectError::InvalidKey { .. }
+            | ObjectError::TooLarge { .. }),
+        ) => {
             tracing::warn!(error = %e, "checkpoint unusable; starting over");
             return Ok(None);
         }
@@ -104,7 +109,10 @@ async fn load_checkpoint(
     match Checkpoint::decode(&bytes, claimed.id) {
         Ok(c) if c.state.iteration() < u64::from(iterations) => Ok(Some(c)),
         Ok(c) => {
-            tracing::warn!(step = c.state.iteration(), "checkpoint beyond the job's iterations; starting over");
+            tracing::warn!(
+                step = c.state.iteration(),
+                "checkpoint beyond the job's iterations; starting over"
+            );
             Ok(None)
         }
         Err(e) => {
@@ -170,35 +178,41 @@ fn optimise_blocking(
     });
     let started = Instant::now();
     let report = REPORT_EVERY.min(inner.config.checkpoint_every);
-    capture::optimise_into(engine.as_mut(), total, report, &mut history, |prog, eng, hist| {
-        shared.set_progress(Progress {
-            iteration: prog.iteration as u32,
-            total: p.job.iterations,
-            loss: Some(prog.loss.total).filter(|l| l.is_finite()),
-            eta_seconds: Some(prog.eta.as_secs_f64()).filter(|e| e.is_finite()),
-        });
-        if shared.stopped().is_some() || inner.shutting_down() {
-            return Control::Stop;
-        }
-        if prog.iteration < total && prog.iteration >= last_checkpoint + every {
-            last_checkpoint = prog.iteration;
-            let checkpoint = Checkpoint {
-                job: id,
-                state: eng.state(),
-                history: hist.to_vec(),
-                seconds: prior_seconds + started.elapsed().as_secs_f64(),
-            };
-            let (reply, answer) = oneshot::channel();
-            if checkpoints
-                .blocking_send(CheckpointMsg { checkpoint, reply })
-                .is_err()
-            {
+    capture::optimise_into(
+        engine.as_mut(),
+        total,
+        report,
+        &mut history,
+        |prog, eng, hist| {
+            shared.set_progress(Progress {
+                iteration: prog.iteration as u32,
+                total: p.job.iterations,
+                loss: Some(prog.loss.total).filter(|l| l.is_finite()),
+                eta_seconds: Some(prog.eta.as_secs_f64()).filter(|e| e.is_finite()),
+            });
+            if shared.stopped().is_some() || inner.shutting_down() {
                 return Control::Stop;
             }
-            return answer.blocking_recv().unwrap_or(Control::Stop);
-        }
-        Control::Continue
-    })
+            if prog.iteration < total && prog.iteration >= last_checkpoint + every {
+                last_checkpoint = prog.iteration;
+                let checkpoint = Checkpoint {
+                    job: id,
+                    state: eng.state(),
+                    history: hist.to_vec(),
+                    seconds: prior_seconds + started.elapsed().as_secs_f64(),
+                };
+                let (reply, answer) = oneshot::channel();
+                if checkpoints
+                    .blocking_send(CheckpointMsg { checkpoint, reply })
+                    .is_err()
+                {
+                    return Control::Stop;
+                }
+                return answer.blocking_recv().unwrap_or(Control::Stop);
+            }
+            Control::Continue
+        },
+    )
     .map_err(|e| match e {
         EngineError::StateMismatch { .. } => JobError::transient(e.to_string()),
         _ => JobError::permanent(format!("optimisation failed: {e}")),
@@ -264,7 +278,12 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         }
         return Err(JobError::transient("optimisation stopped early"));
     }
-    let material = capture::material(finished.arch, job.resolution, &finished.state, specs.clone());
+    let material = capture::material(
+        finished.arch,
+        job.resolution,
+        &finished.state,
+        specs.clone(),
+    );
     let blob = blob::encode(&material)
         .map_err(|e| JobError::permanent(format!("encoding the material: {e}")))?;
     let last = finished.history.last().map(|r| r.terms);

@@ -89,7 +89,11 @@ impl Checkpoint {
                 c.beta2.to_bits(),
                 c.eps.to_bits(),
             ],
-            seconds: if self.seconds.is_finite() { self.seconds.max(0.0) } else { 0.0 },
+            seconds: if self.seconds.is_finite() {
+                self.seconds.max(0.0)
+            } else {
+                0.0
+            },
             history: self.history.clone(),
         };
         serde_json::to_vec(&doc).map_err(|e| CheckpointError::Malformed(e.to_string()))
@@ -106,7 +110,9 @@ impl Checkpoint {
             return Err(CheckpointError::OtherJob(doc.job));
         }
         if doc.params.len() != doc.m.len() || doc.params.len() != doc.v.len() {
-            return Err(CheckpointError::Inconsistent("parameter and moment counts differ"));
+            return Err(CheckpointError::Inconsistent(
+                "parameter and moment counts differ",
+            ));
         }
         let [lr, beta1, beta2, eps] = doc.adam.map(f64::from_bits);
         let config = AdamConfig {
@@ -121,7 +127,11 @@ impl Checkpoint {
         {
             return Err(CheckpointError::Inconsistent("non-finite values"));
         }
-        if doc.history.iter().any(|r| r.iteration == 0 || r.iteration > doc.step) {
+        if doc
+            .history
+            .iter()
+            .any(|r| r.iteration == 0 || r.iteration > doc.step)
+        {
             return Err(CheckpointError::Inconsistent("history beyond the step"));
         }
         Ok(Self {
@@ -136,7 +146,11 @@ impl Checkpoint {
                 },
             },
             history: doc.history,
-            seconds: if doc.seconds.is_finite() { doc.seconds.max(0.0) } else { 0.0 },
+            seconds: if doc.seconds.is_finite() {
+                doc.seconds.max(0.0)
+            } else {
+                0.0
+            },
         })
     }
 }
@@ -161,7 +175,9 @@ mod tests {
         Checkpoint {
             job,
             state: OptimState { params, adam },
-            history: (1..=3).map(|iteration| LossRecord { iteration, terms }).collect(),
+            history: (1..=3)
+                .map(|iteration| LossRecord { iteration, terms })
+                .collect(),
             seconds: 1.5,
         }
     }

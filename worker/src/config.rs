@@ -108,7 +108,11 @@ pub const MAX_THREADS: usize = 1024;
 
 impl WorkerConfig {
     /// A configuration with every default: a fresh worker id, `auto` device, both job kinds.
-    pub fn new(database_url: impl Into<String>, storage_url: impl Into<String>, vgg: VggSource) -> Self {
+    pub fn new(
+        database_url: impl Into<String>,
+        storage_url: impl Into<String>,
+        vgg: VggSource,
+    ) -> Self {
         Self {
             database_url: database_url.into(),
             storage_url: storage_url.into(),

@@ -58,9 +58,9 @@ impl JobError {
     /// job's fault (it can never appear by retrying); a backend failure is transient.
     pub(crate) fn from_object(what: &str, e: ObjectError) -> Self {
         match e {
-            ObjectError::NotFound(_) | ObjectError::InvalidKey { .. } | ObjectError::TooLarge { .. } => {
-                JobError::Permanent(format!("{what}: {e}"))
-            }
+            ObjectError::NotFound(_)
+            | ObjectError::InvalidKey { .. }
+            | ObjectError::TooLarge { .. } => JobError::Permanent(format!("{what}: {e}")),
             _ => JobError::Transient(format!("{what}: {e}")),
         }
     }

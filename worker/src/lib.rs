@@ -192,7 +192,9 @@ impl std::fmt::Debug for Worker {
 /// Loads the VGG the configuration names (on a blocking thread: the file is tens of MB).
 async fn load_vgg(source: &VggSource) -> Result<Arc<Vgg<f32>>, WorkerError> {
     match source.clone() {
-        VggSource::Random { seed, widths } => Ok(Arc::new(Vgg::random(VggArch::Vgg16, seed, widths))),
+        VggSource::Random { seed, widths } => {
+            Ok(Arc::new(Vgg::random(VggArch::Vgg16, seed, widths)))
+        }
         VggSource::File(path) => {
             let shown = path.display().to_string();
             tokio::task::spawn_blocking(move || Vgg::<f32>::load_safetensors(&path))
@@ -332,7 +334,8 @@ impl Worker {
                     continue;
                 }
                 Err(e) => {
-                    backoff = (backoff * 2).clamp(Duration::from_millis(500), Duration::from_secs(30));
+                    backoff =
+                        (backoff * 2).clamp(Duration::from_millis(500), Duration::from_secs(30));
                     tracing::error!(error = %e, retry_in = ?backoff, "worker step failed");
                     backoff
                 }
@@ -391,7 +394,9 @@ impl Worker {
         };
         let outcome = self.finish(&claimed, step).await;
         match &outcome {
-            Ok(o) => tracing::info!(outcome = ?o, seconds = started.elapsed().as_secs_f64(), "job ended"),
+            Ok(o) => {
+                tracing::info!(outcome = ?o, seconds = started.elapsed().as_secs_f64(), "job ended")
+            }
             Err(e) => tracing::error!(error = %e, "could not record the job's outcome"),
         }
         outcome
@@ -433,7 +438,10 @@ impl Worker {
                 if let Some(c) = checkpoint {
                     match supervise::store_checkpoint(inner, &c).await {
                         Ok(LeaseOutcome::Applied) => {
-                            tracing::info!(iteration = c.state.iteration(), "checkpoint saved for hand-back");
+                            tracing::info!(
+                                iteration = c.state.iteration(),
+                                "checkpoint saved for hand-back"
+                            );
                         }
                         Ok(LeaseOutcome::LeaseLost) => return Ok(self.lost(job).await),
                         // The last periodic checkpoint (if any) still stands.

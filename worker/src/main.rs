@@ -50,7 +50,8 @@ struct Args {
 }
 
 fn seconds(name: &str, v: f64) -> Result<Duration> {
-    Duration::try_from_secs_f64(v).with_context(|| format!("--{name} must be a positive number of seconds"))
+    Duration::try_from_secs_f64(v)
+        .with_context(|| format!("--{name} must be a positive number of seconds"))
 }
 
 fn kind(name: &str) -> Result<JobKind> {

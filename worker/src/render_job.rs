@@ -22,7 +22,10 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
     let record = match inner.store.get_material(job.material, claimed.tenant).await {
         Ok(r) => r,
         Err(StoreError::NotFound) => {
-            return Err(JobError::permanent(format!("material {} not found", job.material)));
+            return Err(JobError::permanent(format!(
+                "material {} not found",
+                job.material
+            )));
         }
         Err(e) => return Err(JobError::transient(format!("loading the material: {e}"))),
     };

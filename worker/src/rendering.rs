@@ -367,8 +367,14 @@ mod tests {
         let png = export::png_gray8(&[0.0, 0.5, 1.0, 0.25], 2, 2).unwrap();
         let sha = patterns::sha256(&png);
         storage.put("img/a.png", png.clone()).await.unwrap();
-        storage.put("img/wrong.png", b"other".to_vec()).await.unwrap();
-        let specs = vec![PatternSpec::Image { sha256: sha }, PatternSpec::Image { sha256: sha }];
+        storage
+            .put("img/wrong.png", b"other".to_vec())
+            .await
+            .unwrap();
+        let specs = vec![
+            PatternSpec::Image { sha256: sha },
+            PatternSpec::Image { sha256: sha },
+        ];
         let good = [PatternImageRef {
             sha256: patterns::hex(&sha),
             object_key: "img/a.png".into(),

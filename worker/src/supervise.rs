@@ -107,7 +107,11 @@ pub(crate) async fn store_checkpoint(
 /// After a lease-guarded update found the job no longer held: was it cancelled, or taken over?
 /// (A heartbeat tells them apart without changing anything when the job is not held.)
 pub(crate) async fn why_lost(inner: &Inner, job: JobId) -> StopReason {
-    match inner.store.heartbeat(job, &inner.config.worker_id, None).await {
+    match inner
+        .store
+        .heartbeat(job, &inner.config.worker_id, None)
+        .await
+    {
         Ok(HeartbeatOutcome::Cancelled) => StopReason::Cancelled,
         _ => StopReason::LeaseLost,
     }

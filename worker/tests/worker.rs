@@ -196,7 +196,9 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
 
     // The uninterrupted run (the older job is claimed first).
     let w0 = worker(&env).await;
-    let uninterrupted = material_of(&w0.try_execute_one().await.unwrap());
+    let first = w0.try_execute_one().await.unwrap();
+    assert!(matches!(first, ExecutionOutcome::Succeeded { job, .. } if job == reference));
+    let uninterrupted = material_of(&first);
     drop(w0);
 
     // A worker that "dies" right after its first checkpoint (iteration 10).
@@ -209,9 +211,18 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
     drop(w1);
     let j = env.store.get(crashed, env.tenant).await.unwrap();
     assert_eq!(j.state, JobState::Running);
-    assert_eq!(j.checkpoint_key.as_deref(), Some(checkpoint_key(crashed).as_str()));
+    assert_eq!(
+        j.checkpoint_key.as_deref(),
+        Some(checkpoint_key(crashed).as_str())
+    );
     let saved = env.storage.get(&checkpoint_key(crashed)).await.unwrap();
-    assert_eq!(Checkpoint::decode(&saved, crashed).unwrap().state.iteration(), 10);
+    assert_eq!(
+        Checkpoint::decode(&saved, crashed)
+            .unwrap()
+            .state
+            .iteration(),
+        10
+    );
 
     // A second worker takes it over once the lease has expired, and resumes.
     let w2 = worker(&env).await;
@@ -226,13 +237,20 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
         }
     };
     let resumed = material_of(&outcome);
-    let a = env.store.get_material(uninterrupted, env.tenant).await.unwrap();
+    let a = env
+        .store
+        .get_material(uninterrupted, env.tenant)
+        .await
+        .unwrap();
     let b = env.store.get_material(resumed, env.tenant).await.unwrap();
     assert_eq!(b.metadata["resumed_from"], 10);
     assert_eq!(b.metadata["attempt"], 2);
     assert_eq!(b.metadata["history"].as_array().unwrap().len(), 40);
     assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);
-    assert_eq!(a.blob, b.blob, "resumed blob differs from the uninterrupted one");
+    assert_eq!(
+        a.blob, b.blob,
+        "resumed blob differs from the uninterrupted one"
+    );
     assert_eq!(a.loss, b.loss);
     assert!(!env.storage.exists(&checkpoint_key(crashed)).await.unwrap());
 }
@@ -241,14 +259,25 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
 async fn cancelling_a_running_capture_stops_it_and_stores_nothing() {
     let env = env().await;
     put_photo(&env, "uploads/photo.png").await;
-    let job = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 100_000)).await;
+    let job = enqueue(
+        &env,
+        JobKind::Capture,
+        capture_job("uploads/photo.png", 100_000),
+    )
+    .await;
     let w = worker(&env).await;
     let running = tokio::spawn({
         let w = w.clone();
         async move { w.try_execute_one().await }
     });
     wait_for(&env, job, |j| j.progress.is_some_and(|p| p.iteration >= 10)).await;
-    let p = env.store.get(job, env.tenant).await.unwrap().progress.unwrap();
+    let p = env
+        .store
+        .get(job, env.tenant)
+        .await
+        .unwrap()
+        .progress
+        .unwrap();
     assert_eq!(p.total, 100_000);
     assert!(p.loss.is_some_and(f64::is_finite));
     env.store.cancel(job, env.tenant).await.unwrap();
@@ -286,14 +315,35 @@ async fn bad_photos_and_parameters_fail_permanently_with_a_reason() {
     missing_image.patterns = Some(format!("fbm;image:sha256={}", "ab".repeat(32)));
 
     let cases = [
-        (enqueue(&env, JobKind::Capture, capture_job("uploads/junk.jpg", 20)).await, "not an image"),
-        (enqueue(&env, JobKind::Capture, capture_job("uploads/cut.png", 20)).await, "photo"),
-        (enqueue(&env, JobKind::Capture, capture_job("uploads/none.png", 20)).await, "not found"),
+        (
+            enqueue(&env, JobKind::Capture, capture_job("uploads/junk.jpg", 20)).await,
+            "not an image",
+        ),
+        (
+            enqueue(&env, JobKind::Capture, capture_job("uploads/cut.png", 20)).await,
+            "photo",
+        ),
+        (
+            enqueue(&env, JobKind::Capture, capture_job("uploads/none.png", 20)).await,
+            "not found",
+        ),
         (enqueue(&env, JobKind::Capture, bad_res).await, "resolution"),
-        (enqueue(&env, JobKind::Capture, bad_class).await, "unknown class"),
-        (enqueue(&env, JobKind::Capture, bad_patterns).await, "octaves"),
-        (enqueue(&env, JobKind::Capture, missing_image).await, "was not uploaded"),
-        (enqueue(&env, JobKind::Capture, serde_json::json!({"photo_key": 5})).await, "invalid capture job"),
+        (
+            enqueue(&env, JobKind::Capture, bad_class).await,
+            "unknown class",
+        ),
+        (
+            enqueue(&env, JobKind::Capture, bad_patterns).await,
+            "octaves",
+        ),
+        (
+            enqueue(&env, JobKind::Capture, missing_image).await,
+            "was not uploaded",
+        ),
+        (
+            enqueue(&env, JobKind::Capture, serde_json::json!({"photo_key": 5})).await,
+            "invalid capture job",
+        ),
     ];
     let w = worker(&env).await;
     for (job, needle) in cases {
@@ -305,7 +355,10 @@ async fn bad_photos_and_parameters_fail_permanently_with_a_reason() {
             } => {
                 assert_eq!(j, job);
                 assert!(!retrying, "{reason}");
-                assert!(reason.contains(needle), "{reason:?} should mention {needle:?}");
+                assert!(
+                    reason.contains(needle),
+                    "{reason:?} should mention {needle:?}"
+                );
             }
             other => panic!("expected a failure for {needle:?}, got {other:?}"),
         }
@@ -319,7 +372,9 @@ async fn bad_photos_and_parameters_fail_permanently_with_a_reason() {
 /// A material with a user image among its patterns, stored with the image's reference.
 async fn material_with_image(env: &Env) -> MaterialId {
     let gray = export::png_gray8(
-        &(0..32 * 32).map(|i| ((i * 37) % 101) as f32 / 100.0).collect::<Vec<_>>(),
+        &(0..32 * 32)
+            .map(|i| ((i * 37) % 101) as f32 / 100.0)
+            .collect::<Vec<_>>(),
         32,
         32,
     )
@@ -355,7 +410,9 @@ async fn a_render_job_writes_a_decodable_map_of_the_asked_size_and_indexes_it() 
     let env = env().await;
     let material = material_with_image(&env).await;
     let w = worker(&env).await;
-    for (map, size, format, depth16) in [("normal", 80, "png", false), ("render", 48, "png16", true)] {
+    for (map, size, format, depth16) in
+        [("normal", 80, "png", false), ("render", 48, "png16", true)]
+    {
         let variant = format!("{map}-{size}-{format}-gl");
         let key = format!("renders/{material}/{variant}");
         let job = enqueue(
@@ -420,7 +477,12 @@ async fn a_render_job_writes_a_decodable_map_of_the_asked_size_and_indexes_it() 
 async fn graceful_shutdown_checkpoints_and_hands_the_running_job_back() {
     let env = env().await;
     put_photo(&env, "uploads/photo.png").await;
-    let job = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 100_000)).await;
+    let job = enqueue(
+        &env,
+        JobKind::Capture,
+        capture_job("uploads/photo.png", 100_000),
+    )
+    .await;
     let w = worker(&env).await;
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
     let run = tokio::spawn(w.run(async move {
@@ -438,10 +500,17 @@ async fn graceful_shutdown_checkpoints_and_hands_the_running_job_back() {
     assert_eq!(j.state, JobState::Queued, "{j:?}");
     assert_eq!(j.attempts, 0, "a released job keeps its attempts");
     assert_eq!(j.lease_owner, None);
-    assert_eq!(j.checkpoint_key.as_deref(), Some(checkpoint_key(job).as_str()));
+    assert_eq!(
+        j.checkpoint_key.as_deref(),
+        Some(checkpoint_key(job).as_str())
+    );
     let saved = env.storage.get(&checkpoint_key(job)).await.unwrap();
     let c = Checkpoint::decode(&saved, job).unwrap();
-    assert!(c.state.iteration() >= 20, "checkpoint at {}", c.state.iteration());
+    assert!(
+        c.state.iteration() >= 20,
+        "checkpoint at {}",
+        c.state.iteration()
+    );
     assert_eq!(c.history.len() as u64, c.state.iteration());
 }
 
