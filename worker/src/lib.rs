@@ -33,6 +33,33 @@
 //! An embedding server shares its store: [`Worker::with_store`]. Tests drain the queue one
 //! job at a time with [`Worker::try_execute_one`].
 //!
+//! # API (stable for the server)
+//!
+//! * [`WorkerConfig::new`]`(database_url, storage_url, VggSource)` with public fields
+//!   `worker_id`, `device` ([`Device`]: `Auto | Cpu | Gpu`, `FromStr`), `kinds`, `lease`,
+//!   `heartbeat`, `checkpoint_every`, `poll_interval`, `vgg` ([`VggSource`]:
+//!   `File(PathBuf) | Random { seed, widths }`), `threads: Option<usize>`;
+//!   [`WorkerConfig::validate`]; [`default_worker_id`].
+//! * [`Worker::new`]`(config).await`, [`Worker::with_store`]`(config, store, storage).await`,
+//!   [`Worker::run`]`(self, shutdown: impl Future).await`,
+//!   [`Worker::try_execute_one`]`(&self).await -> Result<`[`ExecutionOutcome`]`, `[`WorkerError`]`>`,
+//!   [`Worker::request_shutdown`], [`Worker::is_shutting_down`], [`Worker::id`],
+//!   [`Worker::store`], [`Worker::storage`], [`Worker::config`],
+//!   [`Worker::simulate_crash_after_checkpoints`] (tests).
+//! * [`make_engine`]`(Device, Problem) -> Result<Box<dyn Engine>, MakeEngineError>`,
+//!   [`device_available`].
+//! * Maps for the request path: [`MapRequest::parse`]`(map, size, format, normal)`,
+//!   [`render_map`]`(&Material, &ImageInputs, &MapRequest) -> Result<`[`EncodedMap`]`, _>`
+//!   (bytes, content type, strong ETag), [`fetch_pattern_images`], [`pattern_image_refs`]
+//!   (capture metadata lists its user images under `pattern_images`), [`strong_etag`],
+//!   [`content_type`].
+//! * Checkpoints: [`checkpoint_key`]`(job) = "checkpoints/<job id>.json"`, [`Checkpoint`].
+//!
+//! Material metadata written by captures: `class`, `patterns` (the `--patterns` syntax),
+//! `pattern_images`, `resolution`, `iterations`, `seed`, `loss` (`{total, td, l1}`), `engine`,
+//! `seconds`, `resumed_from`, `attempt`, `history` (at most [`MAX_HISTORY_POINTS`] records
+//! `{iteration, total, td, l1}`), `blob_bytes`.
+//!
 //! # Shutdown
 //!
 //! When the future given to [`Worker::run`] completes (or [`Worker::request_shutdown`] is
@@ -214,6 +241,9 @@ impl Worker {
     /// loads the VGG and starts the compute pool.
     pub async fn new(config: WorkerConfig) -> Result<Self, WorkerError> {
         config.validate()?;
+        if !device_available(config.device) {
+            return Err(WorkerError::GpuUnavailable);
+        }
         let store = Store::open(&config.database_url).await?;
         let storage = ObjectStorage::open(&config.storage_url)?;
         Self::with_store(config, store, storage).await
