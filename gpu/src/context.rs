@@ -121,6 +121,7 @@ pub struct GpuContext {
     queue: wgpu::Queue,
     info: wgpu::AdapterInfo,
     limits: wgpu::Limits,
+    features: wgpu::Features,
     modules: Mutex<HashMap<&'static str, wgpu::ShaderModule>>,
     pipelines: Mutex<HashMap<(&'static str, &'static str), wgpu::ComputePipeline>>,
     /// The first uncaptured device error since it was last taken.
@@ -185,10 +186,12 @@ impl GpuContext {
     pub fn from_adapter(adapter: &wgpu::Adapter) -> Result<Self, GpuError> {
         let info = adapter.get_info();
         let limits = adapter.limits();
+        // f16 shader arithmetic is optional (the f16 convolution variant); take it if offered.
+        let features = adapter.features() & wgpu::Features::SHADER_F16;
         let (device, queue) =
             pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
                 label: Some("swatch"),
-                required_features: wgpu::Features::empty(),
+                required_features: features,
                 required_limits: limits.clone(),
                 ..Default::default()
             }))?;
@@ -203,6 +206,7 @@ impl GpuContext {
             queue,
             info,
             limits,
+            features,
             modules: Mutex::new(HashMap::new()),
             pipelines: Mutex::new(HashMap::new()),
             error,
@@ -234,6 +238,19 @@ impl GpuContext {
         &self.limits
     }
 
+    /// True when the device runs WGSL `f16` arithmetic (`enable f16;`).
+    pub fn has_f16(&self) -> bool {
+        self.features.contains(wgpu::Features::SHADER_F16)
+    }
+
+    /// The largest buffer one storage binding may hold, in bytes (the adapter's binding
+    /// limit, and never more than its largest buffer).
+    pub fn max_binding_bytes(&self) -> u64 {
+        self.limits
+            .max_storage_buffer_binding_size
+            .min(self.limits.max_buffer_size)
+    }
+
     /// The first device error recorded since the last call, as an error.
     fn take_error(&self) -> Result<(), GpuError> {
         let mut slot = self.error.lock().unwrap_or_else(PoisonError::into_inner);
@@ -245,10 +262,7 @@ impl GpuContext {
 
     fn check_size(&self, len: usize) -> Result<u64, GpuError> {
         let bytes = (len.max(1) as u64).saturating_mul(4);
-        let limit = self
-            .limits
-            .max_storage_buffer_binding_size
-            .min(self.limits.max_buffer_size);
+        let limit = self.max_binding_bytes();
         if bytes > limit {
             return Err(GpuError::TooLarge { bytes, limit });
         }
@@ -442,6 +456,24 @@ impl GpuContext {
         bindings: &[(u32, &GpuArray)],
         groups: [u32; 3],
     ) -> Result<(), GpuError> {
+        let d = self.prepare(kernel, uniform, bindings, groups)?;
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some(kernel.entry),
+            timestamp_writes: None,
+        });
+        d.record(&mut pass);
+        Ok(())
+    }
+
+    /// One dispatch made ready to record any number of times: its pipeline, its uniform
+    /// buffer and its bind group are built here, once.
+    pub(crate) fn prepare<U: bytemuck::Pod>(
+        &self,
+        kernel: &Kernel,
+        uniform: &U,
+        bindings: &[(u32, &GpuArray)],
+        groups: [u32; 3],
+    ) -> Result<Dispatch, GpuError> {
         self.check_groups(groups)?;
         let pipeline = self.pipeline(kernel)?;
         let params = self
@@ -467,14 +499,82 @@ impl GpuContext {
             layout: &pipeline.get_bind_group_layout(0),
             entries: &entries,
         });
+        Ok(Dispatch {
+            pipeline,
+            bind_group,
+            groups,
+        })
+    }
+
+    /// Records every dispatch of `plan`, in order, into one compute pass of `encoder`.
+    pub fn record(&self, encoder: &mut wgpu::CommandEncoder, plan: &Plan) {
+        if plan.steps.is_empty() {
+            return;
+        }
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some(kernel.entry),
+            label: Some("plan"),
             timestamp_writes: None,
         });
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.dispatch_workgroups(groups[0], groups[1], groups[2]);
-        Ok(())
+        for d in &plan.steps {
+            d.record(&mut pass);
+        }
+    }
+
+    /// Records `plan` into a fresh encoder and submits it (without waiting).
+    pub fn run(&self, plan: &Plan) -> Result<(), GpuError> {
+        let mut enc = self.encoder();
+        self.record(&mut enc, plan);
+        self.submit(enc)
+    }
+}
+
+/// A dispatch with its pipeline and bind group built ([`GpuContext`] makes them).
+#[derive(Debug, Clone)]
+pub struct Dispatch {
+    pipeline: wgpu::ComputePipeline,
+    bind_group: wgpu::BindGroup,
+    groups: [u32; 3],
+}
+
+impl Dispatch {
+    pub(crate) fn record(&self, pass: &mut wgpu::ComputePass<'_>) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.dispatch_workgroups(self.groups[0], self.groups[1], self.groups[2]);
+    }
+}
+
+/// A list of prepared dispatches, built once and recorded as often as needed: every buffer,
+/// uniform and bind group is fixed, so replaying it costs no allocation. Successive
+/// dispatches see each other's writes (wgpu orders storage accesses between dispatches).
+#[derive(Debug, Clone, Default)]
+pub struct Plan {
+    steps: Vec<Dispatch>,
+}
+
+impl Plan {
+    /// An empty plan.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of dispatches.
+    pub fn len(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// True when the plan holds no dispatch.
+    pub fn is_empty(&self) -> bool {
+        self.steps.is_empty()
+    }
+
+    /// Appends every dispatch of `other`.
+    pub fn extend(&mut self, other: &Plan) {
+        self.steps.extend(other.steps.iter().cloned());
+    }
+
+    pub(crate) fn push(&mut self, d: Dispatch) {
+        self.steps.push(d);
     }
 }
 

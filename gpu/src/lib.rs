@@ -38,9 +38,14 @@
 
 mod context;
 mod error;
+mod maps;
 pub mod ops;
 pub mod shaders;
+pub mod vgg;
 
-pub use context::{AdapterOptions, DevicePreference, GpuArray, GpuContext, choose_adapter};
+pub use context::{
+    AdapterOptions, DevicePreference, Dispatch, GpuArray, GpuContext, Plan, choose_adapter,
+};
+pub use maps::{GpuMaps, Part, channels_per_part};
 pub use error::GpuError;
 pub use wgpu;

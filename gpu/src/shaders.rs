@@ -67,8 +67,54 @@ shader!(
     "adam.wgsl"
 );
 
+shader!(
+    /// 3×3 convolution (VGG) forward and input gradient.
+    CONV3X3,
+    "conv3x3.wgsl"
+);
+shader!(
+    /// 3×3 convolution staged and multiplied in f16 (needs `SHADER_F16`).
+    CONV3X3_F16,
+    "conv3x3_f16.wgsl"
+);
+shader!(
+    /// ReLU forward and backward.
+    RELU,
+    "relu.wgsl"
+);
+shader!(
+    /// 2×2 average pooling forward and backward.
+    AVGPOOL,
+    "avgpool.wgsl"
+);
+shader!(
+    /// Gram matrix forward (partials and their reduction) and backward.
+    GRAM,
+    "gram.wgsl"
+);
+shader!(
+    /// Bilinear align-corners resizing and its adjoint.
+    RESIZE,
+    "resize.wgsl"
+);
+shader!(
+    /// Mean absolute difference (L1 and the texture distance) and its gradient.
+    L1,
+    "l1.wgsl"
+);
+shader!(
+    /// VGG input preprocessing and its backward.
+    PREPROCESS,
+    "preprocess.wgsl"
+);
+shader!(
+    /// The capture loss total from its two terms.
+    LOSS,
+    "loss.wgsl"
+);
+
 /// Every shader, for tools that want to validate them all.
-pub const ALL: [&Shader; 7] = [
+pub const ALL: [&Shader; 16] = [
     &REDUCE,
     &POINTWISE,
     &DEPTHWISE,
@@ -76,6 +122,15 @@ pub const ALL: [&Shader; 7] = [
     &SIGMOID,
     &RENDER,
     &ADAM,
+    &CONV3X3,
+    &CONV3X3_F16,
+    &RELU,
+    &AVGPOOL,
+    &GRAM,
+    &RESIZE,
+    &L1,
+    &PREPROCESS,
+    &LOSS,
 ];
 
 #[cfg(test)]
@@ -93,7 +148,7 @@ mod tests {
             let module = parse(s);
             naga::valid::Validator::new(
                 naga::valid::ValidationFlags::all(),
-                naga::valid::Capabilities::empty(),
+                naga::valid::Capabilities::SHADER_FLOAT16,
             )
             .validate(&module)
             .unwrap_or_else(|e| panic!("{}: {}", s.name, e.emit_to_string(s.source)));

@@ -4,14 +4,26 @@
 //!
 //! Arrays follow the CPU layout: channel-major `c × h × w`, weights in
 //! [`swatch_core::prior::Layout`] order (each layer's weight, then its bias).
+//!
+//! The VGG ops (`conv3x3`, `relu`, `avgpool`, `gram`, `l1`, `resize`, `preprocess`) append
+//! prepared dispatches to a [`crate::Plan`] instead, which is built once and replayed on
+//! every evaluation; their feature maps are [`crate::GpuMaps`], split into channel parts
+//! where one binding could not hold them.
 
 pub mod activation;
 pub mod adam;
+pub mod avgpool;
+pub mod conv3x3;
 pub mod depthwise;
+pub mod gram;
+pub mod l1;
 pub mod pointwise;
+pub mod preprocess;
 pub mod prior;
 pub(crate) mod reduce;
+pub mod relu;
 pub mod render;
+pub mod resize;
 
 use crate::GpuArray;
 use crate::error::GpuError;

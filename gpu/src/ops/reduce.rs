@@ -4,6 +4,7 @@ use bytemuck::{Pod, Zeroable};
 
 use super::{need, u32_of};
 use crate::shaders::{Kernel, REDUCE};
+use crate::context::Dispatch;
 use crate::{GpuArray, GpuContext, GpuError};
 
 const ROWS: Kernel = Kernel {
@@ -39,6 +40,24 @@ pub(crate) fn rows(
     out_at: usize,
     scale: f32,
 ) -> Result<(), GpuError> {
+    let d = prepare_rows(ctx, src, src_at, rows, m, out, out_at, scale)?;
+    let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
+    d.record(&mut pass);
+    Ok(())
+}
+
+/// [`rows`] as a prepared dispatch, for plans.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn prepare_rows(
+    ctx: &GpuContext,
+    src: &GpuArray,
+    src_at: usize,
+    rows: usize,
+    m: usize,
+    out: &GpuArray,
+    out_at: usize,
+    scale: f32,
+) -> Result<Dispatch, GpuError> {
     need(src, src_at + rows * m, "partial sums")?;
     need(out, out_at + rows, "reduction output")?;
     let params = Params {
@@ -50,5 +69,5 @@ pub(crate) fn rows(
         _pad: [0; 3],
     };
     let groups = ctx.groups_2d(rows)?;
-    ctx.dispatch(enc, &ROWS, &params, &[(1, src), (2, out)], groups)
+    ctx.prepare(&ROWS, &params, &[(1, src), (2, out)], groups)
 }
