@@ -46,6 +46,6 @@ pub mod vgg;
 pub use context::{
     AdapterOptions, DevicePreference, Dispatch, GpuArray, GpuContext, Plan, choose_adapter,
 };
-pub use maps::{GpuMaps, Part, channels_per_part};
 pub use error::GpuError;
+pub use maps::{GpuMaps, Part, channels_per_part};
 pub use wgpu;

@@ -69,7 +69,13 @@ impl GpuMaps {
         let parts = (0..shape.count())
             .map(|g| ctx.zeros(shape.part_len(g)))
             .collect::<Result<_, _>>()?;
-        Ok(Self { c, h, w, per, parts })
+        Ok(Self {
+            c,
+            h,
+            w,
+            per,
+            parts,
+        })
     }
 
     /// One part holding all of `array` as `c × h × w` (it must hold at least that much).

@@ -310,9 +310,7 @@ impl VggPass {
                 grad_view(i - 1, 1 - cur)?
             };
             match vgg.nodes[i] {
-                Node::Pool => {
-                    avgpool::backward(ctx, &mut backward, &g, &dst, Some(&fmaps[i - 1]))?
-                }
+                Node::Pool => avgpool::backward(ctx, &mut backward, &g, &dst, Some(&fmaps[i - 1]))?,
                 Node::Conv { layer, index } => {
                     let relu_of = (i > 0 && index > 0).then(|| &fmaps[i - 1]);
                     vgg.convs[layer].backward(ctx, &mut backward, &g, &dst, relu_of, precision)?

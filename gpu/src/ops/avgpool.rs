@@ -109,12 +109,7 @@ pub fn backward(
         // Without a mask the entry point still uses the binding: bind dy as a stand-in.
         let mask = act.map_or(pdy.array, |a| a.part(g).array);
         let grid = ctx.grid(pdx.cn * dx.plane())?;
-        plan.push(ctx.prepare(
-            &BWD,
-            &p,
-            &[(3, pdy.array), (4, mask), (5, pdx.array)],
-            grid,
-        )?);
+        plan.push(ctx.prepare(&BWD, &p, &[(3, pdy.array), (4, mask), (5, pdx.array)], grid)?);
     }
     Ok(())
 }

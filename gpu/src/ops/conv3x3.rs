@@ -198,10 +198,7 @@ impl GpuConv3x3 {
             (self.cin, self.cout, BIAS, &self.forward_filters)
         };
         let (h, w) = (x.height(), x.width());
-        if x.channels() != cin
-            || y.channels() != cout
-            || (y.height(), y.width()) != (h, w)
-        {
+        if x.channels() != cin || y.channels() != cout || (y.height(), y.width()) != (h, w) {
             return Err(GpuError::Shape(format!(
                 "3×3 layer {cin}→{cout}: input {}×{h}×{w}, output {}×{}×{}",
                 x.channels(),

@@ -120,12 +120,7 @@ pub fn forward(
         k: scale / n as f32,
         ..base
     };
-    plan.push(ctx.prepare(
-        &REDUCE,
-        &p,
-        &[(3, partials), (4, out)],
-        ctx.grid(c * c)?,
-    )?);
+    plan.push(ctx.prepare(&REDUCE, &p, &[(3, partials), (4, out)], ctx.grid(c * c)?)?);
     Ok(())
 }
 
@@ -173,12 +168,7 @@ pub fn backward(
                 ..base
             };
             let groups = [gx, gy, u32_of(a.cn.div_ceil(TILE), "tiles")?];
-            plan.push(ctx.prepare(
-                &BWD,
-                &p,
-                &[(2, b.array), (6, sym), (7, out)],
-                groups,
-            )?);
+            plan.push(ctx.prepare(&BWD, &p, &[(2, b.array), (6, sym), (7, out)], groups)?);
         }
     }
     Ok(())

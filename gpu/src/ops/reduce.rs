@@ -3,8 +3,8 @@
 use bytemuck::{Pod, Zeroable};
 
 use super::{need, u32_of};
-use crate::shaders::{Kernel, REDUCE};
 use crate::context::Dispatch;
+use crate::shaders::{Kernel, REDUCE};
 use crate::{GpuArray, GpuContext, GpuError};
 
 const ROWS: Kernel = Kernel {
