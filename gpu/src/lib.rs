@@ -1,7 +1,8 @@
 //! # swatch-gpu
 //!
 //! The GPU side of Swatch: WGSL twins of `swatch_core`'s prior and renderer ops (forward and
-//! backward) and of the Adam update, driven through [`wgpu`].
+//! backward), of the Adam update and of `swatch_optim`'s VGG Gram loss ([`vgg`]), driven
+//! through [`wgpu`].
 //!
 //! * [`GpuContext`] is built once per device: instance, adapter, device, queue, a pipeline
 //!   cache keyed by shader and entry point, buffer helpers and the one readback path.
@@ -12,6 +13,8 @@
 //! * [`ops`] holds one Rust driver per op, each recording dispatches into a
 //!   [`wgpu::CommandEncoder`]; [`ops::prior::GpuPrior`] and [`ops::render::GpuRenderer`]
 //!   chain them with their buffers allocated once. Data stays on the device between ops.
+//! * [`vgg::GpuVgg`] and [`vgg::GpuLoss`] run the texture loss on prepared [`Plan`]s over
+//!   [`GpuMaps`] (feature maps split into channel parts where one binding cannot hold them).
 //! * [`shaders`] compiles in the WGSL files of the workspace's `shaders/` folder, one file
 //!   per op (`<op>.wgsl`, entry points `<op>_fwd` and `<op>_bwd`).
 //!

@@ -640,17 +640,18 @@ impl GpuLoss {
         Ok((v[0], v[1], v[2]))
     }
 
-    /// Loss value and terms without the gradient: `(total, TD, L1)`.
+    /// Loss value and terms without the gradient: `(total, TD, L1)`. The image goes
+    /// straight into the pass's own buffer: nothing is allocated after the first call at a
+    /// size.
     pub fn value_only(
         &mut self,
         ctx: &GpuContext,
         image: &Tensor<f32>,
     ) -> Result<LossValues, GpuError> {
         check_tensor(image)?;
-        let up = ctx.upload(&image.data)?;
-        let mut enc = ctx.encoder();
-        self.record(ctx, &mut enc, &up, (image.h, image.w), None)?;
-        ctx.submit(enc)?;
+        let s = self.state_for(ctx, image.h, image.w)?;
+        ctx.write(s.pass.image(), &image.data)?;
+        ctx.run(&s.value)?;
         self.read_values(ctx)
     }
 
@@ -661,13 +662,11 @@ impl GpuLoss {
         image: &Tensor<f32>,
     ) -> Result<LossEval<f32>, GpuError> {
         check_tensor(image)?;
-        let up = ctx.upload(&image.data)?;
-        let grad = ctx.zeros(image.data.len())?;
-        let mut enc = ctx.encoder();
-        self.record(ctx, &mut enc, &up, (image.h, image.w), Some(&grad))?;
-        ctx.submit(enc)?;
+        let s = self.state_for(ctx, image.h, image.w)?;
+        ctx.write(s.pass.image(), &image.data)?;
+        ctx.run(&s.gradient)?;
+        let g = ctx.read(s.pass.d_image())?;
         let (total, td, l1) = self.read_values(ctx)?;
-        let g = ctx.read(&grad)?;
         Ok(LossEval {
             total,
             td,
