@@ -1272,6 +1272,23 @@ mod vgg_cases {
                 .zip(&b.grad.data)
                 .all(|(x, y)| x.to_bits() == y.to_bits())
         );
+        // Recording from and into the caller's buffers gives the same bits.
+        let (gi, gg) = (
+            ctx.upload(&img.data)?,
+            ctx.upload(&vec![f32::NAN; 3 * 32 * 32])?,
+        );
+        let mut enc = ctx.encoder();
+        loss.record(ctx, &mut enc, &gi, (32, 32), Some(&gg))?;
+        ctx.submit(enc)?;
+        let recorded = ctx.read(&gg)?;
+        assert!(
+            recorded
+                .iter()
+                .zip(&a.grad.data)
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        );
+        let values = ctx.read(loss.values().expect("evaluated"))?;
+        assert_eq!(values, [a.total, a.td, a.l1]);
         // A pure Gram loss drops the L1 term.
         let mut pure = loss.with_weights(ctx, 1.0, 0.0)?;
         let p = pure.evaluate(ctx, &img)?;
