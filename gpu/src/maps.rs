@@ -106,7 +106,7 @@ impl GpuMaps {
             c,
             h,
             w,
-            per,
+            per: shape.per,
             parts: buffers[..shape.count()].to_vec(),
         })
     }
@@ -141,19 +141,20 @@ impl GpuMaps {
         self.parts.len()
     }
 
-    /// Part `g` (`g < part_count()`).
-    pub fn part(&self, g: usize) -> Part<'_> {
+    /// Part `g`, or `None` past the last part.
+    pub fn part(&self, g: usize) -> Option<Part<'_>> {
+        let array = self.parts.get(g)?;
         let c0 = g * self.per;
-        Part {
+        Some(Part {
             c0,
             cn: self.per.min(self.c - c0),
-            array: &self.parts[g],
-        }
+            array,
+        })
     }
 
     /// Every part in order.
     pub fn parts(&self) -> impl Iterator<Item = Part<'_>> {
-        (0..self.parts.len()).map(|g| self.part(g))
+        (0..self.parts.len()).filter_map(|g| self.part(g))
     }
 
     /// True when `other` has the same shape and the same parts layout.
@@ -204,7 +205,9 @@ impl Shape {
             )));
         }
         let plane = mul(h, w, "map plane")?;
-        mul(plane, per.min(c), "map part")?;
+        // A part never holds more channels than the map.
+        let per = per.min(c);
+        mul(plane, per, "map part")?;
         Ok(Self { c, plane, per })
     }
 

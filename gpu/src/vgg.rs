@@ -368,9 +368,9 @@ impl VggPass {
         &self.input
     }
 
-    /// Tap `t` (pooling output `t`) of the last forward pass.
-    pub fn tap(&self, t: usize) -> &GpuMaps {
-        &self.fmaps[self.taps[t.min(TAPS - 1)]]
+    /// Tap `t` (pooling output `t`, `t < TAPS`) of the last forward pass.
+    pub fn tap(&self, t: usize) -> Option<&GpuMaps> {
+        self.taps.get(t).map(|&i| &self.fmaps[i])
     }
 
     /// The five Gram matrices of the last forward pass, concatenated (`Σ c_t²` values).

@@ -1151,7 +1151,7 @@ mod vgg_cases {
         plan.extend(pass.backward());
         ctx.run(&plan)?;
         for (t, &c) in chans.iter().enumerate() {
-            let tap = pass.tap(t);
+            let tap = pass.tap(t).expect("five taps");
             assert_eq!(
                 (tap.channels(), tap.height(), tap.width()),
                 (c, h >> (t + 1), w >> (t + 1))
@@ -1206,9 +1206,21 @@ mod vgg_cases {
         let pass = check_vgg(ctx, &vgg, options, (48, 64), 211)?;
         assert_eq!(pass.input().part_count(), 3);
         assert_eq!(pass.d_input().part_count(), 3);
-        assert_eq!((pass.tap(0).part_count(), pass.tap(0).per()), (4, 1));
-        assert_eq!((pass.tap(1).part_count(), pass.tap(1).per()), (2, 5));
-        assert_eq!(pass.tap(2).part_count(), 1);
+        assert_eq!(
+            (
+                pass.tap(0).expect("five taps").part_count(),
+                pass.tap(0).expect("five taps").per()
+            ),
+            (4, 1)
+        );
+        assert_eq!(
+            (
+                pass.tap(1).expect("five taps").part_count(),
+                pass.tap(1).expect("five taps").per()
+            ),
+            (2, 5)
+        );
+        assert_eq!(pass.tap(2).expect("five taps").part_count(), 1);
         Ok(())
     }
 

@@ -107,7 +107,7 @@ pub fn backward(
         let flags = if act.is_some() { MASK } else { 0 };
         let p = params(dx, pdx.cn, flags)?;
         // Without a mask the entry point still uses the binding: bind dy as a stand-in.
-        let mask = act.map_or(pdy.array, |a| a.part(g).array);
+        let mask = act.and_then(|a| a.part(g)).map_or(pdy.array, |a| a.array);
         let grid = ctx.grid(pdx.cn * dx.plane())?;
         plan.push(ctx.prepare(&BWD, &p, &[(3, pdy.array), (4, mask), (5, pdx.array)], grid)?);
     }

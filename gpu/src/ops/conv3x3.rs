@@ -222,6 +222,7 @@ impl GpuConv3x3 {
         }
         let nin = x.part_count();
         for (go, out) in y.parts().enumerate() {
+            let mask_part = mask.and_then(|m| m.part(go));
             let groups = [
                 u32_of(w.div_ceil(TILE), "tiles")?,
                 u32_of(h.div_ceil(TILE), "tiles")?,
@@ -244,8 +245,8 @@ impl GpuConv3x3 {
                 };
                 // The forward binds its biases, the backward its mask (or, without one, the
                 // input again as an unread stand-in: the entry point uses the binding).
-                let extra = match mask {
-                    Some(m) => (4, m.part(go).array),
+                let extra = match mask_part {
+                    Some(m) => (4, m.array),
                     None if !backward => (3, &self.bias),
                     None => (4, inp.array),
                 };

@@ -156,8 +156,8 @@ pub fn backward(
     };
     plan.push(ctx.prepare(&SYM, &base, &[(5, dg), (6, sym)], ctx.grid(c * c)?)?);
     let [gx, gy, _] = ctx.groups_2d(n.div_ceil(TILE))?;
-    for (ga, a) in f.parts().enumerate() {
-        let out = df.part(ga).array;
+    for (a, out) in f.parts().zip(df.parts()) {
+        let out = out.array;
         for (gb, b) in f.parts().enumerate() {
             let p = Params {
                 ia: a.c0 as u32,
