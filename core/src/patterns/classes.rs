@@ -130,12 +130,13 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
         MaterialClass::Tiles => vec![spec(
             K::Bricks,
             a,
+            // Running bond, the commonest laying; square tiles are one `offset=0` away.
             &[
-                ("rows", 4.0),
-                ("cols", 4.0),
-                ("offset", 0.0),
-                ("mortar", 0.06),
-                ("bevel", 0.06),
+                ("rows", 6.0),
+                ("cols", 3.0),
+                ("offset", 0.5),
+                ("mortar", 0.05),
+                ("bevel", 0.05),
             ],
         )],
         MaterialClass::Fabric => vec![
