@@ -370,6 +370,23 @@ mod tests {
     }
 
     #[test]
+    fn the_loss_is_bitwise_identical_for_any_thread_count() {
+        let vgg = std::sync::Arc::new(Vgg::<f32>::random(VggArch::Vgg16, 11, [8, 16, 16, 16, 16]));
+        let target: Tensor<f32> = image(128, 96, 12).cast();
+        let x: Tensor<f32> = image(128, 96, 13).cast();
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+            pool.install(|| {
+                let mut loss = GramLoss::new(vgg.clone(), &target).expect("valid");
+                loss.evaluate(&x).expect("valid")
+            })
+        };
+        let (a, b) = (run(1), run(3));
+        assert_eq!((a.total, a.td, a.l1), (b.total, b.td, b.l1));
+        assert!(a.grad.data == b.grad.data, "gradients differ between 1 and 3 threads");
+    }
+
+    #[test]
     fn f32_and_f64_losses_agree() {
         let vgg = Vgg::<f64>::random(VggArch::Vgg16, 10, [8, 16, 16, 16, 16]);
         let target = image(64, 64, 8);

@@ -11,15 +11,17 @@
 //! itself such a convolution, with each filter rotated by 180° and the roles of input and
 //! output channels swapped, so the same code serves both directions.
 //!
-//! Work is split into bands of tile rows. When there are enough tile rows, each rayon task
-//! takes one band and runs transform → products → inverse transform on cache-sized chunks of
-//! it, alone; small layers instead run each of the three phases in parallel (over channels,
-//! over the α² products, over output channels). The split depends only on the layer shape and
-//! the thread count, so results are reproducible for a given thread count.
+//! Work is split into cache-sized chunks of tile rows. When there are enough of them, each
+//! chunk is a rayon job that runs transform → products → inverse transform alone, on buffers
+//! leased from a pool; small layers instead run each of the three phases in parallel (over
+//! channels, over the α² products, over output channels). The split depends only on the layer
+//! shape, never on the thread count or on scheduling, so results are bit-for-bit reproducible.
 
 // The tile kernels index small constant-size arrays by position on purpose: the loops unroll
 // and the indices make the transforms readable.
 #![allow(clippy::needless_range_loop)]
+
+use std::sync::Mutex;
 
 use rayon::prelude::*;
 use swatch_core::Real;
@@ -279,14 +281,40 @@ enum ChanEpi<'a, T> {
 }
 
 /// Reusable buffers for [`conv`]; keep one per network evaluation to avoid reallocating.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Scratch<T> {
-    tasks: Vec<TaskBufs<T>>,
-    /// Tiles per chunk a band task aims for (tuning knob, see [`Scratch::set_chunk_tiles`]).
+    /// Buffers of idle chunk workers; a worker leases one and returns it when done.
+    pool: Mutex<Vec<TaskBufs<T>>>,
+    /// Tiles per chunk (tuning knob, see [`Scratch::set_chunk_tiles`]).
     chunk_tiles: Option<usize>,
 }
 
-#[derive(Debug, Default)]
+/// A [`TaskBufs`] taken from a [`Scratch`] pool, given back on drop.
+struct Lease<'a, T> {
+    bufs: TaskBufs<T>,
+    pool: &'a Mutex<Vec<TaskBufs<T>>>,
+}
+
+impl<'a, T> Lease<'a, T> {
+    fn take(pool: &'a Mutex<Vec<TaskBufs<T>>>) -> Self {
+        let bufs = pool
+            .lock()
+            .ok()
+            .and_then(|mut p| p.pop())
+            .unwrap_or_else(TaskBufs::new);
+        Self { bufs, pool }
+    }
+}
+
+impl<T> Drop for Lease<'_, T> {
+    fn drop(&mut self) {
+        if let Ok(mut p) = self.pool.lock() {
+            p.push(std::mem::replace(&mut self.bufs, TaskBufs::new()));
+        }
+    }
+}
+
+#[derive(Debug)]
 struct TaskBufs<T> {
     v: Vec<T>,
     m: Vec<T>,
@@ -294,11 +322,28 @@ struct TaskBufs<T> {
     orow: Vec<T>,
 }
 
+impl<T> TaskBufs<T> {
+    fn new() -> Self {
+        Self {
+            v: Vec::new(),
+            m: Vec::new(),
+            ph: Vec::new(),
+            orow: Vec::new(),
+        }
+    }
+}
+
+impl<T: Real> Default for Scratch<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl<T: Real> Scratch<T> {
     /// Empty buffers; they grow on first use.
     pub fn new() -> Self {
         Self {
-            tasks: Vec::new(),
+            pool: Mutex::new(Vec::new()),
             chunk_tiles: None,
         }
     }
@@ -309,6 +354,9 @@ impl<T: Real> Scratch<T> {
         self.chunk_tiles = tiles.map(|t| t.max(1));
     }
 }
+
+/// Fewest chunks worth scheduling as separate jobs; smaller layers run phase by phase.
+const MIN_CHUNKS: usize = 4;
 
 /// Default chunk size: the transformed inputs plus products of a chunk, α²·(C+K)·P values,
 /// are kept near 1.5 MB so they stay in a 2 MB L2 cache; never fewer than 64 tiles, so the
@@ -400,73 +448,55 @@ fn conv_tiles<T: Real, W: Tile>(
         cout: f.cout,
     };
     let plane = h * w;
-    let threads = rayon::current_num_threads().max(1);
     let chunk_tiles = scratch
         .chunk_tiles
         .unwrap_or_else(|| default_chunk_tiles::<T>(f.kind, f.cin, f.cout));
     let rows_per_chunk = chunk_tiles.div_ceil(tw).max(1);
+    let n_chunks = th.div_ceil(rows_per_chunk);
 
-    if threads == 1 || th >= threads * rows_per_chunk {
-        // Band mode: each task owns a band of tile rows and every output row in it.
-        let tasks = threads.min(th);
-        let bounds: Vec<(usize, usize)> = (0..tasks)
-            .map(|b| (th * b / tasks, th * (b + 1) / tasks))
+    if n_chunks >= MIN_CHUNKS {
+        // Chunk mode: chunks of tile rows are independent jobs for whichever thread is free
+        // (a busy core does not hold the others up); each owns its output rows.
+        let bounds: Vec<(usize, usize)> = (0..n_chunks)
+            .map(|i| (i * rows_per_chunk, ((i + 1) * rows_per_chunk).min(th)))
             .collect();
         let mut pieces: Vec<Vec<&mut [T]>> =
-            (0..tasks).map(|_| Vec::with_capacity(f.cout)).collect();
+            (0..n_chunks).map(|_| Vec::with_capacity(f.cout)).collect();
         for pl in out.chunks_mut(plane) {
             let mut rest = pl;
-            for (b, &(_, t1)) in bounds.iter().enumerate() {
-                let y0 = (bounds[b].0 * m).min(h);
-                let y1 = (t1 * m).min(h);
-                let (head, tail) = rest.split_at_mut((y1 - y0) * w);
+            for (b, &(t0, t1)) in bounds.iter().enumerate() {
+                let rows = (t1 * m).min(h) - t0 * m;
+                let (head, tail) = rest.split_at_mut(rows * w);
                 pieces[b].push(head);
                 rest = tail;
             }
         }
-        if scratch.tasks.len() < tasks {
-            scratch.tasks.resize_with(tasks, TaskBufs::default);
-        }
-        let work =
-            |(pieces, bufs, &(t0, t1)): (Vec<&mut [T]>, &mut TaskBufs<T>, &(usize, usize))| {
-                let mut pieces = pieces;
-                let mut ty = t0;
-                while ty < t1 {
-                    let ty1 = (ty + rows_per_chunk).min(t1);
-                    chunk::<T, W>(x, g, ty, ty1, t0, f, &mut pieces, epi, bufs);
-                    ty = ty1;
-                }
-            };
-        if tasks == 1 {
-            let p = pieces.pop().unwrap_or_default();
-            work((p, &mut scratch.tasks[0], &bounds[0]));
-        } else {
-            pieces
-                .into_par_iter()
-                .zip(scratch.tasks[..tasks].par_iter_mut())
-                .zip(bounds.par_iter())
-                .for_each(|((p, b), r)| work((p, b, r)));
-        }
+        let pool = &scratch.pool;
+        pieces
+            .into_par_iter()
+            .zip(bounds.into_par_iter())
+            .for_each_init(
+                || Lease::take(pool),
+                |lease, (mut p, (t0, t1))| {
+                    chunk::<T, W>(x, g, t0, t1, f, &mut p, epi, &mut lease.bufs);
+                },
+            );
         return;
     }
 
     // Phase mode: one chunk holding every tile; each phase runs in parallel.
     let pl = th * tw;
-    if scratch.tasks.is_empty() {
-        scratch.tasks.push(TaskBufs::default());
-    }
-    let bufs = &mut scratch.tasks[0];
-    bufs.v.resize(f.cin * a2 * pl, T::zero());
-    bufs.m.resize(f.cout * a2 * pl, T::zero());
-    bufs.v
-        .par_chunks_mut(a2 * pl)
+    let mut lease = Lease::take(&scratch.pool);
+    let bufs = &mut lease.bufs;
+    let v = grown(&mut bufs.v, f.cin * a2 * pl);
+    v.par_chunks_mut(a2 * pl)
         .enumerate()
         .for_each_init(Vec::new, |ph, (ci, dst)| {
             input_transform::<T, W>(&x[ci * plane..(ci + 1) * plane], g, 0, th, dst, ph);
         });
-    products::<T, W>(&mut bufs.m, &bufs.v, f, pl, true);
-    bufs.m
-        .par_chunks(a2 * pl)
+    let mb = grown(&mut bufs.m, f.cout * a2 * pl);
+    products::<T, W>(mb, v, f, pl, true);
+    mb.par_chunks(a2 * pl)
         .zip(out.par_chunks_mut(plane))
         .enumerate()
         .for_each_init(Vec::new, |orow, (k, (src, dst))| {
@@ -474,14 +504,13 @@ fn conv_tiles<T: Real, W: Tile>(
         });
 }
 
-/// One chunk of tile rows `ty0..ty1` of a band that starts at tile row `band0`.
+/// One chunk of tile rows `ty0..ty1`; `pieces[k]` holds its output rows of channel k.
 #[allow(clippy::too_many_arguments)]
 fn chunk<T: Real, W: Tile>(
     x: &[T],
     g: Geom,
     ty0: usize,
     ty1: usize,
-    band0: usize,
     f: &Filters<T>,
     pieces: &mut [&mut [T]],
     epi: Epilogue<'_, T>,
@@ -490,9 +519,8 @@ fn chunk<T: Real, W: Tile>(
     let (m, a2) = (W::M, W::A * W::A);
     let pl = (ty1 - ty0) * g.tw;
     let plane = g.h * g.w;
-    bufs.v.resize(g.cin * a2 * pl, T::zero());
-    bufs.m.resize(g.cout * a2 * pl, T::zero());
-    for (ci, dst) in bufs.v.chunks_mut(a2 * pl).enumerate() {
+    let v = grown(&mut bufs.v, g.cin * a2 * pl);
+    for (ci, dst) in v.chunks_mut(a2 * pl).enumerate() {
         input_transform::<T, W>(
             &x[ci * plane..(ci + 1) * plane],
             g,
@@ -502,21 +530,22 @@ fn chunk<T: Real, W: Tile>(
             &mut bufs.ph,
         );
     }
-    products::<T, W>(&mut bufs.m, &bufs.v, f, pl, false);
+    let mb = grown(&mut bufs.m, g.cout * a2 * pl);
+    products::<T, W>(mb, v, f, pl, false);
     let y0 = ty0 * m;
-    let off = (y0 - band0 * m) * g.w;
-    for (k, (src, piece)) in bufs.m.chunks(a2 * pl).zip(pieces.iter_mut()).enumerate() {
-        let dst = &mut piece[off..];
-        output_transform::<T, W>(
-            src,
-            g,
-            ty0,
-            ty1,
-            dst,
-            chan_epi(epi, k, plane, y0, g.w),
-            &mut bufs.orow,
-        );
+    for (k, (src, piece)) in mb.chunks(a2 * pl).zip(pieces.iter_mut()).enumerate() {
+        let epi = chan_epi(epi, k, plane, y0, g.w);
+        output_transform::<T, W>(src, g, ty0, ty1, piece, epi, &mut bufs.orow);
     }
+}
+
+/// The first `n` elements of `buf`, growing it when shorter (shrinking would only make the
+/// next, larger chunk zero-fill the buffer again).
+fn grown<T: Real>(buf: &mut Vec<T>, n: usize) -> &mut [T] {
+    if buf.len() < n {
+        buf.resize(n, T::zero());
+    }
+    &mut buf[..n]
 }
 
 /// The α² tile products `M_ξ = V_ξ · U_ξᵀ` (P × K each), stored as `m[k][ξ][p]`.
