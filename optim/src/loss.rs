@@ -167,11 +167,11 @@ impl<T: Real> GramLoss<T> {
             .collect()
     }
 
-    /// The texture distance of the Grams `grams` from the target's.
+    /// The texture distance of the Grams `grams` from the target's (summed in f64).
     fn td_of(&self, grams: &[Vec<T>]) -> f64 {
         let n: usize = grams.iter().map(Vec::len).sum();
         let s: f64 = grams
-            .iter()
+            .par_iter()
             .zip(&self.target_grams)
             .map(|(g, t)| {
                 g.iter()
@@ -179,6 +179,8 @@ impl<T: Real> GramLoss<T> {
                     .map(|(a, b)| (*a - *b).abs().f64())
                     .sum::<f64>()
             })
+            .collect::<Vec<f64>>()
+            .iter()
             .sum();
         s / n.max(1) as f64
     }
@@ -211,7 +213,7 @@ impl<T: Real> GramLoss<T> {
         let n: usize = grams.iter().map(Vec::len).sum();
         let k = T::c(self.td_weight / n.max(1) as f64);
         let dgrams: Vec<Vec<T>> = grams
-            .iter()
+            .par_iter()
             .zip(&self.target_grams)
             .map(|(g, t)| {
                 g.iter()
@@ -375,7 +377,10 @@ mod tests {
         let target: Tensor<f32> = image(128, 96, 12).cast();
         let x: Tensor<f32> = image(128, 96, 13).cast();
         let run = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("pool");
             pool.install(|| {
                 let mut loss = GramLoss::new(vgg.clone(), &target).expect("valid");
                 loss.evaluate(&x).expect("valid")
@@ -383,7 +388,10 @@ mod tests {
         };
         let (a, b) = (run(1), run(3));
         assert_eq!((a.total, a.td, a.l1), (b.total, b.td, b.l1));
-        assert!(a.grad.data == b.grad.data, "gradients differ between 1 and 3 threads");
+        assert!(
+            a.grad.data == b.grad.data,
+            "gradients differ between 1 and 3 threads"
+        );
     }
 
     #[test]

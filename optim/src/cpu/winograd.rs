@@ -348,7 +348,7 @@ impl<T: Real> Scratch<T> {
         }
     }
 
-    /// Overrides the number of tiles a band task transforms at once (default: chosen so the
+    /// Overrides the number of tiles a chunk job transforms at once (default: chosen so the
     /// transformed inputs and products of a chunk stay in the L2 cache).
     pub fn set_chunk_tiles(&mut self, tiles: Option<usize>) {
         self.chunk_tiles = tiles.map(|t| t.max(1));
