@@ -1,0 +1,243 @@
+//! Configuration: command-line flags with `SWATCH_*` environment overrides, resolved into
+//! [`Settings`]. Defaults put a SQLite file and a storage folder under the data directory
+//! (`$SWATCH_DATA_DIR`, else `$XDG_DATA_HOME/swatch`, else `~/.local/share/swatch`).
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use clap::builder::BoolishValueParser;
+use swatch_store::StoreConfig;
+
+/// Bounds and timings of the API; [`Limits::default`] is what the binary runs with.
+#[derive(Debug, Clone)]
+pub struct Limits {
+    /// Largest capture upload (the whole multipart body), in bytes: 20 MiB.
+    pub max_upload_bytes: usize,
+    /// Largest imported material blob request body, in bytes.
+    pub max_blob_bytes: usize,
+    /// Every request but the event streams is answered within this (then 503).
+    pub request_timeout: Duration,
+    /// Largest map side rendered inside the request; larger sizes go through the queue.
+    pub inline_render_max: u32,
+    /// Renders (and photo decodes) running at once; the rest wait for a turn.
+    pub cpu_concurrency: usize,
+    /// How often an event stream looks at the job.
+    pub events_poll: Duration,
+    /// The `Retry-After` of a queued render (202).
+    pub render_retry_after_secs: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_upload_bytes: 20 * 1024 * 1024,
+            max_blob_bytes: swatch_store::MAX_MATERIAL_BLOB_BYTES,
+            request_timeout: Duration::from_secs(30),
+            inline_render_max: 2048,
+            cpu_concurrency: 2,
+            events_poll: Duration::from_millis(500),
+            render_retry_after_secs: 5,
+        }
+    }
+}
+
+/// Room for multipart headers and the options part around an upload.
+const ENVELOPE_BYTES: usize = 256 * 1024;
+
+impl Limits {
+    /// The bound of a capture request body: the upload limit plus room for the multipart
+    /// envelope, so a photo of exactly the limit still fits (the photo itself is checked too).
+    pub fn upload_body_bytes(&self) -> usize {
+        self.max_upload_bytes + ENVELOPE_BYTES
+    }
+
+    /// The bound of a material import body (the blob itself is checked too).
+    pub fn blob_body_bytes(&self) -> usize {
+        self.max_blob_bytes + 1024
+    }
+}
+
+/// Everything the server needs to start.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Address to listen on (port 0 picks a free port).
+    pub listen: SocketAddr,
+    /// `sqlite:...`, a file path or `postgres://...`.
+    pub database_url: String,
+    /// A folder, `file:///...`, `s3://bucket[/prefix]` or `memory://`.
+    pub storage: String,
+    /// Whether to run a worker inside the server process.
+    pub worker: bool,
+    /// VGG weights for the in-process worker (its default when `None`).
+    pub weights: Option<PathBuf>,
+    /// Queue limits and pool settings.
+    pub store: StoreConfig,
+    /// API bounds.
+    pub limits: Limits,
+}
+
+/// The data directory: `$SWATCH_DATA_DIR`, else `$XDG_DATA_HOME/swatch`, else
+/// `~/.local/share/swatch` (not created here).
+pub fn data_dir() -> PathBuf {
+    if let Some(d) = std::env::var_os("SWATCH_DATA_DIR").filter(|d| !d.is_empty()) {
+        return PathBuf::from(d);
+    }
+    if let Some(d) = std::env::var_os("XDG_DATA_HOME").filter(|d| !d.is_empty()) {
+        return PathBuf::from(d).join("swatch");
+    }
+    std::env::var_os("HOME")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("."))
+        .join(".local/share/swatch")
+}
+
+/// `swatch-server`: the Swatch HTTP API.
+#[derive(Debug, clap::Parser)]
+#[command(name = "swatch-server", version, about)]
+pub struct Cli {
+    /// A maintenance command instead of serving.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Serving options.
+    #[command(flatten)]
+    pub serve: ServeArgs,
+}
+
+/// Maintenance commands.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Manage API keys.
+    Keys {
+        /// What to do.
+        #[command(subcommand)]
+        action: KeysCommand,
+    },
+}
+
+/// `swatch-server keys ...`.
+#[derive(Debug, clap::Subcommand)]
+pub enum KeysCommand {
+    /// Make a new API key for a tenant (created if missing) and print it once.
+    Create {
+        /// The tenant's name: letters, digits, '.', '_' or '-'.
+        #[arg(long)]
+        tenant: String,
+    },
+}
+
+/// Flags of the server (most with a `SWATCH_*` environment override).
+#[derive(Debug, clap::Args)]
+pub struct ServeArgs {
+    /// Address to listen on.
+    #[arg(long, env = "SWATCH_LISTEN", default_value = "127.0.0.1:8080")]
+    pub listen: SocketAddr,
+    /// Database: a SQLite file path, `sqlite:...` or `postgres://...` (also `DATABASE_URL`).
+    #[arg(long, env = "SWATCH_DATABASE_URL", global = true)]
+    pub database_url: Option<String>,
+    /// Object storage: a folder, `file:///...`, `s3://bucket[/prefix]` or `memory://`.
+    #[arg(long, env = "SWATCH_STORAGE", global = true)]
+    pub storage: Option<String>,
+    /// Do not run the in-process worker (run `swatch-worker` processes instead).
+    #[arg(long, env = "SWATCH_NO_WORKER", value_parser = BoolishValueParser::new(), default_value_t = false)]
+    pub no_worker: bool,
+    /// VGG weights (safetensors) for the in-process worker.
+    #[arg(long, env = "SWATCH_WEIGHTS")]
+    pub weights: Option<PathBuf>,
+    /// Most queued or running jobs in the whole queue (then 503).
+    #[arg(long, env = "SWATCH_MAX_QUEUE", default_value_t = 1000)]
+    pub max_queue: u64,
+    /// Most queued or running jobs of one tenant (then 429).
+    #[arg(long, env = "SWATCH_MAX_TENANT_QUEUE", default_value_t = 200)]
+    pub max_tenant_queue: u64,
+    /// Request timeout in seconds (event streams excepted).
+    #[arg(long, env = "SWATCH_REQUEST_TIMEOUT", default_value_t = 30)]
+    pub request_timeout: u64,
+}
+
+impl ServeArgs {
+    /// The database URL: the flag, else `DATABASE_URL`, else `swatch.db` in the data directory.
+    pub fn database_url(&self) -> String {
+        self.database_url
+            .clone()
+            .or_else(|| std::env::var("DATABASE_URL").ok().filter(|u| !u.is_empty()))
+            .unwrap_or_else(|| data_dir().join("swatch.db").display().to_string())
+    }
+
+    /// The storage URL: the flag, else the `objects` folder in the data directory.
+    pub fn storage(&self) -> String {
+        self.storage
+            .clone()
+            .unwrap_or_else(|| data_dir().join("objects").display().to_string())
+    }
+
+    /// The resolved settings.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            listen: self.listen,
+            database_url: self.database_url(),
+            storage: self.storage(),
+            worker: !self.no_worker,
+            weights: self.weights.clone(),
+            store: StoreConfig {
+                max_queue_len: self.max_queue.max(1),
+                max_tenant_queue_len: self.max_tenant_queue.max(1),
+                ..StoreConfig::default()
+            },
+            limits: Limits {
+                request_timeout: Duration::from_secs(self.request_timeout.clamp(1, 3600)),
+                ..Limits::default()
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[test]
+    fn flags_override_the_defaults() {
+        let cli = Cli::try_parse_from([
+            "swatch-server",
+            "--listen",
+            "127.0.0.1:0",
+            "--database-url",
+            "sqlite::memory:",
+            "--storage",
+            "memory://",
+            "--no-worker",
+        ])
+        .unwrap();
+        let s = cli.serve.settings();
+        assert_eq!(s.listen.port(), 0);
+        assert_eq!(s.database_url, "sqlite::memory:");
+        assert_eq!(s.storage, "memory://");
+        assert!(!s.worker);
+    }
+
+    #[test]
+    fn keys_create_takes_a_tenant_and_the_global_database_flag() {
+        let cli = Cli::try_parse_from([
+            "swatch-server",
+            "keys",
+            "create",
+            "--tenant",
+            "acme",
+            "--database-url",
+            "x.db",
+        ])
+        .unwrap();
+        assert!(matches!(
+            cli.command,
+            Some(Command::Keys { action: KeysCommand::Create { ref tenant } }) if tenant == "acme"
+        ));
+        assert_eq!(cli.serve.database_url(), "x.db");
+    }
+
+    #[test]
+    fn a_bad_listen_address_is_refused() {
+        assert!(Cli::try_parse_from(["swatch-server", "--listen", "nowhere"]).is_err());
+    }
+}

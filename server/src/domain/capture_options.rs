@@ -1,0 +1,228 @@
+//! The `options` part of a capture submission, validated: class, patterns (a list of
+//! [`PatternView`] objects or a `--patterns` string), resolution, iterations and seed.
+
+use serde::Deserialize;
+use swatch_core::patterns::{self, MAX_PATTERNS, MaterialClass, PatternSpec};
+
+use super::PatternView;
+
+/// Smallest optimisation resolution.
+pub const MIN_RESOLUTION: u32 = 64;
+/// Largest optimisation resolution.
+pub const MAX_RESOLUTION: u32 = 1024;
+/// Largest iteration count.
+pub const MAX_ITERATIONS: u32 = 10_000;
+/// Largest `options` part, in bytes.
+pub const MAX_OPTIONS_BYTES: usize = 64 * 1024;
+/// Default class when none is given (as the CLI).
+pub const DEFAULT_CLASS: MaterialClass = MaterialClass::Wood;
+/// Default optimisation resolution (as the CLI).
+pub const DEFAULT_RESOLUTION: u32 = 256;
+/// Default iterations (SPEC: 2000 for a capture).
+pub const DEFAULT_ITERATIONS: u32 = 2000;
+
+/// Validated capture options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaptureOptions {
+    /// The material class.
+    pub class: MaterialClass,
+    /// Explicit patterns, or `None` for the class defaults.
+    pub patterns: Option<Vec<PatternSpec>>,
+    /// Optimisation resolution R0.
+    pub resolution: u32,
+    /// Adam iterations.
+    pub iterations: u32,
+    /// Seed of the initialisation and the default noises.
+    pub seed: u64,
+}
+
+/// Why the options were refused (answered 422).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptionsError {
+    /// Not JSON, or fields of the wrong type.
+    #[error("options are not valid JSON of the expected shape: {0}")]
+    Json(String),
+    /// Too large.
+    #[error("the options part exceeds {MAX_OPTIONS_BYTES} bytes")]
+    TooLarge,
+    /// Unknown class.
+    #[error("unknown class `{0}` (known: wood, leather, stone, metal, tiles, fabric)")]
+    Class(String),
+    /// Resolution out of bounds.
+    #[error(
+        "resolution {0} must be a multiple of 32 in {MIN_RESOLUTION}..={MAX_RESOLUTION}"
+    )]
+    Resolution(u32),
+    /// Iterations out of bounds.
+    #[error("iterations {0} must be in 1..={MAX_ITERATIONS}")]
+    Iterations(u32),
+    /// The pattern list is not valid.
+    #[error("patterns: {0}")]
+    Patterns(String),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Raw {
+    class: Option<String>,
+    patterns: Option<serde_json::Value>,
+    resolution: Option<u32>,
+    iterations: Option<u32>,
+    seed: Option<u64>,
+}
+
+impl CaptureOptions {
+    /// Parses and checks the `options` part (empty means every default).
+    pub fn parse(bytes: &[u8]) -> Result<Self, OptionsError> {
+        if bytes.len() > MAX_OPTIONS_BYTES {
+            return Err(OptionsError::TooLarge);
+        }
+        let raw: Raw = if bytes.iter().all(u8::is_ascii_whitespace) {
+            Raw {
+                class: None,
+                patterns: None,
+                resolution: None,
+                iterations: None,
+                seed: None,
+            }
+        } else {
+            serde_json::from_slice(bytes).map_err(|e| OptionsError::Json(e.to_string()))?
+        };
+        let class = match raw.class {
+            None => DEFAULT_CLASS,
+            Some(c) => MaterialClass::from_name(&c).ok_or(OptionsError::Class(c))?,
+        };
+        let resolution = raw.resolution.unwrap_or(DEFAULT_RESOLUTION);
+        if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution)
+            || !resolution.is_multiple_of(32)
+        {
+            return Err(OptionsError::Resolution(resolution));
+        }
+        let iterations = raw.iterations.unwrap_or(DEFAULT_ITERATIONS);
+        if !(1..=MAX_ITERATIONS).contains(&iterations) {
+            return Err(OptionsError::Iterations(iterations));
+        }
+        let patterns = match raw.patterns {
+            None | Some(serde_json::Value::Null) => None,
+            Some(v) => Some(parse_patterns(v)?),
+        };
+        Ok(Self {
+            class,
+            patterns,
+            resolution,
+            iterations,
+            seed: raw.seed.unwrap_or(0),
+        })
+    }
+
+    /// The patterns in canonical `--patterns` syntax (what the job payload carries).
+    pub fn pattern_list(&self) -> Option<String> {
+        self.patterns.as_deref().map(patterns::format_list)
+    }
+
+    /// The SHA-256 digests of the user images the patterns refer to, in order, deduplicated.
+    pub fn image_digests(&self) -> Vec<[u8; 32]> {
+        let mut out: Vec<[u8; 32]> = Vec::new();
+        for spec in self.patterns.iter().flatten() {
+            if let PatternSpec::Image { sha256 } = spec
+                && !out.contains(sha256)
+            {
+                out.push(*sha256);
+            }
+        }
+        out
+    }
+}
+
+/// A `--patterns` string, or an array of pattern objects.
+fn parse_patterns(v: serde_json::Value) -> Result<Vec<PatternSpec>, OptionsError> {
+    let bad = |s: String| OptionsError::Patterns(s);
+    match v {
+        serde_json::Value::String(s) => patterns::parse_list(&s).map_err(|e| bad(e.to_string())),
+        serde_json::Value::Array(items) => {
+            if items.is_empty() || items.len() > MAX_PATTERNS {
+                return Err(bad(format!(
+                    "a pattern list needs 1..={MAX_PATTERNS} items, got {}",
+                    items.len()
+                )));
+            }
+            items
+                .into_iter()
+                .enumerate()
+                .map(|(i, item)| {
+                    let view: PatternView = serde_json::from_value(item)
+                        .map_err(|e| bad(format!("item {}: {e}", i + 1)))?;
+                    view.to_spec(i as u64)
+                        .map_err(|e| bad(format!("item {}: {e}", i + 1)))
+                })
+                .collect()
+        }
+        _ => Err(bad(
+            "must be a pattern list string or an array of pattern objects".into(),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(json: &str) -> Result<CaptureOptions, OptionsError> {
+        CaptureOptions::parse(json.as_bytes())
+    }
+
+    #[test]
+    fn empty_options_take_the_cli_defaults() {
+        let o = parse("").unwrap();
+        assert_eq!(o.class, MaterialClass::Wood);
+        assert_eq!((o.resolution, o.iterations, o.seed), (256, 2000, 0));
+        assert!(o.patterns.is_none());
+    }
+
+    #[test]
+    fn small_jobs_are_accepted() {
+        let o = parse(r#"{"class":"stone","resolution":64,"iterations":20,"seed":7}"#).unwrap();
+        assert_eq!((o.resolution, o.iterations, o.seed), (64, 20, 7));
+    }
+
+    #[test]
+    fn absurd_numbers_and_unknown_names_are_refused() {
+        for bad in [
+            r#"{"resolution":100}"#,
+            r#"{"resolution":32}"#,
+            r#"{"resolution":2048}"#,
+            r#"{"iterations":0}"#,
+            r#"{"iterations":10001}"#,
+            r#"{"class":"cheese"}"#,
+            r#"{"colour":"red"}"#,
+            r#"{"resolution":-1}"#,
+            r#"{"patterns":42}"#,
+            r#"{"patterns":[]}"#,
+            r#"{"patterns":"plaid"}"#,
+            r#"{"patterns":[{"kind":"fbm","params":{"octaves":99}}]}"#,
+            "not json",
+        ] {
+            assert!(parse(bad).is_err(), "{bad} was accepted");
+        }
+    }
+
+    #[test]
+    fn pattern_objects_and_strings_give_the_same_specs() {
+        let a = parse(r#"{"patterns":[{"kind":"fbm","params":{"octaves":3},"seed":5},{"kind":"bricks"}]}"#)
+            .unwrap();
+        let b = parse(r#"{"patterns":"fbm:octaves=3,seed=5;bricks"}"#).unwrap();
+        assert_eq!(a.patterns, b.patterns);
+        let list = a.pattern_list().unwrap();
+        assert_eq!(patterns::parse_list(&list).unwrap(), a.patterns.unwrap());
+    }
+
+    #[test]
+    fn image_patterns_are_reported_once_each() {
+        let sha = "ab".repeat(32);
+        let o = parse(&format!(
+            r#"{{"patterns":"image:sha256={sha};fbm;image:sha256={sha}"}}"#
+        ))
+        .unwrap();
+        assert_eq!(o.image_digests(), vec![[0xab; 32]]);
+    }
+}

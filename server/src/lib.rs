@@ -1,0 +1,40 @@
+//! # swatch-server
+//!
+//! The Swatch HTTP API (axum): capture submissions into the durable queue, progress and
+//! server-sent events, materials (show, blob, import), maps and flash renders of a material at
+//! any size with strong ETags and a render cache, the pattern catalogue and previews, health,
+//! readiness and Prometheus metrics. Errors are RFC 9457 `application/problem+json`.
+//!
+//! The main type is [`Application`]: [`Application::build`] binds the listener first (port 0
+//! in tests), [`Application::run_until_stopped`] serves until its shutdown token fires. The
+//! route table in [`routes::table`] feeds both the router and the OpenAPI agreement test.
+//!
+//! ```no_run
+//! # async fn run() -> Result<(), Box<dyn std::error::Error>> {
+//! use clap::Parser;
+//! let settings = swatch_server::config::Cli::parse().serve.settings();
+//! let app = swatch_server::Application::build(settings).await?;
+//! println!("listening on {}", app.addr());
+//! app.run_until_stopped().await?;
+//! # Ok(()) }
+//! ```
+#![deny(missing_docs)]
+
+pub mod auth;
+pub mod config;
+pub mod domain;
+mod embedded;
+pub mod http_cache;
+pub mod metrics;
+pub mod middleware;
+pub mod problem;
+pub mod rendering;
+pub mod routes;
+pub mod startup;
+pub mod state;
+pub mod telemetry;
+
+pub use config::{Limits, Settings};
+pub use problem::{Problem, ProblemBody};
+pub use startup::{Application, StartupError};
+pub use state::AppState;

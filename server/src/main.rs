@@ -1,0 +1,68 @@
+//! `swatch-server`: serve the API, or `swatch-server keys create --tenant NAME`.
+
+use anyhow::Context;
+use clap::Parser;
+use swatch_server::config::{Cli, Command, KeysCommand};
+use swatch_server::{Application, telemetry};
+use swatch_store::Store;
+
+#[tokio::main]
+async fn main() -> anyhow::Result<()> {
+    telemetry::init();
+    let cli = Cli::parse();
+    if let Some(Command::Keys {
+        action: KeysCommand::Create { tenant },
+    }) = &cli.command
+    {
+        let store = Store::open(&cli.serve.database_url())
+            .await
+            .context("opening the database")?;
+        let key = store.create_key(tenant).await.context("creating the key")?;
+        println!("{}", key.key);
+        return Ok(());
+    }
+
+    let app = Application::build(cli.serve.settings())
+        .await
+        .context("starting the server")?;
+    // The first stdout line, so that scripts and tests can find the port.
+    println!("listening on {}", app.addr());
+    if let Some(key) = app.dev_key() {
+        println!("development API key (shown once): {key}");
+    }
+    let token = app.shutdown_token();
+    tokio::spawn(async move {
+        shutdown_signal().await;
+        tracing::info!("shutdown requested; finishing in-flight requests");
+        token.cancel();
+    });
+    app.run_until_stopped().await.context("serving")
+}
+
+/// Ctrl-C or SIGTERM.
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        if let Err(e) = tokio::signal::ctrl_c().await {
+            tracing::error!(error = %e, "cannot listen for Ctrl-C");
+            std::future::pending::<()>().await;
+        }
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(e) => {
+                tracing::error!(error = %e, "cannot listen for SIGTERM");
+                std::future::pending::<()>().await;
+            }
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {}
+        _ = term => {}
+    }
+}

@@ -1,0 +1,109 @@
+//! `/v1/captures`: submit a photo (`post`), follow it (`get`, `events`), cancel it (`delete`).
+
+pub mod delete;
+pub mod events;
+pub mod get;
+pub mod post;
+
+use chrono::{DateTime, Utc};
+use serde::Serialize;
+use swatch_store::{Job, JobId, JobKind, JobOutput, JobState, Store, StoreError, TenantId};
+
+/// The URL of a capture.
+pub fn capture_url(id: JobId) -> String {
+    format!("/v1/captures/{id}")
+}
+
+/// The material a finished capture produced.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaptureResult {
+    /// The material's id.
+    pub material: String,
+    /// Its URL.
+    pub url: String,
+}
+
+/// A capture as the API shows it.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaptureView {
+    /// Its id.
+    pub id: String,
+    /// Its URL.
+    pub url: String,
+    /// `queued`, `running`, `succeeded`, `failed` or `cancelled`.
+    pub state: JobState,
+    /// Iterations done (0 until the worker reports).
+    pub iteration: u32,
+    /// Iterations planned.
+    pub total: u32,
+    /// The latest loss the worker reported.
+    pub loss: Option<f64>,
+    /// Estimated seconds to completion.
+    pub eta_seconds: Option<f64>,
+    /// Attempts started so far.
+    pub attempts: u32,
+    /// The material, once succeeded.
+    pub result: Option<CaptureResult>,
+    /// Why it failed (or why the last attempt failed, while it is retried).
+    pub error: Option<String>,
+    /// When it was submitted.
+    pub created_at: DateTime<Utc>,
+    /// Its last change.
+    pub updated_at: DateTime<Utc>,
+    /// When it ended.
+    pub finished_at: Option<DateTime<Utc>>,
+}
+
+impl CaptureView {
+    /// The view of a capture job.
+    pub fn of(job: &Job) -> Self {
+        let planned = job
+            .payload
+            .get("iterations")
+            .and_then(|v| v.as_u64())
+            .and_then(|v| u32::try_from(v).ok())
+            .unwrap_or(0);
+        let progress = job.progress;
+        let result = match &job.output {
+            Some(JobOutput::Material(m)) => Some(CaptureResult {
+                material: m.to_string(),
+                url: crate::routes::materials::material_url(*m),
+            }),
+            _ => None,
+        };
+        let done = job.state == JobState::Succeeded;
+        Self {
+            id: job.id.to_string(),
+            url: capture_url(job.id),
+            state: job.state,
+            iteration: match (done, progress) {
+                (true, _) => planned,
+                (false, Some(p)) => p.iteration,
+                (false, None) => 0,
+            },
+            total: progress.map_or(planned, |p| p.total),
+            loss: progress.and_then(|p| p.loss),
+            eta_seconds: match (job.state.is_terminal(), progress) {
+                (true, _) => None,
+                (false, p) => p.and_then(|p| p.eta_seconds),
+            },
+            attempts: job.attempts,
+            result,
+            error: job.error.clone(),
+            created_at: job.created_at,
+            updated_at: job.updated_at,
+            finished_at: job.finished_at,
+        }
+    }
+}
+
+/// The tenant's capture `id`: malformed ids, other tenants' jobs and render jobs are all
+/// [`StoreError::NotFound`].
+pub async fn find(store: &Store, tenant: TenantId, id: &str) -> Result<Job, StoreError> {
+    let id: JobId = id.parse().map_err(|_| StoreError::NotFound)?;
+    let job = store.get(id, tenant).await?;
+    if job.kind != JobKind::Capture {
+        return Err(StoreError::NotFound);
+    }
+    Ok(job)
+}

@@ -1,0 +1,180 @@
+//! `/v1/materials`: show (`get`), download (`blob`), import (`post`), and maps and renders on
+//! request (`maps`).
+
+pub mod blob;
+pub mod get;
+pub mod maps;
+pub mod post;
+
+use std::collections::BTreeMap;
+
+use axum::http::StatusCode;
+use chrono::{DateTime, Utc};
+use serde::Serialize;
+use swatch_core::{Material, blob as blob_format, patterns};
+use swatch_store::{MaterialId, MaterialRecord, Store, StoreError, TenantId};
+
+use crate::domain::PatternView;
+use crate::problem::Problem;
+
+/// The URL of a material.
+pub fn material_url(id: MaterialId) -> String {
+    format!("/v1/materials/{id}")
+}
+
+/// The prior's shape, as shown.
+#[derive(Debug, Clone, Serialize)]
+pub struct ArchitectureView {
+    /// Input maps N.
+    pub inputs: u16,
+    /// Internal channels.
+    pub channels: u16,
+    /// Depth-wise kernel size.
+    pub kernel: u16,
+}
+
+/// Links of a material.
+#[derive(Debug, Clone, Serialize)]
+pub struct Links {
+    /// The material itself.
+    #[serde(rename = "self")]
+    pub this: String,
+    /// Its blob.
+    pub blob: String,
+    /// Its flash render.
+    pub render: String,
+    /// Its maps by name.
+    pub maps: BTreeMap<&'static str, String>,
+    /// The capture that made it, if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub capture: Option<String>,
+}
+
+/// A material as the API shows it.
+#[derive(Debug, Clone, Serialize)]
+pub struct MaterialView {
+    /// Its id.
+    pub id: String,
+    /// Its URL.
+    pub url: String,
+    /// Size of the blob in bytes.
+    pub blob_bytes: usize,
+    /// Optimisation resolution R0.
+    pub resolution: u32,
+    /// The prior's shape.
+    pub architecture: ArchitectureView,
+    /// Height scale H.
+    pub height_scale: f32,
+    /// Light scale S.
+    pub light_scale: f32,
+    /// Input patterns in order.
+    pub patterns: Vec<PatternView>,
+    /// The same patterns in `--patterns` syntax.
+    pub pattern_spec: String,
+    /// The final loss of the capture, if recorded.
+    pub loss: Option<f64>,
+    /// The capture that produced it (`null` for imports).
+    pub capture: Option<String>,
+    /// What was recorded with it (class, options...).
+    pub metadata: serde_json::Value,
+    /// When it was stored.
+    pub created_at: DateTime<Utc>,
+    /// Related URLs.
+    pub links: Links,
+}
+
+impl MaterialView {
+    /// The view of a record whose blob decoded to `material`.
+    pub fn of(record: &MaterialRecord, material: &Material) -> Self {
+        let url = material_url(record.id);
+        let maps = ["albedo", "height", "roughness", "normal"]
+            .into_iter()
+            .map(|m| (m, format!("{url}/maps/{m}")))
+            .collect();
+        let capture = record.source_job.map(crate::routes::captures::capture_url);
+        Self {
+            id: record.id.to_string(),
+            blob_bytes: record.blob.len(),
+            resolution: material.r0,
+            architecture: ArchitectureView {
+                inputs: material.arch.inputs,
+                channels: material.arch.channels,
+                kernel: material.arch.kernel,
+            },
+            height_scale: material.height_scale,
+            light_scale: material.light_scale,
+            patterns: material.patterns.iter().map(PatternView::of).collect(),
+            pattern_spec: patterns::format_list(&material.patterns),
+            loss: record.loss,
+            capture: record.source_job.map(|j| j.to_string()),
+            metadata: record.metadata.clone(),
+            created_at: record.created_at,
+            links: Links {
+                this: url.clone(),
+                blob: format!("{url}/blob"),
+                render: format!("{url}/render"),
+                maps,
+                capture,
+            },
+            url,
+        }
+    }
+}
+
+/// Why a material could not be found or read.
+#[derive(Debug, thiserror::Error)]
+pub enum LookupError {
+    /// No such material for this tenant.
+    #[error("no material {0}")]
+    NotFound(String),
+    /// The stored blob does not decode (written by an incompatible version?).
+    #[error("stored material {id} is unreadable: {reason}")]
+    Corrupt {
+        /// The material.
+        id: String,
+        /// Why.
+        reason: String,
+    },
+    /// The store failed.
+    #[error(transparent)]
+    Store(StoreError),
+}
+
+impl LookupError {
+    /// The answer.
+    pub fn problem(&self) -> Problem {
+        match self {
+            Self::NotFound(_) => Problem::new(
+                StatusCode::NOT_FOUND,
+                "not-found",
+                "Not found",
+                self.to_string(),
+            ),
+            Self::Corrupt { .. } => Problem::internal(self),
+            Self::Store(e) => Problem::store(e),
+        }
+    }
+}
+
+crate::problem_response!(LookupError);
+
+/// The tenant's material `id` and its decoded blob; malformed ids and other tenants'
+/// materials are [`LookupError::NotFound`].
+pub async fn find(
+    store: &Store,
+    tenant: TenantId,
+    id: &str,
+) -> Result<(MaterialRecord, Material), LookupError> {
+    let not_found = || LookupError::NotFound(id.chars().take(64).collect());
+    let mid: MaterialId = id.parse().map_err(|_| not_found())?;
+    let record = match store.get_material(mid, tenant).await {
+        Ok(r) => r,
+        Err(StoreError::NotFound) => return Err(not_found()),
+        Err(e) => return Err(LookupError::Store(e)),
+    };
+    let material = blob_format::decode(&record.blob).map_err(|e| LookupError::Corrupt {
+        id: record.id.to_string(),
+        reason: e.to_string(),
+    })?;
+    Ok((record, material))
+}

@@ -1,0 +1,4 @@
+//! `/v1/patterns`: the catalogue (`list`) and previews (`preview`).
+
+pub mod list;
+pub mod preview;

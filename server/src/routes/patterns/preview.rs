@@ -1,0 +1,110 @@
+//! `GET /v1/patterns/{kind}/preview?seed=&size=`: a grayscale PNG of a kind at its default
+//! parameters.
+
+use std::collections::HashMap;
+
+use axum::extract::rejection::QueryRejection;
+use axum::extract::{Path, Query, State};
+use axum::http::{HeaderMap, StatusCode};
+use axum::response::Response;
+use swatch_core::patterns::{self, PatternKind, PatternSpec};
+
+use crate::auth::Tenant;
+use crate::domain::map_request::parse_size;
+use crate::http_cache::{IMMUTABLE, cached_bytes, etag_of};
+use crate::problem::Problem;
+use crate::state::AppState;
+
+/// Largest preview side (previews are drawn in the request).
+pub const MAX_PREVIEW_SIZE: usize = 1024;
+/// Default preview side.
+pub const DEFAULT_PREVIEW_SIZE: &str = "256";
+
+/// Why a preview could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum PreviewError {
+    /// Unknown kind.
+    #[error("no pattern kind `{0}`")]
+    UnknownKind(String),
+    /// Bad `size` or `seed`.
+    #[error("{0}")]
+    Parameters(String),
+    /// The query string does not parse.
+    #[error("malformed query: {0}")]
+    Query(String),
+    /// Drawing failed.
+    #[error("preview failed: {0}")]
+    Draw(String),
+}
+
+impl PreviewError {
+    /// The answer.
+    pub fn problem(&self) -> Problem {
+        let detail = self.to_string();
+        match self {
+            Self::UnknownKind(_) => {
+                Problem::new(StatusCode::NOT_FOUND, "not-found", "Not found", detail)
+            }
+            Self::Parameters(_) => Problem::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid-parameters",
+                "Invalid parameters",
+                detail,
+            ),
+            Self::Query(_) => Problem::new(
+                StatusCode::BAD_REQUEST,
+                "malformed-request",
+                "Malformed request",
+                detail,
+            ),
+            Self::Draw(_) => Problem::internal(self),
+        }
+    }
+}
+
+crate::problem_response!(PreviewError);
+
+/// Draws the preview (deterministic, so cached as immutable with a strong ETag).
+#[tracing::instrument(name = "pattern_preview", skip_all, fields(tenant = %tenant.0, kind = %kind))]
+pub async fn preview(
+    State(state): State<AppState>,
+    tenant: Tenant,
+    Path(kind): Path<String>,
+    query: Result<Query<HashMap<String, String>>, QueryRejection>,
+    headers: HeaderMap,
+) -> Result<Response, PreviewError> {
+    let k = PatternKind::from_name(&kind)
+        .ok_or_else(|| PreviewError::UnknownKind(kind.chars().take(64).collect()))?;
+    let Query(mut query) = query.map_err(|e| PreviewError::Query(e.body_text()))?;
+    query
+        .entry("size".into())
+        .or_insert_with(|| DEFAULT_PREVIEW_SIZE.into());
+    let size = parse_size(&query, MAX_PREVIEW_SIZE)
+        .map_err(|_| PreviewError::Parameters(format!("size must be in 1..={MAX_PREVIEW_SIZE}")))?;
+    let seed = match query.get("seed") {
+        None => 0,
+        Some(s) => s.trim().parse::<u64>().map_err(|_| {
+            PreviewError::Parameters(format!(
+                "seed must be a whole number in 0..={}, got `{}`",
+                u64::MAX,
+                s.chars().take(32).collect::<String>()
+            ))
+        })?,
+    };
+    let spec = PatternSpec::with_defaults(k, seed);
+    let permit = state
+        .cpu
+        .clone()
+        .acquire_owned()
+        .await
+        .map_err(|e| PreviewError::Draw(e.to_string()))?;
+    let png = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        patterns::preview_png(&spec, size as usize)
+    })
+    .await
+    .map_err(|e| PreviewError::Draw(e.to_string()))?
+    .map_err(|e| PreviewError::Draw(e.to_string()))?;
+    let etag = etag_of(&png);
+    Ok(cached_bytes(&headers, png, "image/png", &etag, IMMUTABLE))
+}
