@@ -23,7 +23,7 @@
 pub mod auth;
 pub mod config;
 pub mod domain;
-mod embedded;
+pub mod embedded;
 pub mod http_cache;
 pub mod metrics;
 pub mod middleware;

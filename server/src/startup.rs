@@ -46,7 +46,7 @@ pub struct Application {
     router: Router,
     state: AppState,
     dev_key: Option<String>,
-    settings: Settings,
+    worker: Option<swatch_worker::Worker>,
 }
 
 /// Every route, with the common layers.
@@ -64,7 +64,9 @@ impl Application {
     }
 
     /// Builds on an open store and storage: makes the development key if no key exists yet,
-    /// and binds `settings.listen`.
+    /// builds the in-process worker when `settings.worker` is on (a worker that cannot start,
+    /// e.g. without VGG weights, is logged and left out: the API still serves and queues), and
+    /// binds `settings.listen`.
     pub async fn build_with(
         settings: Settings,
         store: Store,
@@ -87,6 +89,20 @@ impl Application {
                 addr: settings.listen,
                 source,
             })?;
+        let worker = if settings.worker {
+            match crate::embedded::build(&settings, &store, &objects).await {
+                Ok(w) => Some(w),
+                Err(e) => {
+                    tracing::error!(
+                        error = %e,
+                        "the in-process worker cannot start; captures wait for a swatch-worker"
+                    );
+                    None
+                }
+            }
+        } else {
+            None
+        };
         let state = AppState::new(
             store,
             objects,
@@ -100,7 +116,7 @@ impl Application {
             router: app(state.clone()),
             state,
             dev_key,
-            settings,
+            worker,
         })
     }
 
@@ -133,7 +149,9 @@ impl Application {
     /// streams end on the same signal) and for the in-process worker to hand back its job.
     pub async fn run_until_stopped(self) -> std::io::Result<()> {
         let token = self.state.shutdown.clone();
-        let worker = crate::embedded::start(&self.settings, &self.state, token.child_token());
+        let worker = self.worker.map(|w| {
+            crate::embedded::spawn(w, self.state.metrics.clone(), token.child_token())
+        });
         tracing::info!(addr = %self.addr, worker = worker.is_some(), "serving");
         let served = axum::serve(self.listener, self.router)
             .with_graceful_shutdown(token.clone().cancelled_owned())

@@ -571,6 +571,11 @@ static GET_JOB: Sql = Sql::both(concat!(
     job_columns!(),
     " FROM jobs WHERE id = $1 AND tenant_id = $2"
 ));
+static GET_JOB_UNSCOPED: Sql = Sql::both(concat!(
+    "SELECT ",
+    job_columns!(),
+    " FROM jobs WHERE id = $1"
+));
 static DEPTH: Sql = Sql::both(
     "SELECT state, CAST(COUNT(*) AS BIGINT) AS n FROM jobs \
      WHERE state IN ('queued', 'running') GROUP BY state",
@@ -937,6 +942,19 @@ impl Store {
             let row = sqlx::query(GET_JOB.get(b))
                 .bind(job.to_string())
                 .bind(tenant.to_string())
+                .fetch_optional(p)
+                .await?
+                .ok_or(StoreError::NotFound)?;
+            decode_job(&row)
+        })
+    }
+
+    /// Job `job` whoever owns it: for trusted internal callers (a worker's host reporting
+    /// metrics); requests on behalf of a tenant use [`Store::get`].
+    pub async fn get_unscoped(&self, job: JobId) -> Result<Job, StoreError> {
+        on_pool!(self, p, b => {
+            let row = sqlx::query(GET_JOB_UNSCOPED.get(b))
+                .bind(job.to_string())
                 .fetch_optional(p)
                 .await?
                 .ok_or(StoreError::NotFound)?;

@@ -365,6 +365,9 @@ mod queue {
             let job = store.get(id, t).await.unwrap();
             assert_eq!((job.state, job.attempts, job.max_attempts), (JobState::Queued, 0, 3));
             assert_eq!(job.payload["photo"], "uploads/1.jpg");
+            // Trusted callers find a job without its tenant.
+            assert_eq!(store.get_unscoped(id).await.unwrap(), job);
+            assert!(matches!(store.get_unscoped(JobId::new()).await, Err(StoreError::NotFound)));
             assert_eq!(
                 store.queue_depth().await.unwrap(),
                 QueueDepth { queued: 1, running: 0 }

@@ -19,16 +19,17 @@ use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use swatch_core::Material;
 use swatch_store::{
-    JobKind, MaterialId, NewJob, NewRender, ObjectError, RenderJob, StoreError, TenantId,
-    render_key,
+    JobKind, MaterialId, MaterialRecord, NewJob, NewRender, ObjectError, RenderJob, StoreError,
+    TenantId, render_key,
 };
+use swatch_worker::{PatternImageError, RenderError};
 
 use super::{LookupError, find};
 use crate::auth::Tenant;
 use crate::domain::{MapRequest, MapRequestError, Target};
 use crate::http_cache::{IMMUTABLE, cached_bytes, etag_of, not_modified, not_modified_response};
 use crate::problem::Problem;
-use crate::rendering::{DrawError, ImagesError, draw, load_images};
+use crate::rendering::{draw, load_images};
 use crate::state::AppState;
 
 /// Why a map could not be served.
@@ -48,10 +49,10 @@ pub enum MapError {
     Query(String),
     /// The material's user images are not available.
     #[error(transparent)]
-    Images(#[from] ImagesError),
+    Images(#[from] PatternImageError),
     /// Drawing failed.
     #[error(transparent)]
-    Draw(#[from] DrawError),
+    Draw(#[from] RenderError),
     /// Object storage failed.
     #[error(transparent)]
     Storage(#[from] ObjectError),
@@ -84,10 +85,10 @@ impl MapError {
                 "Malformed request",
                 detail,
             ),
-            Self::Images(ImagesError::Missing(_)) => Problem::new(
+            Self::Images(e) if e.is_permanent() => Problem::new(
                 StatusCode::CONFLICT,
                 "missing-pattern-image",
-                "Pattern image missing",
+                "Pattern image missing or damaged",
                 detail,
             ),
             Self::Store(e) => Problem::store(e),
@@ -124,7 +125,7 @@ pub async fn map(
     let target = Target::map(&map).ok_or_else(|| MapError::UnknownMap(map.clone()))?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = MapRequest::parse(target, &query)?;
-    serve(&state, tenant.0, record.id, material, req, &headers).await
+    serve(&state, tenant.0, record, material, req, &headers).await
 }
 
 /// The flash render of the material.
@@ -139,7 +140,7 @@ pub async fn render(
     let (record, material) = find(&state.store, tenant.0, &id).await?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = MapRequest::parse(Target::Render, &query)?;
-    serve(&state, tenant.0, record.id, material, req, &headers).await
+    serve(&state, tenant.0, record, material, req, &headers).await
 }
 
 /// The cached bytes of `variant`, if the index and the object both have them.
@@ -180,11 +181,12 @@ async fn cached(
 async fn serve(
     state: &AppState,
     tenant: TenantId,
-    id: MaterialId,
+    record: MaterialRecord,
     material: Material,
     req: MapRequest,
     headers: &HeaderMap,
 ) -> Result<Response, MapError> {
+    let id = record.id;
     let variant = req.variant();
     if let Some(r) = cached(state, tenant, id, &variant, headers).await? {
         return Ok(r);
@@ -201,7 +203,7 @@ async fn serve(
         let state = state.clone();
         tokio::spawn(async move {
             let _guard = guard;
-            draw_and_cache(&state, tenant, id, material, req).await
+            draw_and_cache(&state, tenant, &record, material, req).await
         })
     };
     let bytes = task.await.map_err(|e| MapError::Task(e.to_string()))??;
@@ -221,11 +223,12 @@ async fn serve(
 async fn draw_and_cache(
     state: &AppState,
     tenant: TenantId,
-    id: MaterialId,
+    record: &MaterialRecord,
     material: Material,
     req: MapRequest,
 ) -> Result<Vec<u8>, MapError> {
-    let images = load_images(&state.objects, tenant, &material).await?;
+    let id = record.id;
+    let images = load_images(&state.objects, &record.metadata, &material).await?;
     let permit = state
         .cpu
         .clone()
@@ -233,7 +236,7 @@ async fn draw_and_cache(
         .await
         .map_err(|e| MapError::Task(e.to_string()))?;
     let started = Instant::now();
-    let bytes = tokio::task::spawn_blocking(move || {
+    let encoded = tokio::task::spawn_blocking(move || {
         let _permit = permit;
         draw(&material, &images, &req)
     })
@@ -251,10 +254,11 @@ async fn draw_and_cache(
     let entry = NewRender {
         variant,
         object_key: key.clone(),
-        etag: etag_of(&bytes),
-        content_type: req.content_type().to_owned(),
-        bytes: bytes.len() as u64,
+        etag: encoded.etag,
+        content_type: encoded.content_type.to_owned(),
+        bytes: encoded.bytes.len() as u64,
     };
+    let bytes = encoded.bytes;
     match state.objects.put(&key, bytes.clone()).await {
         Ok(()) => {
             if let Err(e) = state.store.put_render(tenant, id, &entry).await {

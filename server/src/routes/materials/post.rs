@@ -10,7 +10,7 @@ use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use swatch_core::blob::{self, BlobError};
 use swatch_core::patterns;
-use swatch_store::{MaterialInput, ObjectError, StoreError, pattern_image_key};
+use swatch_store::{MaterialInput, ObjectError, PatternImageRef, StoreError, pattern_image_key};
 
 use super::{MaterialView, blob::BLOB_CONTENT_TYPE, material_url};
 use crate::auth::Tenant;
@@ -122,19 +122,22 @@ pub async fn import(
         return Err(ImportError::TooLarge(max));
     }
     let material = blob::decode(&body)?;
+    let mut refs = Vec::new();
     for digest in image_digests(&material) {
         let hex = patterns::hex(&digest);
-        if !state
-            .objects
-            .exists(&pattern_image_key(tenant.0, &hex))
-            .await?
-        {
+        let key = pattern_image_key(tenant.0, &hex);
+        if !state.objects.exists(&key).await? {
             return Err(ImportError::MissingImage(hex));
         }
+        refs.push(PatternImageRef {
+            sha256: hex,
+            object_key: key,
+        });
     }
+    // `pattern_images` as capture workers write it, so renderers find the images.
     let input = MaterialInput {
         blob: body.to_vec(),
-        metadata: serde_json::json!({"source": "import"}),
+        metadata: serde_json::json!({"source": "import", "pattern_images": refs}),
         loss: None,
     };
     let id = state.store.insert_material(tenant.0, &input).await?;
