@@ -40,8 +40,25 @@ const SECONDS: &[f64] = &[
 ];
 
 impl Metrics {
-    /// Fresh, zeroed families.
+    /// Fresh, zeroed families; the main series exist from the start (at zero), so dashboards
+    /// and alerts see them before the first job or render.
     pub fn new() -> Result<Self, prometheus::Error> {
+        let m = Self::families()?;
+        for kind in ["capture", "render"] {
+            for outcome in ["succeeded", "failed"] {
+                m.job_seconds.with_label_values(&[kind, outcome]);
+            }
+        }
+        for target in ["map", "render"] {
+            m.render_seconds.with_label_values(&[target]);
+        }
+        for state in ["queued", "running"] {
+            m.queue_depth.with_label_values(&[state]);
+        }
+        Ok(m)
+    }
+
+    fn families() -> Result<Self, prometheus::Error> {
         let registry = Registry::new_custom(Some("swatch".into()), None)?;
         let hist = |name: &str, help: &str, labels: &[&str]| {
             HistogramVec::new(

@@ -1,0 +1,949 @@
+openapi: 3.1.0
+info:
+  title: Swatch API
+  version: 0.1.0
+  summary: Capture procedural materials from flash photos; render their maps at any size.
+  description: |
+    A capture fits the semi-procedural material prior to one flash photo. It is queued and run
+    by a worker; the result is a small material blob (prior weights plus pattern seeds) from
+    which maps and renders are synthesised on request at any size up to 8192.
+
+    Every `/v1` route needs `Authorization: Bearer swk_…`. Captures and materials belong to
+    the key's tenant; another tenant's ids answer 404. Errors are RFC 9457
+    `application/problem+json`. Any request but the event stream is answered within 30 s
+    (else 503).
+  license:
+    name: MIT OR Apache-2.0
+    identifier: MIT OR Apache-2.0
+servers:
+  - url: http://127.0.0.1:8080
+security:
+  - bearer: []
+tags:
+  - name: captures
+  - name: materials
+  - name: patterns
+  - name: operations
+
+paths:
+  /v1/captures:
+    post:
+      tags: [captures]
+      operationId: submitCapture
+      summary: Submit a flash photo for capture.
+      description: |
+        The photo is decoded under the limits (20 MB, 8192 pixels a side) before anything is
+        queued. With an `Idempotency-Key`, repeating the same request returns the same capture
+        (with `Idempotent-Replayed: true`); the same key with a different request is 422.
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      requestBody:
+        required: true
+        content:
+          multipart/form-data:
+            schema:
+              type: object
+              required: [photo]
+              properties:
+                photo:
+                  type: string
+                  format: binary
+                  description: A JPEG or PNG flash photo (at most 20 MB, 8192 pixels a side).
+                options:
+                  $ref: '#/components/schemas/CaptureOptions'
+                pattern_image:
+                  type: array
+                  maxItems: 16
+                  description: Grayscale images the patterns refer to as `image` by SHA-256.
+                  items:
+                    type: string
+                    format: binary
+            encoding:
+              options:
+                contentType: application/json
+              photo:
+                contentType: image/jpeg, image/png
+              pattern_image:
+                contentType: image/png, image/jpeg
+      responses:
+        '202':
+          description: Accepted and queued (or, for a replay, the original capture).
+          headers:
+            Location:
+              description: The capture's URL.
+              schema:
+                type: string
+            Idempotent-Replayed:
+              description: '`true` when this answers a repeated idempotent request.'
+              schema:
+                type: string
+                enum: ['true']
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Accepted'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/captures/{id}:
+    parameters:
+      - $ref: '#/components/parameters/CaptureId'
+    get:
+      tags: [captures]
+      operationId: getCapture
+      summary: A capture's state, progress, result and error.
+      responses:
+        '200':
+          description: The capture.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Capture'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+    delete:
+      tags: [captures]
+      operationId: cancelCapture
+      summary: Cancel a queued or running capture.
+      description: Cancelling a cancelled capture is fine; a succeeded or failed one is 409.
+      responses:
+        '200':
+          description: The capture, now cancelled.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Capture'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/captures/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/CaptureId'
+    get:
+      tags: [captures]
+      operationId: captureEvents
+      summary: Server-sent events with a capture's progress.
+      description: |
+        A `progress` event (a `Capture` as JSON) whenever the capture changes, then one `done`
+        event in its terminal state, after which the stream ends. An `error` event (a
+        `Problem`) ends the stream if the store fails. Not subject to the request timeout.
+      responses:
+        '200':
+          description: The event stream.
+          content:
+            text/event-stream:
+              schema:
+                type: string
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials:
+    post:
+      tags: [materials]
+      operationId: importMaterial
+      summary: Import a material blob.
+      description: |
+        The blob is validated (format, checksum, architecture, weights, pattern parameters).
+        User images it refers to must have been uploaded by this tenant before.
+      requestBody:
+        required: true
+        content:
+          application/octet-stream:
+            schema:
+              type: string
+              format: binary
+              maxLength: 65536
+      responses:
+        '201':
+          description: Stored.
+          headers:
+            Location:
+              description: The material's URL.
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Material'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: getMaterial
+      summary: A material's metadata, blob size, patterns, loss and links.
+      responses:
+        '200':
+          description: The material.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Material'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/blob:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: getMaterialBlob
+      summary: The material blob.
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The blob.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/CacheControl'
+          content:
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/maps/{map}:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+      - name: map
+        in: path
+        required: true
+        description: Which map.
+        schema:
+          type: string
+          enum: [albedo, height, roughness, normal]
+    get:
+      tags: [materials]
+      operationId: getMaterialMap
+      summary: One map of the material at any size.
+      description: |
+        Sizes up to 2048 are rendered in the request; larger ones are queued and answer 202
+        with `Retry-After` until ready. Results are cached and immutable.
+      parameters:
+        - $ref: '#/components/parameters/Size'
+        - name: format
+          in: query
+          description: '`png` (8-bit; albedo sRGB), `png16` (16-bit) or `exr` (32-bit float; albedo linear).'
+          schema:
+            type: string
+            enum: [png, png16, exr]
+            default: png
+        - name: normal
+          in: query
+          description: Normal-map convention, OpenGL (green up) or DirectX; only normal maps use it.
+          schema:
+            type: string
+            enum: [gl, dx]
+            default: gl
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          $ref: '#/components/responses/Image'
+        '202':
+          $ref: '#/components/responses/RenderQueued'
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/render:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: getMaterialRender
+      summary: The material under the flash (as the photo was taken), as an 8-bit PNG.
+      parameters:
+        - $ref: '#/components/parameters/Size'
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The render.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/CacheControl'
+          content:
+            image/png:
+              schema:
+                type: string
+                format: binary
+        '202':
+          $ref: '#/components/responses/RenderQueued'
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/patterns:
+    get:
+      tags: [patterns]
+      operationId: listPatterns
+      summary: The pattern catalogue with parameter schemas and per-class defaults.
+      responses:
+        '200':
+          description: The catalogue.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Catalogue'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/patterns/{kind}/preview:
+    parameters:
+      - name: kind
+        in: path
+        required: true
+        description: A pattern kind of the catalogue.
+        schema:
+          type: string
+    get:
+      tags: [patterns]
+      operationId: previewPattern
+      summary: A grayscale PNG of a pattern kind at its default parameters.
+      parameters:
+        - name: seed
+          in: query
+          schema:
+            type: integer
+            minimum: 0
+            maximum: 18446744073709551615
+            default: 0
+        - name: size
+          in: query
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 1024
+            default: 256
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The preview.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/CacheControl'
+          content:
+            image/png:
+              schema:
+                type: string
+                format: binary
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /healthz:
+    get:
+      tags: [operations]
+      operationId: healthz
+      summary: Liveness.
+      security: []
+      responses:
+        '200':
+          description: The process serves.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Status'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: readyz
+      summary: Readiness (the database answers).
+      security: []
+      responses:
+        '200':
+          description: Ready.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Status'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: metrics
+      summary: Prometheus metrics.
+      description: |
+        Queue depth, job durations, capture iterations per second, render latency and
+        request counts, in the Prometheus text format.
+      security: []
+      responses:
+        '200':
+          description: The metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: An API key `swk_` followed by 32 letters and digits (`swatch-server keys create`).
+
+  parameters:
+    CaptureId:
+      name: id
+      in: path
+      required: true
+      description: A capture id.
+      schema:
+        type: string
+    MaterialId:
+      name: id
+      in: path
+      required: true
+      description: A material id.
+      schema:
+        type: string
+    Size:
+      name: size
+      in: query
+      description: Side in pixels; up to 2048 rendered in the request, larger ones queued.
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 8192
+        default: 1024
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      description: ETags the client holds; a match answers 304.
+      schema:
+        type: string
+    IdempotencyKey:
+      name: Idempotency-Key
+      in: header
+      description: Makes retries safe; 1 to 255 visible ASCII characters.
+      schema:
+        type: string
+        minLength: 1
+        maxLength: 255
+
+  headers:
+    ETag:
+      description: Strong ETag, the quoted hex SHA-256 of the bytes.
+      schema:
+        type: string
+    CacheControl:
+      description: '`public, max-age=31536000, immutable` (the blob is `private`).'
+      schema:
+        type: string
+    RetryAfter:
+      description: Seconds to wait before retrying.
+      schema:
+        type: integer
+        minimum: 0
+
+  responses:
+    Image:
+      description: The encoded map.
+      headers:
+        ETag:
+          $ref: '#/components/headers/ETag'
+        Cache-Control:
+          $ref: '#/components/headers/CacheControl'
+      content:
+        image/png:
+          schema:
+            type: string
+            format: binary
+        image/x-exr:
+          schema:
+            type: string
+            format: binary
+    RenderQueued:
+      description: Too large to render in the request; queued. Ask again after `Retry-After`.
+      headers:
+        Retry-After:
+          $ref: '#/components/headers/RetryAfter'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/RenderQueued'
+    NotModified:
+      description: The client's copy (by `If-None-Match`) is current.
+      headers:
+        ETag:
+          $ref: '#/components/headers/ETag'
+        Cache-Control:
+          $ref: '#/components/headers/CacheControl'
+    BadRequest:
+      description: Malformed request (multipart, query string, headers).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    Unauthorized:
+      description: Missing, malformed, unknown or revoked API key.
+      headers:
+        WWW-Authenticate:
+          description: A Bearer challenge.
+          schema:
+            type: string
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    NotFound:
+      description: No such resource for this tenant.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    Conflict:
+      description: The resource is in a state that does not allow this.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    TooLarge:
+      description: Over the upload limit.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    UnsupportedMediaType:
+      description: Wrong Content-Type, or a file that is not a JPEG or PNG.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    Unprocessable:
+      description: Well-formed but invalid (parameters out of range, undecodable image, bad blob).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    TooManyRequests:
+      description: This tenant's queue limit is reached.
+      headers:
+        Retry-After:
+          $ref: '#/components/headers/RetryAfter'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    InternalError:
+      description: An unexpected failure (logged).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    Unavailable:
+      description: The queue is full, the database is unavailable, or the request timed out.
+      headers:
+        Retry-After:
+          $ref: '#/components/headers/RetryAfter'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+
+  schemas:
+    Problem:
+      type: object
+      description: RFC 9457 problem details.
+      required: [type, title, status, detail]
+      properties:
+        type:
+          type: string
+          format: uri-reference
+          description: '`urn:swatch:problem:<slug>`, or `about:blank` for plain HTTP statuses.'
+        title:
+          type: string
+        status:
+          type: integer
+          minimum: 400
+          maximum: 599
+        detail:
+          type: string
+
+    JobState:
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled]
+
+    MaterialClass:
+      type: string
+      enum: [wood, leather, stone, metal, tiles, fabric]
+
+    Pattern:
+      type: object
+      description: |
+        A procedural pattern `{kind, params, seed}` (missing parameters take their defaults,
+        the seed defaults to the position in the list) or a user image `{kind: image, sha256}`.
+      required: [kind]
+      additionalProperties: false
+      properties:
+        kind:
+          type: string
+          description: A kind of the catalogue, or `image`.
+        params:
+          type: object
+          additionalProperties:
+            type: number
+        seed:
+          type: integer
+          minimum: 0
+          maximum: 18446744073709551615
+        sha256:
+          type: string
+          pattern: '^[0-9a-fA-F]{64}$'
+
+    CaptureOptions:
+      type: object
+      additionalProperties: false
+      properties:
+        class:
+          $ref: '#/components/schemas/MaterialClass'
+        patterns:
+          description: Explicit patterns (else the class defaults), as a list or in `--patterns` syntax.
+          oneOf:
+            - type: string
+              maxLength: 16384
+            - type: array
+              minItems: 1
+              maxItems: 16
+              items:
+                $ref: '#/components/schemas/Pattern'
+            - type: 'null'
+        resolution:
+          type: integer
+          description: Optimisation resolution R0.
+          minimum: 64
+          maximum: 1024
+          multipleOf: 32
+          default: 256
+        iterations:
+          type: integer
+          minimum: 1
+          maximum: 10000
+          default: 2000
+        seed:
+          type: integer
+          minimum: 0
+          maximum: 18446744073709551615
+          default: 0
+
+    Accepted:
+      type: object
+      required: [id, url, state]
+      properties:
+        id:
+          type: string
+          format: uuid
+        url:
+          type: string
+        state:
+          $ref: '#/components/schemas/JobState'
+
+    Capture:
+      type: object
+      required: [id, url, state, iteration, total, loss, eta_seconds, attempts, result, error,
+        created_at, updated_at, finished_at]
+      properties:
+        id:
+          type: string
+          format: uuid
+        url:
+          type: string
+        state:
+          $ref: '#/components/schemas/JobState'
+        iteration:
+          type: integer
+          minimum: 0
+        total:
+          type: integer
+          minimum: 0
+        loss:
+          type: [number, 'null']
+        eta_seconds:
+          type: [number, 'null']
+        attempts:
+          type: integer
+          minimum: 0
+        result:
+          oneOf:
+            - type: 'null'
+            - type: object
+              required: [material, url]
+              properties:
+                material:
+                  type: string
+                  format: uuid
+                url:
+                  type: string
+        error:
+          type: [string, 'null']
+        created_at:
+          type: string
+          format: date-time
+        updated_at:
+          type: string
+          format: date-time
+        finished_at:
+          type: [string, 'null']
+          format: date-time
+
+    Material:
+      type: object
+      required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
+        patterns, pattern_spec, loss, capture, metadata, created_at, links]
+      properties:
+        id:
+          type: string
+          format: uuid
+        url:
+          type: string
+        blob_bytes:
+          type: integer
+          minimum: 1
+        resolution:
+          type: integer
+        architecture:
+          type: object
+          required: [inputs, channels, kernel]
+          properties:
+            inputs:
+              type: integer
+            channels:
+              type: integer
+            kernel:
+              type: integer
+        height_scale:
+          type: number
+        light_scale:
+          type: number
+        patterns:
+          type: array
+          items:
+            $ref: '#/components/schemas/Pattern'
+        pattern_spec:
+          type: string
+        loss:
+          type: [number, 'null']
+        capture:
+          type: [string, 'null']
+          description: The capture that made it; null for imports.
+        metadata:
+          type: object
+        created_at:
+          type: string
+          format: date-time
+        links:
+          type: object
+          required: [self, blob, render, maps]
+          properties:
+            self:
+              type: string
+            blob:
+              type: string
+            render:
+              type: string
+            capture:
+              type: string
+            maps:
+              type: object
+              required: [albedo, height, roughness, normal]
+              additionalProperties:
+                type: string
+
+    RenderQueued:
+      type: object
+      required: [state, job, retry_after]
+      properties:
+        state:
+          type: string
+          const: queued
+        job:
+          type: string
+          format: uuid
+        retry_after:
+          type: integer
+          minimum: 0
+
+    ParamDef:
+      type: object
+      required: [name, doc, default, min, max, integer]
+      properties:
+        name:
+          type: string
+        doc:
+          type: string
+        default:
+          type: number
+        min:
+          type: number
+        max:
+          type: number
+        integer:
+          type: boolean
+
+    Catalogue:
+      type: object
+      required: [kinds, classes]
+      properties:
+        kinds:
+          type: array
+          items:
+            type: object
+            required: [name, description, role, code, params]
+            properties:
+              name:
+                type: string
+              description:
+                type: string
+              role:
+                type: string
+                enum: [noise, pattern]
+              code:
+                type: integer
+              params:
+                type: array
+                items:
+                  $ref: '#/components/schemas/ParamDef'
+        classes:
+          type: array
+          items:
+            type: object
+            required: [class, patterns, pattern_spec]
+            properties:
+              class:
+                $ref: '#/components/schemas/MaterialClass'
+              patterns:
+                type: array
+                items:
+                  $ref: '#/components/schemas/Pattern'
+              pattern_spec:
+                type: string
+
+    Status:
+      type: object
+      required: [status]
+      properties:
+        status:
+          type: string

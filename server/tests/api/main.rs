@@ -1,0 +1,17 @@
+//! API tests: each starts a server on port 0 with a fresh SQLite file and storage folder, the
+//! in-process worker off; work is drained by calling a worker's `try_execute_one` (through
+//! `swatch_server::embedded::execute_one`) or by writing to the store directly.
+
+mod helpers;
+
+mod auth;
+mod captures;
+mod events;
+mod idempotency;
+mod maps;
+mod materials;
+mod openapi;
+mod operations;
+mod patterns;
+mod queue;
+mod shutdown;

@@ -1,0 +1,149 @@
+//! `openapi.yaml` and the router must describe the same API.
+
+use std::collections::BTreeSet;
+
+use serde_norway::Value;
+use swatch_server::routes::endpoints;
+
+const METHODS: [&str; 8] = ["get", "put", "post", "delete", "options", "head", "patch", "trace"];
+
+fn document() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../openapi.yaml");
+    let text = std::fs::read_to_string(path).expect("openapi.yaml at the workspace root");
+    serde_norway::from_str(&text).expect("openapi.yaml parses")
+}
+
+fn map(v: &Value) -> &serde_norway::Mapping {
+    v.as_mapping().expect("a mapping")
+}
+
+fn s(v: &Value) -> &str {
+    v.as_str().expect("a string")
+}
+
+/// Follows a local `$ref` (`#/components/...`).
+fn resolve<'a>(doc: &'a Value, v: &'a Value) -> &'a Value {
+    match v.get("$ref").and_then(Value::as_str) {
+        Some(r) => {
+            let mut at = doc;
+            for part in r.trim_start_matches("#/").split('/') {
+                at = at.get(part).unwrap_or_else(|| panic!("dangling $ref {r}"));
+            }
+            resolve(doc, at)
+        }
+        None => v,
+    }
+}
+
+/// (method, path, operation) of every operation in the document.
+fn operations(doc: &Value) -> Vec<(String, String, &Value)> {
+    let mut out = Vec::new();
+    for (path, item) in map(&doc["paths"]) {
+        for (method, op) in map(item) {
+            if METHODS.contains(&s(method)) {
+                out.push((s(method).to_owned(), s(path).to_owned(), op));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_document_is_openapi_3_1() {
+    let doc = document();
+    assert!(s(&doc["openapi"]).starts_with("3.1"));
+    assert!(doc["components"]["schemas"]["Problem"].is_mapping());
+}
+
+#[test]
+fn the_openapi_document_and_the_router_list_the_same_operations() {
+    let doc = document();
+    let documented: BTreeSet<(String, String)> = operations(&doc)
+        .into_iter()
+        .map(|(m, p, _)| (m, p))
+        .collect();
+    let routed: BTreeSet<(String, String)> = endpoints()
+        .into_iter()
+        .map(|(verb, path)| (verb.openapi_name().to_owned(), path.to_owned()))
+        .collect();
+    let missing: Vec<_> = routed.difference(&documented).collect();
+    let extra: Vec<_> = documented.difference(&routed).collect();
+    assert!(
+        missing.is_empty() && extra.is_empty(),
+        "routed but not documented: {missing:?}; documented but not routed: {extra:?}"
+    );
+}
+
+#[test]
+fn every_path_parameter_is_declared_and_required() {
+    let doc = document();
+    for (path, item) in map(&doc["paths"]) {
+        let path = s(path);
+        let wanted: BTreeSet<&str> = path
+            .split('/')
+            .filter_map(|seg| seg.strip_prefix('{').and_then(|x| x.strip_suffix('}')))
+            .collect();
+        for (method, op) in map(item) {
+            if !METHODS.contains(&s(method)) {
+                continue;
+            }
+            let mut declared = BTreeSet::new();
+            for list in [item.get("parameters"), op.get("parameters")].into_iter().flatten() {
+                for p in list.as_sequence().unwrap() {
+                    let p = resolve(&doc, p);
+                    if p["in"] == "path" {
+                        assert_eq!(p["required"], Value::Bool(true), "{path}: {:?}", p["name"]);
+                        declared.insert(s(&p["name"]));
+                    }
+                }
+            }
+            assert_eq!(declared, wanted, "{} {path}", s(method));
+        }
+    }
+}
+
+#[test]
+fn every_operation_has_an_id_a_success_and_problem_json_errors() {
+    let doc = document();
+    let mut ids = BTreeSet::new();
+    for (method, path, op) in operations(&doc) {
+        assert!(ids.insert(s(&op["operationId"]).to_owned()), "duplicate id at {path}");
+        let responses = map(&op["responses"]);
+        assert!(
+            responses.keys().any(|k| s(k).starts_with('2')),
+            "{method} {path} has no success"
+        );
+        for (status, response) in responses {
+            let code: u16 = s(status).parse().expect("numeric statuses");
+            if code < 400 {
+                continue;
+            }
+            let response = resolve(&doc, response);
+            let content = &response["content"]["application/problem+json"]["schema"];
+            assert_eq!(
+                content.get("$ref").and_then(Value::as_str),
+                Some("#/components/schemas/Problem"),
+                "{method} {path} {code}"
+            );
+        }
+    }
+}
+
+#[test]
+fn authenticated_routes_say_so_and_operations_routes_do_not() {
+    let doc = document();
+    assert!(doc["security"][0].get("bearer").is_some());
+    for (method, path, op) in operations(&doc) {
+        let open = op
+            .get("security")
+            .and_then(Value::as_sequence)
+            .is_some_and(|s| s.is_empty());
+        assert_eq!(open, !path.starts_with("/v1/"), "{method} {path}");
+        if !open {
+            assert!(
+                op["responses"].get("401").is_some(),
+                "{method} {path} documents no 401"
+            );
+        }
+    }
+}
