@@ -42,7 +42,10 @@ fn cache_headers(etag: &str, cache_control: &'static str) -> HeaderMap {
     if let Ok(v) = HeaderValue::from_str(&format!("\"{etag}\"")) {
         h.insert(header::ETAG, v);
     }
-    h.insert(header::CACHE_CONTROL, HeaderValue::from_static(cache_control));
+    h.insert(
+        header::CACHE_CONTROL,
+        HeaderValue::from_static(cache_control),
+    );
     h
 }
 
@@ -87,7 +90,10 @@ mod tests {
         assert!(not_modified(&with("W/\"abc\""), "abc"));
         assert!(not_modified(&with("*"), "abc"));
         assert!(!not_modified(&with("\"abd\""), "abc"));
-        assert!(!not_modified(&with("abc"), "abc"), "unquoted tags are malformed");
+        assert!(
+            !not_modified(&with("abc"), "abc"),
+            "unquoted tags are malformed"
+        );
         assert!(!not_modified(&HeaderMap::new(), "abc"));
     }
 

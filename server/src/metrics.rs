@@ -93,14 +93,20 @@ impl Metrics {
             render_cache: register(
                 &registry,
                 IntCounterVec::new(
-                    Opts::new("render_requests_total", "Map and render requests by outcome"),
+                    Opts::new(
+                        "render_requests_total",
+                        "Map and render requests by outcome",
+                    ),
                     &["outcome"],
                 )?,
             ),
             captures: register(
                 &registry,
                 IntCounterVec::new(
-                    Opts::new("capture_submissions_total", "Capture submissions by outcome"),
+                    Opts::new(
+                        "capture_submissions_total",
+                        "Capture submissions by outcome",
+                    ),
                     &["outcome"],
                 )?,
             ),

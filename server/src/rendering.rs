@@ -3,8 +3,8 @@
 //! same way (the `pattern_images` references in the material's metadata).
 
 use serde_json::Value;
-use swatch_core::patterns::{ImageInputs, PatternSpec};
 use swatch_core::Material;
+use swatch_core::patterns::{ImageInputs, PatternSpec};
 use swatch_store::{ObjectStorage, PatternImageRef};
 use swatch_worker::{
     EncodedMap, MapChoice, PatternImageError, RenderError, fetch_pattern_images,
@@ -56,7 +56,6 @@ pub async fn load_images(
     let refs: Vec<PatternImageRef> = pattern_image_refs(metadata);
     fetch_pattern_images(objects, &material.patterns, &refs).await
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -77,18 +77,17 @@ impl Application {
         } else {
             Some(store.create_key(DEV_TENANT).await?.key)
         };
-        let listener = TcpListener::bind(settings.listen)
-            .await
-            .map_err(|source| StartupError::Bind {
-                addr: settings.listen,
-                source,
-            })?;
-        let addr = listener
-            .local_addr()
-            .map_err(|source| StartupError::Bind {
-                addr: settings.listen,
-                source,
-            })?;
+        let listener =
+            TcpListener::bind(settings.listen)
+                .await
+                .map_err(|source| StartupError::Bind {
+                    addr: settings.listen,
+                    source,
+                })?;
+        let addr = listener.local_addr().map_err(|source| StartupError::Bind {
+            addr: settings.listen,
+            source,
+        })?;
         let worker = if settings.worker {
             match crate::embedded::build(&settings, &store, &objects).await {
                 Ok(w) => Some(w),
@@ -149,18 +148,18 @@ impl Application {
     /// streams end on the same signal) and for the in-process worker to hand back its job.
     pub async fn run_until_stopped(self) -> std::io::Result<()> {
         let token = self.state.shutdown.clone();
-        let worker = self.worker.map(|w| {
-            crate::embedded::spawn(w, self.state.metrics.clone(), token.child_token())
-        });
+        let worker = self
+            .worker
+            .map(|w| crate::embedded::spawn(w, self.state.metrics.clone(), token.child_token()));
         tracing::info!(addr = %self.addr, worker = worker.is_some(), "serving");
         let served = axum::serve(self.listener, self.router)
             .with_graceful_shutdown(token.clone().cancelled_owned())
             .await;
         token.cancel();
-        if let Some(worker) = worker {
-            if let Err(e) = worker.await {
-                tracing::error!(error = %e, "in-process worker task failed");
-            }
+        if let Some(worker) = worker
+            && let Err(e) = worker.await
+        {
+            tracing::error!(error = %e, "in-process worker task failed");
         }
         self.state.store.close().await;
         tracing::info!("server stopped");

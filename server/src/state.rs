@@ -121,7 +121,10 @@ impl Drop for KeyedGuard {
         self.guard.take();
         let mut map = self.owner.lock().unwrap_or_else(|p| p.into_inner());
         // Only the map holds it now: no holder, no waiter (waiters hold a clone).
-        if map.get(&self.key).is_some_and(|l| Arc::strong_count(l) == 1) {
+        if map
+            .get(&self.key)
+            .is_some_and(|l| Arc::strong_count(l) == 1)
+        {
             map.remove(&self.key);
         }
     }

@@ -49,9 +49,7 @@ pub enum OptionsError {
     #[error("unknown class `{0}` (known: wood, leather, stone, metal, tiles, fabric)")]
     Class(String),
     /// Resolution out of bounds.
-    #[error(
-        "resolution {0} must be a multiple of 32 in {MIN_RESOLUTION}..={MAX_RESOLUTION}"
-    )]
+    #[error("resolution {0} must be a multiple of 32 in {MIN_RESOLUTION}..={MAX_RESOLUTION}")]
     Resolution(u32),
     /// Iterations out of bounds.
     #[error("iterations {0} must be in 1..={MAX_ITERATIONS}")]
@@ -208,8 +206,10 @@ mod tests {
 
     #[test]
     fn pattern_objects_and_strings_give_the_same_specs() {
-        let a = parse(r#"{"patterns":[{"kind":"fbm","params":{"octaves":3},"seed":5},{"kind":"bricks"}]}"#)
-            .unwrap();
+        let a = parse(
+            r#"{"patterns":[{"kind":"fbm","params":{"octaves":3},"seed":5},{"kind":"bricks"}]}"#,
+        )
+        .unwrap();
         let b = parse(r#"{"patterns":"fbm:octaves=3,seed=5;bricks"}"#).unwrap();
         assert_eq!(a.patterns, b.patterns);
         let list = a.pattern_list().unwrap();

@@ -91,7 +91,9 @@ impl MapRequest {
             Some("png16") => MapFormat::Png16,
             Some("exr") => MapFormat::Exr,
             Some(other) if target == Target::Render => {
-                return Err(MapRequestError::Format(format!("{other} (renders are png)")));
+                return Err(MapRequestError::Format(format!(
+                    "{other} (renders are png)"
+                )));
             }
             Some(other) => return Err(MapRequestError::Format(other.chars().take(32).collect())),
         };

@@ -59,8 +59,8 @@ impl PatternView {
                 .sha256
                 .as_deref()
                 .ok_or("an image pattern needs `sha256`")?;
-            let sha256 = patterns::parse_hex(hex)
-                .ok_or("`sha256` must be 64 hexadecimal digits")?;
+            let sha256 =
+                patterns::parse_hex(hex).ok_or("`sha256` must be 64 hexadecimal digits")?;
             return Ok(PatternSpec::Image { sha256 });
         }
         if self.sha256.is_some() {
@@ -131,7 +131,12 @@ mod tests {
     #[test]
     fn unknown_kinds_names_and_out_of_range_values_are_refused_with_a_reason() {
         assert!(view("plaid", &[]).to_spec(0).unwrap_err().contains("plaid"));
-        assert!(view("fbm", &[("bogus", 1.0)]).to_spec(0).unwrap_err().contains("bogus"));
+        assert!(
+            view("fbm", &[("bogus", 1.0)])
+                .to_spec(0)
+                .unwrap_err()
+                .contains("bogus")
+        );
         assert!(view("fbm", &[("octaves", 1e9)]).to_spec(0).is_err());
         assert!(view("fbm", &[("octaves", 2.5)]).to_spec(0).is_err());
         assert!(view("fbm", &[("octaves", 1e300)]).to_spec(0).is_err());

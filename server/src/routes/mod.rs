@@ -119,7 +119,11 @@ pub fn table() -> Vec<Route> {
         route(Get, "/v1/materials/{id}/maps/{map}", materials::maps::map),
         route(Get, "/v1/materials/{id}/render", materials::maps::render),
         route(Get, "/v1/patterns", patterns::list::catalogue),
-        route(Get, "/v1/patterns/{kind}/preview", patterns::preview::preview),
+        route(
+            Get,
+            "/v1/patterns/{kind}/preview",
+            patterns::preview::preview,
+        ),
         route(Get, "/healthz", health::healthz),
         route(Get, "/readyz", health::readyz),
         route(Get, "/metrics", metrics::metrics),

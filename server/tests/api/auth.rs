@@ -57,25 +57,42 @@ async fn another_tenants_captures_and_materials_are_404() {
     };
     for (method, path) in [
         (reqwest::Method::GET, format!("/v1/captures/{capture}")),
-        (reqwest::Method::GET, format!("/v1/captures/{capture}/events")),
+        (
+            reqwest::Method::GET,
+            format!("/v1/captures/{capture}/events"),
+        ),
         (reqwest::Method::DELETE, format!("/v1/captures/{capture}")),
         (reqwest::Method::GET, format!("/v1/materials/{material}")),
-        (reqwest::Method::GET, format!("/v1/materials/{material}/blob")),
+        (
+            reqwest::Method::GET,
+            format!("/v1/materials/{material}/blob"),
+        ),
         (
             reqwest::Method::GET,
             format!("/v1/materials/{material}/maps/albedo?size=16"),
         ),
-        (reqwest::Method::GET, format!("/v1/materials/{material}/render?size=16")),
+        (
+            reqwest::Method::GET,
+            format!("/v1/materials/{material}/render?size=16"),
+        ),
     ] {
         let r = as_other(method.clone(), path.clone()).send().await.unwrap();
         assert_eq!(r.status(), StatusCode::NOT_FOUND, "{method} {path}");
         expect_problem(r, StatusCode::NOT_FOUND).await;
     }
     // The owner still sees both, and the other tenant's DELETE changed nothing.
-    let mine = app.get(&format!("/v1/captures/{capture}")).send().await.unwrap();
+    let mine = app
+        .get(&format!("/v1/captures/{capture}"))
+        .send()
+        .await
+        .unwrap();
     let body: serde_json::Value = mine.json().await.unwrap();
     assert_eq!(body["state"], "queued");
-    let r = app.get(&format!("/v1/materials/{material}")).send().await.unwrap();
+    let r = app
+        .get(&format!("/v1/materials/{material}"))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status(), StatusCode::OK);
     // A submission by the other tenant is theirs alone.
     let r = app

@@ -18,11 +18,24 @@ async fn a_small_capture_is_accepted_with_its_url_and_location() {
     let body: serde_json::Value = r.json().await.unwrap();
     assert_eq!(body["state"], "queued");
     assert_eq!(body["url"], location.as_str());
-    assert_eq!(location, format!("/v1/captures/{}", body["id"].as_str().unwrap()));
+    assert_eq!(
+        location,
+        format!("/v1/captures/{}", body["id"].as_str().unwrap())
+    );
 
-    let shown: serde_json::Value = app.get(&location).send().await.unwrap().json().await.unwrap();
+    let shown: serde_json::Value = app
+        .get(&location)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
     assert_eq!(shown["state"], "queued");
-    assert_eq!((shown["iteration"].as_u64(), shown["total"].as_u64()), (Some(0), Some(20)));
+    assert_eq!(
+        (shown["iteration"].as_u64(), shown["total"].as_u64()),
+        (Some(0), Some(20))
+    );
     assert!(shown["result"].is_null());
 
     // The job carries the options and a photo that is in storage.
@@ -30,7 +43,10 @@ async fn a_small_capture_is_accepted_with_its_url_and_location() {
     let job = app.state.store.get(id, app.tenant).await.unwrap();
     assert_eq!(job.kind, JobKind::Capture);
     let payload: CaptureJob = serde_json::from_value(job.payload).unwrap();
-    assert_eq!((payload.resolution, payload.iterations, payload.seed), (64, 20, 3));
+    assert_eq!(
+        (payload.resolution, payload.iterations, payload.seed),
+        (64, 20, 3)
+    );
     assert_eq!(payload.class, "stone");
     assert!(app.state.objects.exists(&payload.photo_key).await.unwrap());
 }
@@ -38,7 +54,9 @@ async fn a_small_capture_is_accepted_with_its_url_and_location() {
 #[tokio::test]
 async fn a_non_image_photo_is_415() {
     let app = spawn_app().await;
-    let r = app.submit(capture_form(b"hello, I am text", SMALL_OPTIONS)).await;
+    let r = app
+        .submit(capture_form(b"hello, I am text", SMALL_OPTIONS))
+        .await;
     let p = expect_problem(r, StatusCode::UNSUPPORTED_MEDIA_TYPE).await;
     assert!(p.detail.contains("photo"), "{}", p.detail);
 }
@@ -57,7 +75,9 @@ async fn a_truncated_jpeg_is_422() {
 async fn a_photo_whose_header_claims_huge_dimensions_is_422_and_nothing_is_queued() {
     let app = spawn_app().await;
     for (w, h) in [(100_000, 100_000), (9000, 16), (8192, 8193)] {
-        let r = app.submit(capture_form(&png_claiming(w, h), SMALL_OPTIONS)).await;
+        let r = app
+            .submit(capture_form(&png_claiming(w, h), SMALL_OPTIONS))
+            .await;
         let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
         assert!(p.detail.contains("too large"), "{w}x{h}: {}", p.detail);
     }
@@ -112,7 +132,10 @@ async fn absurd_options_are_422_with_a_reason() {
         (r#"{"iterations":10001}"#, "iterations"),
         (r#"{"class":"cheese"}"#, "cheese"),
         (r#"{"patterns":"plaid"}"#, "plaid"),
-        (r#"{"patterns":[{"kind":"fbm","params":{"octaves":99}}]}"#, "octaves"),
+        (
+            r#"{"patterns":[{"kind":"fbm","params":{"octaves":99}}]}"#,
+            "octaves",
+        ),
         (r#"{"seed":-1}"#, "options"),
         (r#"{"unknown":1}"#, "unknown"),
         ("{not json", "JSON"),
@@ -127,7 +150,11 @@ async fn absurd_options_are_422_with_a_reason() {
 async fn missing_duplicate_and_unknown_parts_are_422() {
     let app = spawn_app().await;
     let only_options = Form::new().text("options", SMALL_OPTIONS);
-    expect_problem(app.submit(only_options).await, StatusCode::UNPROCESSABLE_ENTITY).await;
+    expect_problem(
+        app.submit(only_options).await,
+        StatusCode::UNPROCESSABLE_ENTITY,
+    )
+    .await;
     let twice = capture_form(&jpeg(64, 64), SMALL_OPTIONS).part("photo", Part::bytes(jpeg(8, 8)));
     expect_problem(app.submit(twice).await, StatusCode::UNPROCESSABLE_ENTITY).await;
     let extra = capture_form(&jpeg(64, 64), SMALL_OPTIONS).text("colour", "red");
@@ -147,8 +174,8 @@ async fn pattern_images_must_be_uploaded_decodable_and_are_stored_by_hash() {
     let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
     assert!(p.detail.contains(&sha));
     // Uploaded but not an image.
-    let bad = capture_form(&jpeg(64, 64), &options)
-        .part("pattern_image", Part::bytes(b"junk".to_vec()));
+    let bad =
+        capture_form(&jpeg(64, 64), &options).part("pattern_image", Part::bytes(b"junk".to_vec()));
     expect_problem(app.submit(bad).await, StatusCode::UNPROCESSABLE_ENTITY).await;
     // Uploaded.
     let ok = capture_form(&jpeg(64, 64), &options).part(
@@ -173,7 +200,12 @@ async fn pattern_images_must_be_uploaded_decodable_and_are_stored_by_hash() {
         .await
         .unwrap();
     assert_eq!(stored, img);
-    assert!(payload.patterns.unwrap().contains(&format!("image:sha256={sha}")));
+    assert!(
+        payload
+            .patterns
+            .unwrap()
+            .contains(&format!("image:sha256={sha}"))
+    );
 }
 
 #[tokio::test]
@@ -210,7 +242,10 @@ async fn a_finished_capture_cannot_be_cancelled() {
         metadata: serde_json::json!({}),
         loss: Some(0.1),
     };
-    store.complete(id, "w", &JobResult::Material(input)).await.unwrap();
+    store
+        .complete(id, "w", &JobResult::Material(input))
+        .await
+        .unwrap();
     let r = app
         .request(reqwest::Method::DELETE, &format!("/v1/captures/{id}"))
         .send()
@@ -238,7 +273,10 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     let id = app.submit_small().await;
     let worker = app.worker().await;
     let outcome = execute_one(&worker, &app.state.metrics).await.unwrap();
-    assert!(matches!(outcome, ExecutionOutcome::Succeeded { .. }), "{outcome:?}");
+    assert!(
+        matches!(outcome, ExecutionOutcome::Succeeded { .. }),
+        "{outcome:?}"
+    );
     let shown: serde_json::Value = app
         .get(&format!("/v1/captures/{id}"))
         .send()
@@ -253,14 +291,19 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     assert_eq!(material["resolution"], 64);
     assert_eq!(material["capture"], id.as_str());
     assert!(material["loss"].as_f64().unwrap().is_finite());
-    let r = app.get(&format!("{url}/maps/albedo?size=32")).send().await.unwrap();
+    let r = app
+        .get(&format!("{url}/maps/albedo?size=32"))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status(), StatusCode::OK);
     let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (32, 32));
     // The in-process worker's job fed the metrics.
     let metrics = app.metrics().await;
     assert!(
-        metrics.contains(r#"swatch_job_duration_seconds_count{kind="capture",outcome="succeeded"} 1"#),
+        metrics
+            .contains(r#"swatch_job_duration_seconds_count{kind="capture",outcome="succeeded"} 1"#),
         "{metrics}"
     );
     let rate = metrics
@@ -278,6 +321,8 @@ async fn a_photo_over_the_photo_limit_is_413_even_inside_the_body_limit() {
         ..Default::default()
     };
     let app = spawn_app_with(Default::default(), limits).await;
-    let r = app.submit(capture_form(&jpeg(256, 256), SMALL_OPTIONS)).await;
+    let r = app
+        .submit(capture_form(&jpeg(256, 256), SMALL_OPTIONS))
+        .await;
     expect_problem(r, StatusCode::PAYLOAD_TOO_LARGE).await;
 }

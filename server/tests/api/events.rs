@@ -33,7 +33,11 @@ async fn read_events(r: reqwest::Response) -> Vec<(String, serde_json::Value)> {
 }
 
 async fn open(app: &TestApp, id: &str) -> reqwest::Response {
-    let r = app.get(&format!("/v1/captures/{id}/events")).send().await.unwrap();
+    let r = app
+        .get(&format!("/v1/captures/{id}/events"))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status(), StatusCode::OK);
     assert!(
         r.headers()["content-type"]
@@ -54,10 +58,19 @@ async fn the_event_stream_reports_progress_then_done_and_ends() {
     // Play the worker: claim, report progress twice, finish.
     let store = app.state.store.clone();
     let lease = Duration::from_secs(30);
-    store.claim("w", &[JobKind::Capture], lease).await.unwrap().unwrap();
+    store
+        .claim("w", &[JobKind::Capture], lease)
+        .await
+        .unwrap()
+        .unwrap();
     for i in [5, 15] {
         tokio::time::sleep(Duration::from_millis(700)).await;
-        let p = Progress { iteration: i, total: 20, loss: Some(1.0 / f64::from(i)), eta_seconds: Some(1.0) };
+        let p = Progress {
+            iteration: i,
+            total: 20,
+            loss: Some(1.0 / f64::from(i)),
+            eta_seconds: Some(1.0),
+        };
         store.heartbeat(job, "w", Some(&p)).await.unwrap();
     }
     tokio::time::sleep(Duration::from_millis(700)).await;
@@ -66,7 +79,10 @@ async fn the_event_stream_reports_progress_then_done_and_ends() {
         metadata: serde_json::json!({}),
         loss: Some(0.05),
     };
-    store.complete(job, "w", &JobResult::Material(input)).await.unwrap();
+    store
+        .complete(job, "w", &JobResult::Material(input))
+        .await
+        .unwrap();
 
     let events = tokio::time::timeout(Duration::from_secs(20), reader)
         .await
@@ -83,7 +99,10 @@ async fn the_event_stream_reports_progress_then_done_and_ends() {
         .map(|(_, v)| v["iteration"].as_u64().unwrap())
         .collect();
     assert_eq!(iterations.first(), Some(&0), "{events:?}");
-    assert!(iterations.contains(&5) && iterations.contains(&15), "{iterations:?}");
+    assert!(
+        iterations.contains(&5) && iterations.contains(&15),
+        "{iterations:?}"
+    );
     assert!(iterations.windows(2).all(|w| w[0] <= w[1]));
 }
 
@@ -97,7 +116,13 @@ async fn a_cancelled_captures_stream_ends_with_done_cancelled() {
         .send()
         .await
         .unwrap();
-    let events = tokio::time::timeout(Duration::from_secs(20), reader).await.unwrap().unwrap();
+    let events = tokio::time::timeout(Duration::from_secs(20), reader)
+        .await
+        .unwrap()
+        .unwrap();
     let (name, last) = events.last().unwrap();
-    assert_eq!((name.as_str(), last["state"].as_str()), ("done", Some("cancelled")));
+    assert_eq!(
+        (name.as_str(), last["state"].as_str()),
+        ("done", Some("cancelled"))
+    );
 }

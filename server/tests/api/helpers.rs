@@ -56,7 +56,10 @@ pub async fn spawn_app_with(store: StoreConfig, limits: Limits) -> TestApp {
         limits,
     };
     let app = Application::build(settings).await.expect("server starts");
-    let key = app.dev_key().expect("a first start makes a development key").to_owned();
+    let key = app
+        .dev_key()
+        .expect("a first start makes a development key")
+        .to_owned();
     let state = app.state().clone();
     let other_key = state.store.create_key("other").await.unwrap().key;
     let tenant = state.store.authenticate(&key).await.unwrap().unwrap();
@@ -110,8 +113,15 @@ impl TestApp {
 
     /// Submits a small capture of a valid photo and returns its id.
     pub async fn submit_small(&self) -> String {
-        let r = self.submit(capture_form(&jpeg(64, 64), SMALL_OPTIONS)).await;
-        assert_eq!(r.status(), StatusCode::ACCEPTED, "{}", r.text().await.unwrap());
+        let r = self
+            .submit(capture_form(&jpeg(64, 64), SMALL_OPTIONS))
+            .await;
+        assert_eq!(
+            r.status(),
+            StatusCode::ACCEPTED,
+            "{}",
+            r.text().await.unwrap()
+        );
         let body: serde_json::Value = r.json().await.unwrap();
         body["id"].as_str().unwrap().to_owned()
     }
@@ -225,7 +235,11 @@ pub fn png_claiming(w: u32, h: u32) -> Vec<u8> {
     ihdr.extend_from_slice(&h.to_be_bytes());
     ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
     chunk(&mut out, b"IHDR", &ihdr);
-    chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
+    chunk(
+        &mut out,
+        b"IDAT",
+        &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01],
+    );
     chunk(&mut out, b"IEND", &[]);
     out
 }

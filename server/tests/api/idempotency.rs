@@ -36,7 +36,10 @@ async fn the_same_key_with_a_different_request_is_422_and_queues_nothing() {
             .multipart(capture_form(&photo, options));
         async move { req.send().await.unwrap() }
     };
-    assert_eq!(send(jpeg(64, 64), SMALL_OPTIONS).await.status(), StatusCode::ACCEPTED);
+    assert_eq!(
+        send(jpeg(64, 64), SMALL_OPTIONS).await.status(),
+        StatusCode::ACCEPTED
+    );
     let other_photo = send(jpeg(64, 65), SMALL_OPTIONS).await;
     expect_problem(other_photo, StatusCode::UNPROCESSABLE_ENTITY).await;
     let other_options = send(jpeg(64, 64), r#"{"resolution":64,"iterations":21}"#).await;

@@ -31,8 +31,9 @@ async fn every_map_in_every_format_decodes_at_the_asked_size() {
         let rgb = matches!(map, "albedo" | "normal");
         for normal in ["gl", "dx"] {
             for format in ["png", "png16", "exr"] {
-                let path =
-                    format!("/v1/materials/{id}/maps/{map}?size={size}&format={format}&normal={normal}");
+                let path = format!(
+                    "/v1/materials/{id}/maps/{map}?size={size}&format={format}&normal={normal}"
+                );
                 let r = app.get(&path).send().await.unwrap();
                 assert_eq!(r.status(), StatusCode::OK, "{path}");
                 let ct = r.headers()["content-type"].to_str().unwrap().to_owned();
@@ -45,11 +46,13 @@ async fn every_map_in_every_format_decodes_at_the_asked_size() {
                 } else {
                     assert_eq!(ct, "image/png");
                     let img = image::load_from_memory(&bytes).unwrap();
-                    assert_eq!((img.width(), img.height()), (size as u32, size as u32), "{path}");
-                    let sixteen = matches!(
-                        img.color(),
-                        image::ColorType::L16 | image::ColorType::Rgb16
+                    assert_eq!(
+                        (img.width(), img.height()),
+                        (size as u32, size as u32),
+                        "{path}"
                     );
+                    let sixteen =
+                        matches!(img.color(), image::ColorType::L16 | image::ColorType::Rgb16);
                     assert_eq!(sixteen, format == "png16", "{path}: {:?}", img.color());
                     assert_eq!(img.color().has_color(), rgb, "{path}");
                 }
@@ -63,7 +66,9 @@ async fn normal_maps_differ_between_conventions_and_other_maps_do_not() {
     let app = spawn_app().await;
     let id = app.insert_material(&test_material()).await;
     let get = |map: &'static str, normal: &'static str| {
-        let req = app.get(&format!("/v1/materials/{id}/maps/{map}?size=32&normal={normal}"));
+        let req = app.get(&format!(
+            "/v1/materials/{id}/maps/{map}?size=32&normal={normal}"
+        ));
         async move { req.send().await.unwrap().bytes().await.unwrap() }
     };
     assert_ne!(get("normal", "gl").await, get("normal", "dx").await);
@@ -83,9 +88,15 @@ async fn a_map_is_cached_with_a_strong_etag_and_answers_304() {
         "public, max-age=31536000, immutable"
     );
     let hex = etag.trim_matches('"');
-    assert!(etag.starts_with('"') && etag.ends_with('"') && hex.len() == 64, "{etag}");
+    assert!(
+        etag.starts_with('"') && etag.ends_with('"') && hex.len() == 64,
+        "{etag}"
+    );
     let bytes = first.bytes().await.unwrap();
-    assert_eq!(hex, swatch_core::patterns::hex(&swatch_core::patterns::sha256(&bytes)));
+    assert_eq!(
+        hex,
+        swatch_core::patterns::hex(&swatch_core::patterns::sha256(&bytes))
+    );
 
     // Recorded in the render index and object storage.
     let entry = app
@@ -96,7 +107,14 @@ async fn a_map_is_cached_with_a_strong_etag_and_answers_304() {
         .unwrap()
         .expect("cached");
     assert_eq!(entry.render.etag, hex);
-    assert_eq!(app.state.objects.get(&entry.render.object_key).await.unwrap(), bytes);
+    assert_eq!(
+        app.state
+            .objects
+            .get(&entry.render.object_key)
+            .await
+            .unwrap(),
+        bytes
+    );
 
     let second = app.get(&path).send().await.unwrap();
     assert_eq!(second.headers()["etag"].to_str().unwrap(), etag);
@@ -118,7 +136,10 @@ async fn a_map_is_cached_with_a_strong_etag_and_answers_304() {
     assert_eq!(stale.status(), StatusCode::OK);
     let metrics = app.metrics().await;
     assert!(metrics.contains(r#"swatch_render_requests_total{outcome="not_modified"} 1"#));
-    assert!(metrics.contains(r#"swatch_render_duration_seconds_count{target="map"} 1"#), "{metrics}");
+    assert!(
+        metrics.contains(r#"swatch_render_duration_seconds_count{target="map"} 1"#),
+        "{metrics}"
+    );
 }
 
 #[tokio::test]
@@ -190,7 +211,14 @@ async fn sizes_above_the_inline_limit_are_queued_once_and_served_once_rendered()
     for _ in 0..2 {
         let r = app.get(&path).send().await.unwrap();
         assert_eq!(r.status(), StatusCode::ACCEPTED);
-        assert!(r.headers()["retry-after"].to_str().unwrap().parse::<u64>().unwrap() > 0);
+        assert!(
+            r.headers()["retry-after"]
+                .to_str()
+                .unwrap()
+                .parse::<u64>()
+                .unwrap()
+                > 0
+        );
         let body: serde_json::Value = r.json().await.unwrap();
         assert_eq!(body["state"], "queued");
         jobs.push(body["job"].as_str().unwrap().to_owned());
@@ -200,14 +228,22 @@ async fn sizes_above_the_inline_limit_are_queued_once_and_served_once_rendered()
 
     let worker = app.worker().await;
     let outcome = execute_one(&worker, &app.state.metrics).await.unwrap();
-    assert!(matches!(outcome, ExecutionOutcome::Succeeded { .. }), "{outcome:?}");
+    assert!(
+        matches!(outcome, ExecutionOutcome::Succeeded { .. }),
+        "{outcome:?}"
+    );
     let r = app.get(&path).send().await.unwrap();
     assert_eq!(r.status(), StatusCode::OK);
     let etag = r.headers()["etag"].to_str().unwrap().to_owned();
     let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (96, 96));
     assert_eq!(img.color(), image::ColorType::Rgb16);
-    let again = app.get(&path).header("if-none-match", etag).send().await.unwrap();
+    let again = app
+        .get(&path)
+        .header("if-none-match", etag)
+        .send()
+        .await
+        .unwrap();
     assert_eq!(again.status(), StatusCode::NOT_MODIFIED);
     assert!(
         app.metrics()

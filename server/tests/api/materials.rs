@@ -24,7 +24,14 @@ async fn an_imported_blob_is_shown_and_downloaded_byte_for_byte() {
     let created: serde_json::Value = r.json().await.unwrap();
     assert_eq!(created["url"], location.as_str());
 
-    let shown: serde_json::Value = app.get(&location).send().await.unwrap().json().await.unwrap();
+    let shown: serde_json::Value = app
+        .get(&location)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
     assert_eq!(shown["blob_bytes"], bytes.len());
     assert_eq!(shown["resolution"], 64);
     assert_eq!(shown["architecture"]["inputs"], 5);
@@ -33,7 +40,10 @@ async fn an_imported_blob_is_shown_and_downloaded_byte_for_byte() {
     assert_eq!(shown["patterns"][0]["kind"], "fbm");
     let specs = swatch_core::patterns::parse_list(shown["pattern_spec"].as_str().unwrap()).unwrap();
     assert_eq!(specs, material.patterns);
-    assert_eq!(shown["links"]["maps"]["normal"], format!("{location}/maps/normal"));
+    assert_eq!(
+        shown["links"]["maps"]["normal"],
+        format!("{location}/maps/normal")
+    );
 
     let r = app.get(&format!("{location}/blob")).send().await.unwrap();
     assert_eq!(r.status(), StatusCode::OK);
@@ -99,9 +109,16 @@ async fn an_import_with_the_wrong_content_type_is_415_and_an_oversized_one_413()
 #[tokio::test]
 async fn unknown_and_malformed_material_ids_are_404() {
     let app = spawn_app().await;
-    for id in [swatch_store::MaterialId::new().to_string(), "nope".to_owned()] {
+    for id in [
+        swatch_store::MaterialId::new().to_string(),
+        "nope".to_owned(),
+    ] {
         for suffix in ["", "/blob", "/render"] {
-            let r = app.get(&format!("/v1/materials/{id}{suffix}")).send().await.unwrap();
+            let r = app
+                .get(&format!("/v1/materials/{id}{suffix}"))
+                .send()
+                .await
+                .unwrap();
             expect_problem(r, StatusCode::NOT_FOUND).await;
         }
     }

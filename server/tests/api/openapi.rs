@@ -5,7 +5,9 @@ use std::collections::BTreeSet;
 use serde_norway::Value;
 use swatch_server::routes::endpoints;
 
-const METHODS: [&str; 8] = ["get", "put", "post", "delete", "options", "head", "patch", "trace"];
+const METHODS: [&str; 8] = [
+    "get", "put", "post", "delete", "options", "head", "patch", "trace",
+];
 
 fn document() -> Value {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../openapi.yaml");
@@ -88,7 +90,10 @@ fn every_path_parameter_is_declared_and_required() {
                 continue;
             }
             let mut declared = BTreeSet::new();
-            for list in [item.get("parameters"), op.get("parameters")].into_iter().flatten() {
+            for list in [item.get("parameters"), op.get("parameters")]
+                .into_iter()
+                .flatten()
+            {
                 for p in list.as_sequence().unwrap() {
                     let p = resolve(&doc, p);
                     if p["in"] == "path" {
@@ -107,7 +112,10 @@ fn every_operation_has_an_id_a_success_and_problem_json_errors() {
     let doc = document();
     let mut ids = BTreeSet::new();
     for (method, path, op) in operations(&doc) {
-        assert!(ids.insert(s(&op["operationId"]).to_owned()), "duplicate id at {path}");
+        assert!(
+            ids.insert(s(&op["operationId"]).to_owned()),
+            "duplicate id at {path}"
+        );
         let responses = map(&op["responses"]);
         assert!(
             responses.keys().any(|k| s(k).starts_with('2')),

@@ -13,7 +13,14 @@ async fn a_tenant_over_its_queue_limit_gets_429_with_retry_after() {
     app.submit_small().await;
     app.submit_small().await;
     let r = app.submit(capture_form(&jpeg(64, 64), SMALL_OPTIONS)).await;
-    assert!(r.headers()["retry-after"].to_str().unwrap().parse::<u64>().unwrap() > 0);
+    assert!(
+        r.headers()["retry-after"]
+            .to_str()
+            .unwrap()
+            .parse::<u64>()
+            .unwrap()
+            > 0
+    );
     expect_problem(r, StatusCode::TOO_MANY_REQUESTS).await;
     // Another tenant is not held back by this one.
     let r = app
@@ -25,7 +32,11 @@ async fn a_tenant_over_its_queue_limit_gets_429_with_retry_after() {
         .await
         .unwrap();
     assert_eq!(r.status(), StatusCode::ACCEPTED);
-    assert!(app.metrics().await.contains(r#"swatch_capture_submissions_total{outcome="refused"} 1"#));
+    assert!(
+        app.metrics()
+            .await
+            .contains(r#"swatch_capture_submissions_total{outcome="refused"} 1"#)
+    );
 }
 
 #[tokio::test]

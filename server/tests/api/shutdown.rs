@@ -21,7 +21,10 @@ async fn shutdown_finishes_an_in_flight_request_and_ends_event_streams() {
     };
     tokio::time::sleep(Duration::from_millis(150)).await;
     app.stop().await;
-    let r = slow.await.unwrap().expect("the in-flight request is answered");
+    let r = slow
+        .await
+        .unwrap()
+        .expect("the in-flight request is answered");
     assert_eq!(r.status(), StatusCode::OK);
     let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
     assert_eq!(img.width(), 1024);

@@ -19,13 +19,16 @@ use crate::state::AppState;
 /// Comments sent while nothing changes, so proxies keep the connection.
 const KEEP_ALIVE: Duration = Duration::from_secs(15);
 
+/// What identifies a change worth an event: state, iteration, last heartbeat, last update.
+type Seen = (JobState, u32, Option<DateTime<Utc>>, DateTime<Utc>);
+
 /// What the poller remembers between events.
 struct Poller {
     state: AppState,
     tenant: TenantId,
     id: JobId,
     first: Option<Job>,
-    last: Option<(JobState, u32, Option<DateTime<Utc>>, DateTime<Utc>)>,
+    last: Option<Seen>,
     done: bool,
 }
 

@@ -5,8 +5,8 @@
 
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::multipart::{Multipart, MultipartError, MultipartRejection};
 use axum::extract::State;
+use axum::extract::multipart::{Multipart, MultipartError, MultipartRejection};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
@@ -70,9 +70,7 @@ pub enum SubmitError {
     #[error("the patterns use image sha256={0}, but no pattern_image part has that digest")]
     MissingPatternImage(String),
     /// The `Idempotency-Key` header is malformed.
-    #[error(
-        "Idempotency-Key must be 1..={MAX_IDEMPOTENCY_KEY_LEN} visible ASCII characters"
-    )]
+    #[error("Idempotency-Key must be 1..={MAX_IDEMPOTENCY_KEY_LEN} visible ASCII characters")]
     IdempotencyKey,
     /// The key was used before with another request.
     #[error("Idempotency-Key was already used for a different request (capture {0})")]
@@ -96,7 +94,12 @@ impl SubmitError {
     pub fn problem(&self) -> Problem {
         let detail = self.to_string();
         let unprocessable = |slug, title| {
-            Problem::new(StatusCode::UNPROCESSABLE_ENTITY, slug, title, detail.clone())
+            Problem::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                slug,
+                title,
+                detail.clone(),
+            )
         };
         match self {
             Self::ContentType(_) => Problem::new(
@@ -262,11 +265,7 @@ fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, SubmitError> {
 }
 
 /// Decodes the photo under the limits (on a blocking thread, one of the CPU-gated slots).
-async fn check_photo(
-    state: &AppState,
-    photo: Bytes,
-    resolution: u32,
-) -> Result<(), SubmitError> {
+async fn check_photo(state: &AppState, photo: Bytes, resolution: u32) -> Result<(), SubmitError> {
     let _permit = state
         .cpu
         .clone()
@@ -385,7 +384,11 @@ async fn submit_inner(
     let options = CaptureOptions::parse(&options_bytes)?;
     let photo = parts.photo.ok_or(SubmitError::MissingPhoto)?;
     let digests = check_images(&parts.images).await?;
-    if let Some(missing) = options.image_digests().iter().find(|d| !digests.contains(d)) {
+    if let Some(missing) = options
+        .image_digests()
+        .iter()
+        .find(|d| !digests.contains(d))
+    {
         return Err(SubmitError::MissingPatternImage(patterns::hex(missing)));
     }
     check_photo(state, photo.clone(), options.resolution).await?;
@@ -394,7 +397,14 @@ async fn submit_inner(
     let payload = serde_json::to_value(&payload).map_err(|e| SubmitError::Task(e.to_string()))?;
     let job = NewJob::new(tenant, JobKind::Capture, payload);
     let (id, replayed) = match key {
-        None => (state.store.enqueue(&job).await.map_err(SubmitError::store)?, false),
+        None => (
+            state
+                .store
+                .enqueue(&job)
+                .await
+                .map_err(SubmitError::store)?,
+            false,
+        ),
         Some(key) => {
             let mut hashed: Vec<&[u8]> = vec![&options_bytes, &photo];
             hashed.extend(parts.images.iter().map(|b| b.as_ref()));
@@ -440,7 +450,13 @@ mod tests {
 
     #[test]
     fn only_multipart_form_data_is_taken() {
-        assert!(is_multipart(&headers(&[("content-type", "multipart/form-data; boundary=x")])).is_ok());
+        assert!(
+            is_multipart(&headers(&[(
+                "content-type",
+                "multipart/form-data; boundary=x"
+            )]))
+            .is_ok()
+        );
         assert!(is_multipart(&headers(&[("content-type", "application/json")])).is_err());
         assert!(is_multipart(&HeaderMap::new()).is_err());
     }
@@ -459,12 +475,18 @@ mod tests {
     #[test]
     fn photo_errors_map_to_415_413_and_422() {
         let status = |e| SubmitError::Photo(e).problem().status();
-        assert_eq!(status(ImageIoError::NotAnImage), StatusCode::UNSUPPORTED_MEDIA_TYPE);
+        assert_eq!(
+            status(ImageIoError::NotAnImage),
+            StatusCode::UNSUPPORTED_MEDIA_TYPE
+        );
         assert_eq!(
             status(ImageIoError::FileTooLarge { len: 9, max: 1 }),
             StatusCode::PAYLOAD_TOO_LARGE
         );
-        assert_eq!(status(ImageIoError::Truncated), StatusCode::UNPROCESSABLE_ENTITY);
+        assert_eq!(
+            status(ImageIoError::Truncated),
+            StatusCode::UNPROCESSABLE_ENTITY
+        );
         assert_eq!(
             status(ImageIoError::TooLarge("huge".into())),
             StatusCode::UNPROCESSABLE_ENTITY

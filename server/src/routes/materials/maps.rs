@@ -171,7 +171,10 @@ async fn cached(
             )))
         }
         Err(ObjectError::NotFound(_)) => {
-            tracing::warn!(variant, "render index points at a missing object; redrawing");
+            tracing::warn!(
+                variant,
+                "render index points at a missing object; redrawing"
+            );
             Ok(None)
         }
         Err(e) => Err(e.into()),
