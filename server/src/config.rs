@@ -77,19 +77,9 @@ pub struct Settings {
     pub limits: Limits,
 }
 
-/// The data directory: `$SWATCH_DATA_DIR`, else `$XDG_DATA_HOME/swatch`, else
-/// `~/.local/share/swatch` (not created here).
+/// The data directory shared with the CLI and the workers (see [`swatch_core::paths`]).
 pub fn data_dir() -> PathBuf {
-    if let Some(d) = std::env::var_os("SWATCH_DATA_DIR").filter(|d| !d.is_empty()) {
-        return PathBuf::from(d);
-    }
-    if let Some(d) = std::env::var_os("XDG_DATA_HOME").filter(|d| !d.is_empty()) {
-        return PathBuf::from(d).join("swatch");
-    }
-    std::env::var_os("HOME")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("."))
-        .join(".local/share/swatch")
+    swatch_core::paths::data_dir()
 }
 
 /// `swatch-server`: the Swatch HTTP API.

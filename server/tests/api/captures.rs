@@ -326,3 +326,40 @@ async fn a_photo_over_the_photo_limit_is_413_even_inside_the_body_limit() {
         .await;
     expect_problem(r, StatusCode::PAYLOAD_TOO_LARGE).await;
 }
+
+#[tokio::test]
+async fn the_embedded_worker_loop_runs_queued_captures_and_stops_on_shutdown() {
+    let app = spawn_app().await;
+    let id = app.submit_small().await;
+    let token = tokio_util::sync::CancellationToken::new();
+    let worker = app.worker().await;
+    let handle = swatch_server::embedded::spawn(worker, app.state.metrics.clone(), token.clone());
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    loop {
+        let shown: serde_json::Value = app
+            .get(&format!("/v1/captures/{id}"))
+            .send()
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+        if shown["state"] == "succeeded" {
+            break;
+        }
+        assert!(
+            shown["state"] == "queued" || shown["state"] == "running",
+            "{shown}"
+        );
+        assert!(
+            std::time::Instant::now() < deadline,
+            "capture did not finish: {shown}"
+        );
+        tokio::time::sleep(std::time::Duration::from_millis(200)).await;
+    }
+    token.cancel();
+    tokio::time::timeout(std::time::Duration::from_secs(10), handle)
+        .await
+        .expect("the worker loop stops on shutdown")
+        .unwrap();
+}
