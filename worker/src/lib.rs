@@ -33,6 +33,33 @@
 //! An embedding server shares its store: [`Worker::with_store`]. Tests drain the queue one
 //! job at a time with [`Worker::try_execute_one`].
 //!
+//! # API (stable for the server)
+//!
+//! * [`WorkerConfig::new`]`(database_url, storage_url, VggSource)` with public fields
+//!   `worker_id`, `device` ([`Device`]: `Auto | Cpu | Gpu`, `FromStr`), `kinds`, `lease`,
+//!   `heartbeat`, `checkpoint_every`, `poll_interval`, `vgg` ([`VggSource`]:
+//!   `File(PathBuf) | Random { seed, widths }`), `threads: Option<usize>`;
+//!   [`WorkerConfig::validate`]; [`default_worker_id`].
+//! * [`Worker::new`]`(config).await`, [`Worker::with_store`]`(config, store, storage).await`,
+//!   [`Worker::run`]`(self, shutdown: impl Future).await`,
+//!   [`Worker::try_execute_one`]`(&self).await -> Result<`[`ExecutionOutcome`]`, `[`WorkerError`]`>`,
+//!   [`Worker::request_shutdown`], [`Worker::is_shutting_down`], [`Worker::id`],
+//!   [`Worker::store`], [`Worker::storage`], [`Worker::config`],
+//!   [`Worker::simulate_crash_after_checkpoints`] (tests).
+//! * [`make_engine`]`(Device, Problem) -> Result<Box<dyn Engine>, MakeEngineError>`,
+//!   [`device_available`].
+//! * Maps for the request path: [`MapRequest::parse`]`(map, size, format, normal)`,
+//!   [`render_map`]`(&Material, &ImageInputs, &MapRequest) -> Result<`[`EncodedMap`]`, _>`
+//!   (bytes, content type, strong ETag), [`fetch_pattern_images`], [`pattern_image_refs`]
+//!   (capture metadata lists its user images under `pattern_images`), [`strong_etag`],
+//!   [`content_type`].
+//! * Checkpoints: [`checkpoint_key`]`(job) = "checkpoints/<job id>.json"`, [`Checkpoint`].
+//!
+//! Material metadata written by captures: `class`, `patterns` (the `--patterns` syntax),
+//! `pattern_images`, `resolution`, `iterations`, `seed`, `loss` (`{total, td, l1}`), `engine`,
+//! `seconds`, `resumed_from`, `attempt`, `history` (at most [`MAX_HISTORY_POINTS`] records
+//! `{iteration, total, td, l1}`), `blob_bytes`.
+//!
 //! # Shutdown
 //!
 //! When the future given to [`Worker::run`] completes (or [`Worker::request_shutdown`] is
@@ -192,7 +219,9 @@ impl std::fmt::Debug for Worker {
 /// Loads the VGG the configuration names (on a blocking thread: the file is tens of MB).
 async fn load_vgg(source: &VggSource) -> Result<Arc<Vgg<f32>>, WorkerError> {
     match source.clone() {
-        VggSource::Random { seed, widths } => Ok(Arc::new(Vgg::random(VggArch::Vgg16, seed, widths))),
+        VggSource::Random { seed, widths } => {
+            Ok(Arc::new(Vgg::random(VggArch::Vgg16, seed, widths)))
+        }
         VggSource::File(path) => {
             let shown = path.display().to_string();
             tokio::task::spawn_blocking(move || Vgg::<f32>::load_safetensors(&path))
@@ -212,6 +241,9 @@ impl Worker {
     /// loads the VGG and starts the compute pool.
     pub async fn new(config: WorkerConfig) -> Result<Self, WorkerError> {
         config.validate()?;
+        if !device_available(config.device) {
+            return Err(WorkerError::GpuUnavailable);
+        }
         let store = Store::open(&config.database_url).await?;
         let storage = ObjectStorage::open(&config.storage_url)?;
         Self::with_store(config, store, storage).await
@@ -332,7 +364,8 @@ impl Worker {
                     continue;
                 }
                 Err(e) => {
-                    backoff = (backoff * 2).clamp(Duration::from_millis(500), Duration::from_secs(30));
+                    backoff =
+                        (backoff * 2).clamp(Duration::from_millis(500), Duration::from_secs(30));
                     tracing::error!(error = %e, retry_in = ?backoff, "worker step failed");
                     backoff
                 }
@@ -391,7 +424,9 @@ impl Worker {
         };
         let outcome = self.finish(&claimed, step).await;
         match &outcome {
-            Ok(o) => tracing::info!(outcome = ?o, seconds = started.elapsed().as_secs_f64(), "job ended"),
+            Ok(o) => {
+                tracing::info!(outcome = ?o, seconds = started.elapsed().as_secs_f64(), "job ended")
+            }
             Err(e) => tracing::error!(error = %e, "could not record the job's outcome"),
         }
         outcome
@@ -433,16 +468,19 @@ impl Worker {
                 if let Some(c) = checkpoint {
                     match supervise::store_checkpoint(inner, &c).await {
                         Ok(LeaseOutcome::Applied) => {
-                            tracing::info!(iteration = c.state.iteration(), "checkpoint saved for hand-back");
+                            tracing::info!(
+                                iteration = c.state.iteration(),
+                                "checkpoint saved for hand-back"
+                            );
                         }
-                        Ok(LeaseOutcome::LeaseLost) => return Ok(ExecutionOutcome::LeaseLost { job }),
+                        Ok(LeaseOutcome::LeaseLost) => return Ok(self.lost(job).await),
                         // The last periodic checkpoint (if any) still stands.
                         Err(e) => tracing::warn!(error = %e, "final checkpoint failed"),
                     }
                 }
                 match inner.store.release(job, worker).await? {
                     LeaseOutcome::Applied => Ok(ExecutionOutcome::Released { job }),
-                    LeaseOutcome::LeaseLost => Ok(ExecutionOutcome::LeaseLost { job }),
+                    LeaseOutcome::LeaseLost => Ok(self.lost(job).await),
                 }
             }
             Err(e) => self.record_failure(claimed, e).await,
@@ -471,6 +509,17 @@ impl Worker {
                 let outcome = inner.store.fail(job, worker, &reason).await?;
                 Ok(failed(job, reason, outcome))
             }
+        }
+    }
+
+    /// The outcome for a job this worker found it no longer holds.
+    async fn lost(&self, job: JobId) -> ExecutionOutcome {
+        match supervise::why_lost(&self.inner, job).await {
+            StopReason::Cancelled => {
+                self.drop_checkpoint(job).await;
+                ExecutionOutcome::Cancelled { job }
+            }
+            _ => ExecutionOutcome::LeaseLost { job },
         }
     }
 
