@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use axum::Router;
 use axum::extract::{MatchedPath, Request, State};
-use axum::http::{HeaderValue, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
 use tower::ServiceBuilder;
@@ -19,6 +19,9 @@ use crate::state::AppState;
 
 /// The request-id header.
 pub const REQUEST_ID: &str = "x-request-id";
+
+/// `Retry-After` of a request that ran out of time.
+const TIMEOUT_RETRY_AFTER_SECS: u64 = 5;
 
 /// Largest error body read back when rewriting it as a problem.
 const MAX_REWRITTEN_BODY: usize = 4096;
@@ -97,6 +100,14 @@ async fn problem_fallback(req: Request, next: Next) -> Response {
     });
     let (_, body) = Problem::plain(status, detail).into_response().into_parts();
     parts.headers.remove(header::CONTENT_LENGTH);
+    // A timed-out request's work goes on (renders are cached when done): say when to retry.
+    if status == StatusCode::SERVICE_UNAVAILABLE && !parts.headers.contains_key(header::RETRY_AFTER)
+    {
+        parts.headers.insert(
+            header::RETRY_AFTER,
+            HeaderValue::from(TIMEOUT_RETRY_AFTER_SECS),
+        );
+    }
     parts.headers.insert(
         header::CONTENT_TYPE,
         HeaderValue::from_static(PROBLEM_CONTENT_TYPE),

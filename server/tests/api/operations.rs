@@ -80,3 +80,39 @@ async fn a_request_id_is_echoed_or_made() {
     let r = app.get_anonymous("/healthz").send().await.unwrap();
     assert_eq!(r.headers()["x-request-id"].to_str().unwrap().len(), 36);
 }
+
+#[tokio::test]
+async fn a_request_past_the_timeout_is_503_but_event_streams_outlive_it() {
+    let limits = swatch_server::Limits {
+        request_timeout: std::time::Duration::from_millis(400),
+        ..Default::default()
+    };
+    let app = crate::helpers::spawn_app_with(Default::default(), limits).await;
+    let capture = app.submit_small().await;
+    let events = app
+        .get(&format!("/v1/captures/{capture}/events"))
+        .send()
+        .await
+        .unwrap();
+    tokio::time::sleep(std::time::Duration::from_millis(1200)).await;
+    app.request(reqwest::Method::DELETE, &format!("/v1/captures/{capture}"))
+        .send()
+        .await
+        .unwrap();
+    let text = tokio::time::timeout(std::time::Duration::from_secs(10), events.text())
+        .await
+        .expect("the stream ends once the capture does")
+        .unwrap();
+    assert!(text.contains("event: done"), "{text}");
+    assert!(text.contains("\"cancelled\""), "{text}");
+
+    // A render far slower than the timeout (it goes on in the background and is cached).
+    let id = app.insert_material(&test_material()).await;
+    let r = app
+        .get(&format!("/v1/materials/{id}/maps/albedo?size=768"))
+        .send()
+        .await
+        .unwrap();
+    assert!(r.headers().contains_key("retry-after"));
+    expect_problem(r, StatusCode::SERVICE_UNAVAILABLE).await;
+}
