@@ -123,3 +123,64 @@ async fn unknown_and_malformed_material_ids_are_404() {
         }
     }
 }
+
+#[tokio::test]
+async fn a_material_using_an_uploaded_image_renders_and_its_blob_reimports() {
+    use reqwest::multipart::Part;
+    let app = spawn_app().await;
+    let img = crate::helpers::gray_png(48, 48, 3);
+    let sha = swatch_core::patterns::hex(&swatch_core::patterns::sha256(&img));
+    let options = format!(
+        r#"{{"resolution":64,"iterations":10,"patterns":"fbm;clouds;image:sha256={sha}"}}"#
+    );
+    let form = crate::helpers::capture_form(&crate::helpers::jpeg(64, 64), &options)
+        .part("pattern_image", Part::bytes(img));
+    let r = app.submit(form).await;
+    assert_eq!(r.status(), StatusCode::ACCEPTED);
+    let worker = app.worker().await;
+    let outcome = swatch_server::embedded::execute_one(&worker, &app.state.metrics)
+        .await
+        .unwrap();
+    let swatch_worker::ExecutionOutcome::Succeeded {
+        output: swatch_store::JobOutput::Material(id),
+        ..
+    } = outcome
+    else {
+        panic!("{outcome:?}");
+    };
+    let map = |id: String| {
+        let req = app.get(&format!("/v1/materials/{id}/maps/height?size=24"));
+        async move { req.send().await.unwrap() }
+    };
+    let r = map(id.to_string()).await;
+    assert_eq!(r.status(), StatusCode::OK);
+    let original = r.bytes().await.unwrap();
+
+    let bytes = app
+        .get(&format!("/v1/materials/{id}/blob"))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap();
+    let r = import(&app, bytes.to_vec(), "application/octet-stream").await;
+    assert_eq!(r.status(), StatusCode::CREATED);
+    let copy: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(copy["patterns"][2]["sha256"], sha.as_str());
+    let r = map(copy["id"].as_str().unwrap().to_owned()).await;
+    assert_eq!(r.status(), StatusCode::OK);
+    assert_eq!(r.bytes().await.unwrap(), original, "same blob, same map");
+
+    // Another tenant never uploaded that image, so it cannot import the blob.
+    let r = app
+        .client
+        .post(format!("{}/v1/materials", app.base))
+        .bearer_auth(&app.other_key)
+        .header("content-type", "application/octet-stream")
+        .body(bytes.to_vec())
+        .send()
+        .await
+        .unwrap();
+    expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
+}
