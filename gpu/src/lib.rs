@@ -40,6 +40,7 @@
 #![deny(missing_docs)]
 
 mod context;
+mod engine;
 mod error;
 mod maps;
 pub mod ops;
@@ -49,6 +50,7 @@ pub mod vgg;
 pub use context::{
     AdapterOptions, DevicePreference, Dispatch, GpuArray, GpuContext, Plan, choose_adapter,
 };
+pub use engine::GpuEngine;
 pub use error::GpuError;
 pub use maps::{GpuMaps, Part, channels_per_part};
 pub use wgpu;

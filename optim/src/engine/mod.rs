@@ -63,6 +63,9 @@ pub enum EngineError {
     /// The loss could not be evaluated.
     #[error(transparent)]
     Loss(#[from] crate::loss::LossError),
+    /// The device running the engine failed (a GPU error, a lost device).
+    #[error("device error: {0}")]
+    Device(String),
     /// The loss stopped being a number.
     #[error("the loss became non-finite at iteration {0}")]
     NonFinite(u64),

@@ -1,0 +1,252 @@
+//! The GPU engine: `swatch_optim::engine::Engine` with every array on the device.
+//!
+//! One iteration is prior forward → render → [`GpuLoss`] (value and image gradient) →
+//! render backward → prior backward → Adam, recorded into one command encoder per iteration
+//! and submitted without waiting. Nothing is read back inside [`Engine::run`] until its
+//! last iteration is done: then the loss of that iteration (before its update) is read once.
+
+use std::sync::Arc;
+
+use swatch_core::prior::Layout;
+use swatch_core::{Architecture, Tensor};
+use swatch_optim::adam::{Adam, AdamConfig};
+use swatch_optim::engine::{Engine, EngineError, LossRecord, OptimState};
+use swatch_optim::pipeline::LossTerms;
+use swatch_optim::vgg::Vgg;
+
+use crate::ops::adam::{self, AdamHyper};
+use crate::ops::prior::GpuPrior;
+use crate::ops::render::{GpuRenderer, ScalarsAt};
+use crate::vgg::{GpuLoss, GpuVgg, VggOptions};
+use crate::{GpuArray, GpuContext, GpuError};
+
+/// Optimises one capture on the GPU.
+pub struct GpuEngine {
+    ctx: Arc<GpuContext>,
+    r: usize,
+    prior: GpuPrior,
+    renderer: GpuRenderer,
+    loss: GpuLoss,
+    inputs: GpuArray,
+    /// Prior weights, then H, then S (as in [`OptimState::params`]).
+    params: GpuArray,
+    grad: GpuArray,
+    m: GpuArray,
+    v: GpuArray,
+    image: GpuArray,
+    d_image: GpuArray,
+    d_maps: GpuArray,
+    scalars: ScalarsAt,
+    config: AdamConfig,
+    step: u64,
+    /// The state last set or read, returned by [`Engine::state`] if a readback fails.
+    fallback: OptimState,
+}
+
+impl std::fmt::Debug for GpuEngine {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GpuEngine")
+            .field("ctx", &self.ctx)
+            .field("resolution", &self.r)
+            .field("step", &self.step)
+            .finish_non_exhaustive()
+    }
+}
+
+fn hyper(c: &AdamConfig) -> AdamHyper {
+    AdamHyper {
+        lr: c.lr,
+        beta1: c.beta1,
+        beta2: c.beta2,
+        eps: c.eps,
+    }
+}
+
+fn device_error(e: GpuError) -> EngineError {
+    EngineError::Device(e.to_string())
+}
+
+impl GpuEngine {
+    /// An engine for `inputs` (`N × R × R`, N = `arch.inputs`) against `target`
+    /// (`3 × h × w` in [0, 1]) under the frozen network `vgg`, starting from `state`.
+    pub fn new(
+        ctx: Arc<GpuContext>,
+        arch: Architecture,
+        inputs: &Tensor<f32>,
+        target: &Tensor<f32>,
+        vgg: &Vgg<f32>,
+        state: OptimState,
+    ) -> Result<Self, GpuError> {
+        let r = inputs.h;
+        if inputs.c != arch.inputs as usize
+            || inputs.w != r
+            || inputs.data.len() != inputs.c * r * r
+        {
+            return Err(GpuError::Shape(format!(
+                "inputs are {}×{}×{} ({} values), the prior needs {} square planes",
+                inputs.c,
+                inputs.h,
+                inputs.w,
+                inputs.data.len(),
+                arch.inputs
+            )));
+        }
+        let weights = Layout::new(&arch).len();
+        let n = weights + 2;
+        check_state(&state, n).map_err(|e| GpuError::Shape(e.to_string()))?;
+        let prior = GpuPrior::new(&ctx, &arch, r, r)?;
+        let renderer = GpuRenderer::new(&ctx, r)?;
+        let gpu_vgg = GpuVgg::new(&ctx, vgg, VggOptions::default())?;
+        let loss = GpuLoss::new(&ctx, gpu_vgg, target)?;
+        let pixels = r * r;
+        let me = Self {
+            inputs: ctx.upload(&inputs.data)?,
+            params: ctx.upload(&state.params)?,
+            grad: ctx.zeros(n)?,
+            m: ctx.upload(&state.adam.m)?,
+            v: ctx.upload(&state.adam.v)?,
+            image: ctx.zeros(3 * pixels)?,
+            d_image: ctx.zeros(3 * pixels)?,
+            d_maps: ctx.zeros(Architecture::OUTPUTS * pixels)?,
+            scalars: ScalarsAt {
+                h: weights,
+                s: weights + 1,
+            },
+            config: state.adam.config,
+            step: state.adam.step,
+            fallback: state,
+            ctx,
+            r,
+            prior,
+            renderer,
+            loss,
+        };
+        Ok(me)
+    }
+
+    /// The context the engine runs on.
+    pub fn context(&self) -> &Arc<GpuContext> {
+        &self.ctx
+    }
+
+    /// Records one iteration (step `t`, 1-based) into `enc`.
+    fn record(&mut self, enc: &mut wgpu::CommandEncoder, t: u64) -> Result<(), GpuError> {
+        let ctx = &*self.ctx;
+        let rr = (self.r, self.r);
+        self.prior.forward(ctx, enc, &self.params, &self.inputs)?;
+        let maps = self.prior.maps();
+        self.renderer
+            .forward(ctx, enc, maps, &self.params, self.scalars, &self.image)?;
+        self.loss
+            .record(ctx, enc, &self.image, rr, Some(&self.d_image))?;
+        let maps = self.prior.maps();
+        self.renderer.backward(
+            ctx,
+            enc,
+            maps,
+            &self.params,
+            self.scalars,
+            &self.d_image,
+            &self.d_maps,
+            &self.grad,
+            self.scalars,
+        )?;
+        self.prior.backward(
+            ctx,
+            enc,
+            &self.params,
+            &self.inputs,
+            &self.d_maps,
+            &self.grad,
+        )?;
+        adam::step(
+            ctx,
+            enc,
+            &hyper(&self.config),
+            t,
+            &self.params,
+            &self.grad,
+            &self.m,
+            &self.v,
+        )
+    }
+
+    fn download(&self) -> Result<OptimState, GpuError> {
+        Ok(OptimState {
+            params: self.ctx.read(&self.params)?,
+            adam: Adam {
+                config: self.config,
+                m: self.ctx.read(&self.m)?,
+                v: self.ctx.read(&self.v)?,
+                step: self.step,
+            },
+        })
+    }
+}
+
+fn check_state(state: &OptimState, want: usize) -> Result<(), EngineError> {
+    let got = state.params.len();
+    if got != want || state.adam.m.len() != want || state.adam.v.len() != want {
+        return Err(EngineError::StateMismatch { want, got });
+    }
+    Ok(())
+}
+
+impl Engine for GpuEngine {
+    fn name(&self) -> &'static str {
+        "gpu"
+    }
+
+    fn run(&mut self, n: u32, history: &mut Vec<LossRecord>) -> Result<LossTerms, EngineError> {
+        let nan = LossTerms {
+            total: f64::NAN,
+            td: f64::NAN,
+            l1: f64::NAN,
+        };
+        if n == 0 {
+            return Ok(nan);
+        }
+        for _ in 0..n {
+            let mut enc = self.ctx.encoder();
+            let t = self.step + 1;
+            self.record(&mut enc, t).map_err(device_error)?;
+            self.ctx.submit(enc).map_err(device_error)?;
+            self.step = t;
+        }
+        let values = self
+            .loss
+            .values()
+            .ok_or_else(|| EngineError::Device("the loss recorded no values".into()))?;
+        let v = self.ctx.read(values).map_err(device_error)?;
+        let terms = LossTerms {
+            total: v.first().copied().unwrap_or(f32::NAN) as f64,
+            td: v.get(1).copied().unwrap_or(f32::NAN) as f64,
+            l1: v.get(2).copied().unwrap_or(f32::NAN) as f64,
+        };
+        if !terms.total.is_finite() {
+            return Err(EngineError::NonFinite(self.step));
+        }
+        history.push(LossRecord {
+            iteration: self.step,
+            terms,
+        });
+        Ok(terms)
+    }
+
+    fn state(&self) -> OptimState {
+        self.download().unwrap_or_else(|_| self.fallback.clone())
+    }
+
+    fn set_state(&mut self, state: OptimState) -> Result<(), EngineError> {
+        check_state(&state, self.params.len())?;
+        let ctx = &self.ctx;
+        ctx.write(&self.params, &state.params)
+            .map_err(device_error)?;
+        ctx.write(&self.m, &state.adam.m).map_err(device_error)?;
+        ctx.write(&self.v, &state.adam.v).map_err(device_error)?;
+        self.config = state.adam.config;
+        self.step = state.adam.step;
+        self.fallback = state;
+        Ok(())
+    }
+}
