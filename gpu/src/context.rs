@@ -126,6 +126,8 @@ pub struct GpuContext {
     pipelines: Mutex<HashMap<(&'static str, &'static str), wgpu::ComputePipeline>>,
     /// The first uncaptured device error since it was last taken.
     error: Arc<Mutex<Option<String>>>,
+    /// Bytes of storage arrays created so far (for memory reports).
+    storage_bytes: std::sync::atomic::AtomicU64,
 }
 
 impl std::fmt::Debug for GpuContext {
@@ -210,6 +212,7 @@ impl GpuContext {
             modules: Mutex::new(HashMap::new()),
             pipelines: Mutex::new(HashMap::new()),
             error,
+            storage_bytes: std::sync::atomic::AtomicU64::new(0),
         })
     }
 
@@ -266,7 +269,17 @@ impl GpuContext {
         if bytes > limit {
             return Err(GpuError::TooLarge { bytes, limit });
         }
+        self.storage_bytes
+            .fetch_add(bytes, std::sync::atomic::Ordering::Relaxed);
         Ok(bytes)
+    }
+
+    /// Bytes of storage arrays ([`GpuContext::zeros`], [`GpuContext::upload`]) created
+    /// through this context so far, never decreased: an upper bound of the live arrays
+    /// (uniforms and readback staging excluded).
+    pub fn storage_bytes_allocated(&self) -> u64 {
+        self.storage_bytes
+            .load(std::sync::atomic::Ordering::Relaxed)
     }
 
     fn storage_usage() -> wgpu::BufferUsages {

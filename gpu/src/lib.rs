@@ -41,6 +41,7 @@
 
 mod context;
 mod engine;
+pub mod engines;
 mod error;
 mod maps;
 pub mod ops;

@@ -150,7 +150,11 @@ fn optimise_blocking(
     };
     let mut engine = make_engine(inner.config.device, problem).map_err(|e| match e {
         MakeEngineError::Loss(_) => JobError::permanent(e.to_string()),
-        MakeEngineError::GpuUnavailable => JobError::transient(e.to_string()),
+        MakeEngineError::GpuUnavailable(_) => JobError::transient(e.to_string()),
+        MakeEngineError::Gpu(swatch_gpu::GpuError::Shape(_) | swatch_gpu::GpuError::Invalid(_)) => {
+            JobError::permanent(e.to_string())
+        }
+        MakeEngineError::Gpu(_) => JobError::transient(e.to_string()),
     })?;
     let mut history = Vec::new();
     let mut resumed_from = None;

@@ -1,11 +1,12 @@
-//! The one place where a capture's engine is chosen, so that the GPU engine (issue 3) plugs in
-//! here and nowhere else.
+//! The one place where the worker chooses a capture's engine (through
+//! `swatch_gpu::engines`, which the CLI uses too).
 
 use std::sync::Arc;
 
 use swatch_core::{Architecture, Tensor};
-use swatch_optim::engine::{CpuEngine, Engine, OptimState};
-use swatch_optim::{GramLoss, LossError, Vgg};
+use swatch_gpu::DevicePreference;
+use swatch_optim::Vgg;
+use swatch_optim::engine::{Engine, OptimState};
 
 use crate::Device;
 
@@ -24,39 +25,33 @@ pub struct Problem {
 }
 
 /// Why no engine could be made.
-#[derive(Debug, thiserror::Error)]
-pub enum MakeEngineError {
-    /// `gpu` was asked for and this build has no GPU engine.
-    #[error("GPU engine not available in this build")]
-    GpuUnavailable,
-    /// The loss could not be prepared against the photo.
-    #[error("cannot prepare the loss: {0}")]
-    Loss(#[from] LossError),
+pub type MakeEngineError = swatch_gpu::engines::EngineChoiceError;
+
+fn preference(device: Device) -> DevicePreference {
+    match device {
+        Device::Auto => DevicePreference::Auto,
+        Device::Cpu => DevicePreference::Cpu,
+        Device::Gpu => DevicePreference::Gpu,
+    }
 }
 
-/// True when this build can run captures on `device`.
+/// True when this machine can run captures on `device` (`gpu` needs a real GPU adapter).
 pub fn device_available(device: Device) -> bool {
-    match device {
-        Device::Auto | Device::Cpu => true,
-        Device::Gpu => false,
-    }
+    swatch_gpu::engines::device_available(preference(device))
 }
 
-/// The engine for `problem` on `device`: `auto` and `cpu` give the CPU engine; `gpu` is an
-/// error until the GPU engine exists (then `auto` should prefer it where an adapter is found).
+/// The engine for `problem` on `device`: `cpu` gives the CPU engine, `gpu` the GPU engine
+/// (an error without a real adapter), `auto` the GPU engine where a real adapter exists and
+/// the CPU engine otherwise (software adapters such as lavapipe are never taken).
 pub fn make_engine(device: Device, problem: Problem) -> Result<Box<dyn Engine>, MakeEngineError> {
-    match device {
-        Device::Auto | Device::Cpu => {
-            let loss = GramLoss::new(problem.vgg, &problem.photo)?;
-            Ok(Box::new(CpuEngine::new(
-                problem.arch,
-                problem.inputs,
-                loss,
-                problem.state,
-            )))
-        }
-        Device::Gpu => Err(MakeEngineError::GpuUnavailable),
-    }
+    swatch_gpu::engines::make_engine(
+        preference(device),
+        problem.arch,
+        problem.inputs,
+        &problem.photo,
+        problem.vgg,
+        problem.state,
+    )
 }
 
 #[cfg(test)]
@@ -83,18 +78,29 @@ mod tests {
     }
 
     #[test]
-    fn auto_and_cpu_give_the_cpu_engine() {
-        for d in [Device::Auto, Device::Cpu] {
-            assert!(device_available(d));
-            assert_eq!(make_engine(d, problem()).unwrap().name(), "cpu");
-        }
+    fn cpu_gives_the_cpu_engine_and_auto_the_gpu_one_only_on_a_real_gpu() {
+        assert!(device_available(Device::Cpu));
+        assert_eq!(make_engine(Device::Cpu, problem()).unwrap().name(), "cpu");
+        let want = if device_available(Device::Gpu) {
+            "gpu"
+        } else {
+            "cpu"
+        };
+        assert_eq!(make_engine(Device::Auto, problem()).unwrap().name(), want);
     }
 
     #[test]
-    fn gpu_is_refused_with_a_clear_message() {
-        assert!(!device_available(Device::Gpu));
-        let err = make_engine(Device::Gpu, problem()).err().unwrap();
-        assert_eq!(err.to_string(), "GPU engine not available in this build");
+    fn gpu_without_a_real_adapter_is_refused_with_a_clear_message() {
+        match make_engine(Device::Gpu, problem()) {
+            Ok(e) => assert_eq!(e.name(), "gpu"),
+            Err(err) => {
+                assert!(!device_available(Device::Gpu));
+                assert!(
+                    err.to_string().starts_with("GPU engine not available"),
+                    "{err}"
+                );
+            }
+        }
     }
 
     #[test]

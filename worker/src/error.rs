@@ -23,8 +23,8 @@ pub enum WorkerError {
         /// Why.
         source: swatch_optim::WeightsError,
     },
-    /// `--device gpu` on a build without the GPU engine.
-    #[error("GPU engine not available in this build")]
+    /// `--device gpu` on a machine without a real GPU adapter.
+    #[error("GPU engine not available: no real GPU adapter")]
     GpuUnavailable,
     /// The compute thread pool could not be built.
     #[error("cannot start the compute thread pool: {0}")]

@@ -67,6 +67,8 @@ fn config(env: &Env) -> WorkerConfig {
     c.checkpoint_every = 10;
     c.poll_interval = Duration::from_millis(50);
     c.threads = Some(2);
+    // The CPU engine records every iteration's loss, which these tests count.
+    c.device = Device::Cpu;
     c
 }
 
@@ -515,7 +517,10 @@ async fn graceful_shutdown_checkpoints_and_hands_the_running_job_back() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_gpu_worker_refuses_to_start_on_a_build_without_the_gpu_engine() {
+async fn a_gpu_worker_refuses_to_start_on_a_machine_without_a_real_gpu() {
+    if swatch_worker::device_available(Device::Gpu) {
+        return;
+    }
     let env = env().await;
     let mut c = config(&env);
     c.device = Device::Gpu;
@@ -523,5 +528,8 @@ async fn a_gpu_worker_refuses_to_start_on_a_build_without_the_gpu_engine() {
         .await
         .unwrap_err();
     assert!(matches!(err, WorkerError::GpuUnavailable));
-    assert_eq!(err.to_string(), "GPU engine not available in this build");
+    assert_eq!(
+        err.to_string(),
+        "GPU engine not available: no real GPU adapter"
+    );
 }

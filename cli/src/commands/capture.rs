@@ -8,9 +8,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternSpec};
 use swatch_core::{Architecture, blob};
+use swatch_gpu::DevicePreference;
 use swatch_optim::capture::{self, Control};
-use swatch_optim::engine::{CpuEngine, initial_state};
-use swatch_optim::loss::GramLoss;
+use swatch_optim::engine::initial_state;
 
 use super::weights::load_vgg;
 use crate::outputs;
@@ -48,6 +48,9 @@ pub struct Args {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
+    /// Engine: auto (a real GPU if there is one, else the CPU), cpu, or gpu.
+    #[arg(long, default_value = "auto", value_parser = ["auto", "cpu", "gpu"])]
+    device: String,
 }
 
 /// Builds the input pattern list: explicit `--patterns`, or the class defaults.
@@ -116,8 +119,16 @@ pub fn run(args: Args) -> Result<()> {
         ..Architecture::default()
     };
     let vgg = load_vgg(args.weights.as_deref())?;
-    let loss = GramLoss::new(vgg, &photo).context("preparing the loss")?;
-    let mut engine = CpuEngine::new(arch, inputs.clone(), loss, initial_state(&arch, args.seed));
+    let device: DevicePreference = args.device.parse()?;
+    let mut engine = swatch_gpu::engines::make_engine(
+        device,
+        arch,
+        inputs.clone(),
+        &photo,
+        std::sync::Arc::new(vgg),
+        initial_state(&arch, args.seed),
+    )
+    .context("preparing the engine")?;
 
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
@@ -129,7 +140,7 @@ pub fn run(args: Args) -> Result<()> {
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let started = Instant::now();
-    let history = capture::optimise(&mut engine, args.iters as u64, 10, |p, _| {
+    let history = capture::optimise(engine.as_mut(), args.iters as u64, 10, |p, _| {
         bar.set_position(p.iteration);
         bar.set_message(format!(
             "{:.5} (TD {:.5}, L1 {:.4})",
@@ -140,7 +151,7 @@ pub fn run(args: Args) -> Result<()> {
     bar.finish();
     let seconds = started.elapsed().as_secs_f64();
 
-    let state = swatch_optim::engine::Engine::state(&engine);
+    let state = engine.state();
     let material = capture::material(arch, args.res, &state, specs);
     let bytes = blob::encode(&material).context("encoding the material blob")?;
     write(&args.out.join("material.swatch"), &bytes)?;
