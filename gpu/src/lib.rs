@@ -40,6 +40,8 @@
 #![deny(missing_docs)]
 
 mod context;
+mod engine;
+pub mod engines;
 mod error;
 mod maps;
 pub mod ops;
@@ -49,6 +51,7 @@ pub mod vgg;
 pub use context::{
     AdapterOptions, DevicePreference, Dispatch, GpuArray, GpuContext, Plan, choose_adapter,
 };
+pub use engine::GpuEngine;
 pub use error::GpuError;
 pub use maps::{GpuMaps, Part, channels_per_part};
 pub use wgpu;
