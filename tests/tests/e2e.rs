@@ -1,0 +1,13 @@
+//! End-to-end tests of the real `swatch-server` and `swatch-worker` processes on loopback
+//! (see the `swatch_e2e` harness). Each test is bounded in time; the ones that need a worker
+//! skip, with a printed reason, without `SWATCH_VGG_WEIGHTS`, and the PostgreSQL ones skip
+//! when 127.0.0.1:5432 is unreachable.
+
+#[path = "e2e/bad_input.rs"]
+mod bad_input;
+#[path = "e2e/crash.rs"]
+mod crash;
+#[path = "e2e/load.rs"]
+mod load;
+#[path = "e2e/pipeline.rs"]
+mod pipeline;
