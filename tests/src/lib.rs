@@ -589,3 +589,41 @@ pub fn exr_size(bytes: &[u8]) -> Result<(usize, usize, usize)> {
     let layer = &img.layer_data;
     Ok((layer.size.0, layer.size.1, layer.channel_data.list.len()))
 }
+
+/// A valid material blob: the optimiser's seeded initial weights with the stone defaults.
+pub fn material_blob(seed: u64) -> Vec<u8> {
+    use swatch_core::patterns::{MaterialClass, class_defaults};
+    use swatch_core::{Architecture, Material, blob};
+    let arch = Architecture::default();
+    let state = swatch_optim::engine::initial_state(&arch, seed);
+    let n = arch.param_count();
+    let material = Material {
+        arch,
+        r0: 64,
+        weights: state.params[..n].to_vec(),
+        height_scale: state.params[n],
+        light_scale: state.params[n + 1],
+        patterns: class_defaults(MaterialClass::Stone, 0),
+    };
+    blob::encode(&material).expect("a valid material encodes")
+}
+
+/// `POST /v1/materials` of `bytes` as `content_type`; returns the status and JSON body.
+pub async fn import_blob(
+    client: &Client,
+    base: &str,
+    key: &str,
+    bytes: Vec<u8>,
+    content_type: &str,
+) -> Result<(u16, serde_json::Value)> {
+    let r = client
+        .post(format!("{base}/v1/materials"))
+        .bearer_auth(key)
+        .header("content-type", content_type)
+        .body(bytes)
+        .send()
+        .await?;
+    let status = r.status().as_u16();
+    let body = r.json().await.unwrap_or(serde_json::Value::Null);
+    Ok((status, body))
+}
