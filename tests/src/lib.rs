@@ -266,7 +266,9 @@ impl Proc {
     pub fn log_tail(&self, n: usize) -> String {
         let s = std::fs::read_to_string(&self.log).unwrap_or_default();
         let start = s.len().saturating_sub(n);
-        let start = (start..s.len()).find(|&i| s.is_char_boundary(i)).unwrap_or(0);
+        let start = (start..s.len())
+            .find(|&i| s.is_char_boundary(i))
+            .unwrap_or(0);
         s[start..].to_owned()
     }
 }
@@ -369,7 +371,14 @@ pub fn start_worker(env: &Env, name: &str, weights: &Path, extra: &[&str]) -> Pr
         .arg(&env.storage)
         .arg("--weights")
         .arg(weights)
-        .args(["--device", "cpu", "--poll-interval", "0.2", "--worker-id", name])
+        .args([
+            "--device",
+            "cpu",
+            "--poll-interval",
+            "0.2",
+            "--worker-id",
+            name,
+        ])
         .args(extra)
         .env("SWATCH_DATA_DIR", env.dir.path())
         .env_remove("SWATCH_DEVICE")
@@ -402,11 +411,7 @@ pub fn flash_jpeg(w: u32, h: u32) -> Vec<u8> {
         let grain = (((x * 7 + y * 13) % 31) as f32 / 31.0) * 0.4 + 0.6;
         let stripe = if (x / 6 + y / 17) % 2 == 0 { 1.0 } else { 0.8 };
         let v = flash * grain * stripe;
-        image::Rgb([
-            (v * 200.0) as u8,
-            (v * 140.0) as u8,
-            (v * 90.0) as u8,
-        ])
+        image::Rgb([(v * 200.0) as u8, (v * 140.0) as u8, (v * 90.0) as u8])
     });
     let mut out = Cursor::new(Vec::new());
     img.write_to(&mut out, image::ImageFormat::Jpeg)
@@ -429,7 +434,11 @@ pub fn png_claiming(w: u32, h: u32) -> Vec<u8> {
     ihdr.extend_from_slice(&h.to_be_bytes());
     ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
     chunk(&mut out, b"IHDR", &ihdr);
-    chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
+    chunk(
+        &mut out,
+        b"IDAT",
+        &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01],
+    );
     chunk(&mut out, b"IEND", &[]);
     out
 }
@@ -626,4 +635,12 @@ pub async fn import_blob(
     let status = r.status().as_u16();
     let body = r.json().await.unwrap_or(serde_json::Value::Null);
     Ok((status, body))
+}
+
+/// Runs `test` within `limit`, after building the binaries (so the build is not counted).
+pub async fn bounded<F: std::future::Future<Output = ()>>(limit: Duration, test: F) {
+    tokio::task::block_in_place(binaries);
+    if tokio::time::timeout(limit, test).await.is_err() {
+        panic!("the test did not finish within {limit:?}");
+    }
 }

@@ -6,11 +6,17 @@ use swatch_e2e::*;
 
 async fn expect(status: u16, got: (u16, serde_json::Value), what: &str) {
     assert_eq!(got.0, status, "{what}: {}", got.1);
-    assert_eq!(got.1["status"], status, "{what}: a problem body, got {}", got.1);
+    assert_eq!(
+        got.1["status"], status,
+        "{what}: a problem body, got {}",
+        got.1
+    );
 }
 
 async fn bad_input() {
-    let Some(env) = Env::new(DbKind::Sqlite).await else { return };
+    let Some(env) = Env::new(DbKind::Sqlite).await else {
+        return;
+    };
     let server = start_server(&env, "server", &[]);
     let key = server.dev_key.clone().unwrap();
     let other = env.create_key("other");
@@ -20,13 +26,33 @@ async fn bad_input() {
     let photo = flash_jpeg(64, 64);
 
     let form = capture_form(b"this is not an image at all", "image/jpeg", ok_opts);
-    expect(415, submit(&c, base, &key, form).await.unwrap(), "non-image").await;
+    expect(
+        415,
+        submit(&c, base, &key, form).await.unwrap(),
+        "non-image",
+    )
+    .await;
     let form = capture_form(&photo[..photo.len() / 2], "image/jpeg", ok_opts);
-    expect(422, submit(&c, base, &key, form).await.unwrap(), "truncated JPEG").await;
+    expect(
+        422,
+        submit(&c, base, &key, form).await.unwrap(),
+        "truncated JPEG",
+    )
+    .await;
     let form = capture_form(&png_claiming(100_000, 100_000), "image/png", ok_opts);
-    expect(422, submit(&c, base, &key, form).await.unwrap(), "100000² PNG").await;
+    expect(
+        422,
+        submit(&c, base, &key, form).await.unwrap(),
+        "100000² PNG",
+    )
+    .await;
     let form = capture_form(&png_claiming(20_000, 20_000), "image/png", ok_opts);
-    expect(422, submit(&c, base, &key, form).await.unwrap(), "decompression bomb").await;
+    expect(
+        422,
+        submit(&c, base, &key, form).await.unwrap(),
+        "decompression bomb",
+    )
+    .await;
 
     let r = c
         .post(format!("{base}/v1/captures"))
@@ -55,19 +81,34 @@ async fn bad_input() {
 
     // Blobs: garbage, a truncated valid blob, the wrong content type.
     let blob = material_blob(3);
-    let got = import_blob(&c, base, &key, b"garbage".to_vec(), "application/octet-stream");
+    let got = import_blob(
+        &c,
+        base,
+        &key,
+        b"garbage".to_vec(),
+        "application/octet-stream",
+    );
     expect(422, got.await.unwrap(), "garbage blob").await;
-    let got = import_blob(&c, base, &key, blob[..blob.len() - 9].to_vec(), "application/octet-stream");
+    let got = import_blob(
+        &c,
+        base,
+        &key,
+        blob[..blob.len() - 9].to_vec(),
+        "application/octet-stream",
+    );
     expect(422, got.await.unwrap(), "truncated blob").await;
     let got = import_blob(&c, base, &key, blob.clone(), "image/png");
     expect(415, got.await.unwrap(), "blob as image/png").await;
 
     // Another tenant's ids are invisible.
-    let (status, body) = import_blob(&c, base, &key, blob, "application/octet-stream").await.unwrap();
+    let (status, body) = import_blob(&c, base, &key, blob, "application/octet-stream")
+        .await
+        .unwrap();
     assert_eq!(status, 201, "{body}");
     let material = body["id"].as_str().unwrap().to_owned();
-    let (status, body) =
-        submit(&c, base, &key, capture_form(&photo, "image/jpeg", ok_opts)).await.unwrap();
+    let (status, body) = submit(&c, base, &key, capture_form(&photo, "image/jpeg", ok_opts))
+        .await
+        .unwrap();
     assert_eq!(status, 202, "{body}");
     let capture = body["id"].as_str().unwrap().to_owned();
     for path in [
@@ -80,9 +121,10 @@ async fn bad_input() {
     ] {
         let got = get_json(&c, base, &other, &path).await.unwrap();
         expect(404, got, &format!("other tenant {path}")).await;
-        let got = get_json(&c, base, &key, &path).await;
+        // The owner sees it (an event stream would wait for a worker: not asked).
         if !path.ends_with("/events") {
-            assert_eq!(got.unwrap().0, 200, "owner {path}");
+            let got = get_json(&c, base, &key, &path).await.unwrap();
+            assert_eq!(got.0, 200, "owner {path}");
         }
     }
     let r = c
@@ -92,7 +134,14 @@ async fn bad_input() {
         .await
         .unwrap();
     assert_eq!(r.status().as_u16(), 404, "other tenant cancels");
-    expect(401, get_json(&c, base, "swk_nope", "/v1/captures/x").await.unwrap(), "bad key").await;
+    expect(
+        401,
+        get_json(&c, base, "swk_nope", "/v1/captures/x")
+            .await
+            .unwrap(),
+        "bad key",
+    )
+    .await;
 
     // Absurd map parameters.
     for q in ["size=0", "size=9000", "size=abc", "format=gif", "normal=up"] {
@@ -108,7 +157,5 @@ async fn bad_input() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_input_is_refused_with_the_right_4xx_and_the_server_stays_up() {
-    tokio::time::timeout(Duration::from_secs(120), bad_input())
-        .await
-        .expect("within 120 s");
+    bounded(Duration::from_secs(120), bad_input()).await;
 }

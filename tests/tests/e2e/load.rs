@@ -12,7 +12,9 @@ const MAP_REQUESTS: usize = 1000;
 const MAP_CONCURRENCY: usize = 32;
 
 async fn load() {
-    let Some(env) = Env::new(DbKind::Sqlite).await else { return };
+    let Some(env) = Env::new(DbKind::Sqlite).await else {
+        return;
+    };
     // A tenant bound below the burst, so some submissions are refused (429) and counted.
     let server = start_server(&env, "server", &["--max-tenant-queue", "150"]);
     let key = server.dev_key.clone().unwrap();
@@ -40,6 +42,7 @@ async fn load() {
         }
     }
     let submit_secs = t0.elapsed().as_secs_f64();
+    println!("{SUBMISSIONS} submissions answered in {submit_secs:.1} s: {by_status:?}");
     assert_eq!(by_status.values().sum::<usize>(), SUBMISSIONS);
     assert!(!accepted.is_empty());
     for id in &accepted {
@@ -49,12 +52,18 @@ async fn load() {
         assert_eq!(status, 200, "accepted capture {id} is retrievable");
         assert_eq!(v["state"], "queued", "{v}");
     }
+    println!("{} accepted captures retrievable", accepted.len());
     println!("{SUBMISSIONS} submissions in {submit_secs:.1} s: {by_status:?}");
 
-    let (status, body) =
-        import_blob(&c, &server.base, &key, material_blob(11), "application/octet-stream")
-            .await
-            .unwrap();
+    let (status, body) = import_blob(
+        &c,
+        &server.base,
+        &key,
+        material_blob(11),
+        "application/octet-stream",
+    )
+    .await
+    .unwrap();
     assert_eq!(status, 201, "{body}");
     let material = body["id"].as_str().unwrap().to_owned();
     let t1 = Instant::now();
@@ -63,7 +72,10 @@ async fn load() {
     for i in 0..MAP_REQUESTS {
         let map = ["albedo", "height", "roughness", "normal"][i % 4];
         let size = [32, 48, 64][(i / 4) % 3];
-        let path = format!("{}/v1/materials/{material}/maps/{map}?size={size}", server.base);
+        let path = format!(
+            "{}/v1/materials/{material}/maps/{map}?size={size}",
+            server.base
+        );
         let (c, key, sem) = (c.clone(), key.clone(), sem.clone());
         tasks.push(tokio::spawn(async move {
             let _permit = sem.acquire_owned().await.unwrap();
@@ -85,13 +97,15 @@ async fn load() {
         MAP_REQUESTS as f64 / map_secs
     );
     assert_eq!(map_status.get(&200), Some(&MAP_REQUESTS), "{map_status:?}");
-    let r = c.get(format!("{}/healthz", server.base)).send().await.unwrap();
+    let r = c
+        .get(format!("{}/healthz", server.base))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 200);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn two_hundred_submissions_and_a_thousand_maps_are_all_accounted_for() {
-    tokio::time::timeout(Duration::from_secs(120), load())
-        .await
-        .expect("within 120 s");
+    bounded(Duration::from_secs(120), load()).await;
 }

@@ -16,13 +16,21 @@ async fn photo_to_maps(kind: DbKind) {
     };
     let t0 = Instant::now();
     let server = start_server(&env, "server", &[]);
-    let key = server.dev_key.clone().expect("a first start prints a dev key");
+    let key = server
+        .dev_key
+        .clone()
+        .expect("a first start prints a dev key");
     assert!(key.starts_with("swk_") && key[4..].chars().all(|c| c.is_ascii_alphanumeric()));
     let _worker = start_worker(&env, "worker", &weights, &[]);
     let c = client();
-    let (status, body) = submit(&c, &server.base, &key, capture_form(&flash_jpeg(256, 256), "image/jpeg", WOOD))
-        .await
-        .unwrap();
+    let (status, body) = submit(
+        &c,
+        &server.base,
+        &key,
+        capture_form(&flash_jpeg(256, 256), "image/jpeg", WOOD),
+    )
+    .await
+    .unwrap();
     assert_eq!(status, 202, "{body}");
     let id = body["id"].as_str().expect("an id").to_owned();
 
@@ -32,8 +40,15 @@ async fn photo_to_maps(kind: DbKind) {
     assert_eq!(names.last().map(String::as_str), Some("done"), "{names:?}");
     assert_eq!(last["state"], "succeeded", "{last}");
     assert_eq!(last["iteration"], 20);
-    let material = last["result"]["material"].as_str().expect("a material").to_owned();
-    println!("{kind:?}: capture done in {:.1} s ({} events)", t0.elapsed().as_secs_f64(), names.len());
+    let material = last["result"]["material"]
+        .as_str()
+        .expect("a material")
+        .to_owned();
+    println!(
+        "{kind:?}: capture done in {:.1} s ({} events)",
+        t0.elapsed().as_secs_f64(),
+        names.len()
+    );
 
     let (status, meta) = get_json(&c, &server.base, &key, &format!("/v1/materials/{material}"))
         .await
@@ -41,7 +56,11 @@ async fn photo_to_maps(kind: DbKind) {
     assert_eq!(status, 200, "{meta}");
 
     for map in ["albedo", "height", "roughness", "normal"] {
-        let conventions: &[&str] = if map == "normal" { &["gl", "dx"] } else { &["gl"] };
+        let conventions: &[&str] = if map == "normal" {
+            &["gl", "dx"]
+        } else {
+            &["gl"]
+        };
         for normal in conventions {
             for format in ["png", "png16", "exr"] {
                 let path = format!(
@@ -59,8 +78,8 @@ async fn photo_to_maps(kind: DbKind) {
                     let (w, h, _) = exr_size(&bytes).unwrap_or_else(|e| panic!("{path}: {e:#}"));
                     assert_eq!((w, h), (SIZE as usize, SIZE as usize), "{path}");
                 } else {
-                    let img = image::load_from_memory(&bytes)
-                        .unwrap_or_else(|e| panic!("{path}: {e}"));
+                    let img =
+                        image::load_from_memory(&bytes).unwrap_or_else(|e| panic!("{path}: {e}"));
                     assert_eq!((img.width(), img.height()), (SIZE, SIZE), "{path}");
                     let sixteen = matches!(
                         img.color(),
@@ -72,7 +91,10 @@ async fn photo_to_maps(kind: DbKind) {
         }
     }
     let r = c
-        .get(format!("{}/v1/materials/{material}/render?size={SIZE}", server.base))
+        .get(format!(
+            "{}/v1/materials/{material}/render?size={SIZE}",
+            server.base
+        ))
         .bearer_auth(&key)
         .send()
         .await
@@ -85,14 +107,10 @@ async fn photo_to_maps(kind: DbKind) {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_photo_becomes_maps_in_every_format_on_sqlite() {
-    tokio::time::timeout(Duration::from_secs(360), photo_to_maps(DbKind::Sqlite))
-        .await
-        .expect("within 6 minutes");
+    bounded(Duration::from_secs(360), photo_to_maps(DbKind::Sqlite)).await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_photo_becomes_maps_in_every_format_on_postgres() {
-    tokio::time::timeout(Duration::from_secs(360), photo_to_maps(DbKind::Postgres))
-        .await
-        .expect("within 6 minutes");
+    bounded(Duration::from_secs(360), photo_to_maps(DbKind::Postgres)).await;
 }
