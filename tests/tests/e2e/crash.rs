@@ -5,8 +5,8 @@ use std::time::{Duration, Instant};
 use sqlx::Connection;
 use swatch_e2e::*;
 
-/// A longer capture: 100 iterations at resolution 64 (minutes on two shared cores).
-const LONG: &str = r#"{"class":"wood","resolution":64,"iterations":100,"seed":5}"#;
+/// A longer capture: 200 iterations at resolution 64.
+const LONG: &str = r#"{"class":"wood","resolution":64,"iterations":200,"seed":5}"#;
 
 /// Checkpoints every 5 iterations and a short lease, so a dead worker's job comes back fast.
 const CRASHY: &[&str] = &[
@@ -66,7 +66,7 @@ async fn worker_killed_mid_capture(kind: DbKind) {
     assert_eq!(seen["state"], "running", "{seen}");
     let at_kill = seen["iteration"].as_u64().unwrap();
     assert!(
-        at_kill < 90,
+        at_kill < 190,
         "the capture ran too fast to interrupt: {seen}"
     );
     first.kill9();
@@ -98,7 +98,7 @@ async fn worker_killed_mid_capture(kind: DbKind) {
         resumed.is_some_and(|r| r > 0 && r <= at_kill),
         "resumed_from {resumed:?}, killed at {at_kill}: {meta}"
     );
-    assert_eq!(meta["metadata"]["iterations"], 100, "{meta}");
+    assert_eq!(meta["metadata"]["iterations"], 200, "{meta}");
     assert_eq!(material_count(&env).await, 1, "exactly one stored material");
     println!(
         "{kind:?}: resumed from {resumed:?}; done in {:.1} s",
