@@ -53,7 +53,6 @@ async fn load() {
         assert_eq!(v["state"], "queued", "{v}");
     }
     println!("{} accepted captures retrievable", accepted.len());
-    println!("{SUBMISSIONS} submissions in {submit_secs:.1} s: {by_status:?}");
 
     let (status, body) = import_blob(
         &c,
