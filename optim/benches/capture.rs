@@ -1,7 +1,7 @@
 //! Capture benchmark: seconds per iteration (VGG16 and VGG19 at 256² and 512²) and, for each
 //! photo in `../shared/photos`, the final TD, L1₃₂ and spectrum distance after a fixed budget.
 //!
-//! `cargo bench -p swatch-cli --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
+//! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
 //! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_PHOTOS`,
 //! `SWATCH_VGG_WEIGHTS` (default: the data directory's imported VGG16).
