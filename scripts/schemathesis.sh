@@ -16,7 +16,8 @@ if [ ! -x "$venv/bin/schemathesis" ]; then
 fi
 "$venv/bin/schemathesis" --version
 
-cargo build -q -p swatch-server
+# The same package set as the end-to-end tests build, so this reuses their binary.
+cargo build -q -p swatch-server -p swatch-worker
 tmp="$(mktemp -d)"
 out="$tmp/stdout"
 server_pid=""
