@@ -16,8 +16,10 @@ if [ ! -x "$venv/bin/schemathesis" ]; then
 fi
 "$venv/bin/schemathesis" --version
 
-# The same package set as the end-to-end tests build, so this reuses their binary.
-cargo build -q -p swatch-server -p swatch-worker
+# Reuse the binary of the test build where scripts/test.sh made one (SWATCH_E2E_NO_BUILD).
+if [ -z "${SWATCH_E2E_NO_BUILD:-}" ] || [ ! -x "$target/debug/swatch-server" ]; then
+  cargo build -q -p swatch-server -p swatch-worker
+fi
 tmp="$(mktemp -d)"
 out="$tmp/stdout"
 server_pid=""

@@ -21,5 +21,8 @@ if [ ! -f "$weights" ]; then
     || echo "warning: VGG weight import failed; real-weights tests will skip"
 fi
 [ -f "$weights" ] && export SWATCH_VGG_WEIGHTS="$weights"
+# The build above made swatch-server and swatch-worker (their own tests need them): the
+# end-to-end tests use those rather than building them again with another feature set.
+export SWATCH_E2E_NO_BUILD=1
 
 cargo test --workspace "$@"
