@@ -81,6 +81,7 @@ mod engine;
 mod error;
 mod render_job;
 mod rendering;
+mod signal;
 mod supervise;
 
 use std::future::Future;
@@ -109,6 +110,7 @@ pub use rendering::{
     EncodedMap, MAX_MAP_SIZE, MAX_PATTERN_IMAGE_BYTES, MapChoice, MapRequest, PatternImageError,
     RenderError, content_type, fetch_pattern_images, pattern_image_refs, render_map, strong_etag,
 };
+pub use signal::shutdown_signal;
 
 use error::JobError;
 use supervise::StopReason;

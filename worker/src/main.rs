@@ -86,34 +86,6 @@ fn config(args: Args) -> Result<WorkerConfig> {
     Ok(c)
 }
 
-/// Completes on SIGTERM or ctrl-c.
-async fn shutdown_signal() {
-    let ctrl_c = async {
-        if let Err(e) = tokio::signal::ctrl_c().await {
-            tracing::error!(error = %e, "cannot listen for ctrl-c");
-            std::future::pending::<()>().await;
-        }
-    };
-    #[cfg(unix)]
-    let term = async {
-        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
-            Ok(mut s) => {
-                s.recv().await;
-            }
-            Err(e) => {
-                tracing::error!(error = %e, "cannot listen for SIGTERM");
-                std::future::pending::<()>().await;
-            }
-        }
-    };
-    #[cfg(not(unix))]
-    let term = std::future::pending::<()>();
-    tokio::select! {
-        _ = ctrl_c => {}
-        _ = term => {}
-    }
-}
-
 #[tokio::main]
 async fn main() -> Result<()> {
     tracing_subscriber::fmt()
@@ -124,6 +96,6 @@ async fn main() -> Result<()> {
         .init();
     let config = config(Args::parse())?;
     let worker = Worker::new(config).await.context("starting the worker")?;
-    worker.run(shutdown_signal()).await?;
+    worker.run(swatch_worker::shutdown_signal()).await?;
     Ok(())
 }
