@@ -82,6 +82,19 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Accepted'
+          links:
+            GetCapture:
+              operationId: getCapture
+              parameters:
+                id: '$response.body#/id'
+            FollowCapture:
+              operationId: captureEvents
+              parameters:
+                id: '$response.body#/id'
+            CancelCapture:
+              operationId: cancelCapture
+              parameters:
+                id: '$response.body#/id'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -199,6 +212,23 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Material'
+          links:
+            GetMaterial:
+              operationId: getMaterial
+              parameters:
+                id: '$response.body#/id'
+            GetMaterialBlob:
+              operationId: getMaterialBlob
+              parameters:
+                id: '$response.body#/id'
+            GetMaterialMap:
+              operationId: getMaterialMap
+              parameters:
+                id: '$response.body#/id'
+            GetMaterialRender:
+              operationId: getMaterialRender
+              parameters:
+                id: '$response.body#/id'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':

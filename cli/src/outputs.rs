@@ -4,7 +4,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use swatch_core::maps::{MapFormat, MapKind, MapSet, synthesize};
-use swatch_core::render::{NormalConvention, encode_normal_map, render};
+use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Material, Tensor, export};
 use swatch_optim::engine::LossRecord;
 
@@ -45,27 +45,8 @@ pub fn write_capture(
     write_maps(dir, &set, normals)?;
     let image = render(&maps, material.height_scale, material.light_scale);
     write(dir, "render.png", &export::png_rgb8(&image)?)?;
-    // photo | re-render | albedo | normal | roughness | height
-    let srgb_albedo = {
-        let mut t = set.albedo.clone();
-        t.data.iter_mut().for_each(|v| *v = export::srgb_encode(*v));
-        t
-    };
-    let r = set.size;
-    let gray = |p: &[f32]| Tensor::from_vec(1, r, r, p.to_vec());
-    let panels = [
-        photo.clone(),
-        image,
-        srgb_albedo,
-        encode_normal_map(&set.normal, normals),
-        gray(&set.roughness),
-        gray(&set.height),
-    ];
-    write(
-        dir,
-        "preview.png",
-        &export::png_rgb8(&export::side_by_side(&panels, 4))?,
-    )?;
+    let preview = set.preview(photo, &image, normals);
+    write(dir, "preview.png", &export::png_rgb8(&preview)?)?;
     let json = serde_json::to_vec_pretty(history).context("serialising the loss history")?;
     write(dir, "loss.json", &json)
 }

@@ -78,3 +78,47 @@ pub fn make_engine(
         },
     }
 }
+
+/// Why maps could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum MapsChoiceError {
+    /// `gpu` was asked for and no real GPU adapter could be opened.
+    #[error("GPU engine not available: {0}")]
+    GpuUnavailable(String),
+    /// Synthesis failed on the CPU.
+    #[error(transparent)]
+    Cpu(#[from] swatch_core::maps::MapsError),
+    /// Synthesis failed on the GPU.
+    #[error(transparent)]
+    Gpu(#[from] crate::synth::SynthError),
+}
+
+/// The material's 5 maps at `size` on `device`: the GPU when asked or, for `auto`, when a
+/// real one exists (falling back to the CPU if the device fails); the CPU otherwise.
+pub fn maps_at(
+    device: DevicePreference,
+    material: &swatch_core::Material,
+    size: usize,
+    images: &swatch_core::patterns::ImageInputs,
+) -> Result<Tensor<f32>, MapsChoiceError> {
+    let gpu = |ctx: Arc<GpuContext>| {
+        crate::synth::maps_at(&ctx, material, size, images, Default::default())
+    };
+    match device {
+        DevicePreference::Cpu => Ok(swatch_core::maps::maps_at(material, size, images)?),
+        DevicePreference::Gpu => {
+            let ctx = shared_gpu_context().map_err(MapsChoiceError::GpuUnavailable)?;
+            Ok(gpu(ctx)?)
+        }
+        DevicePreference::Auto => match shared_gpu_context().map(gpu) {
+            Ok(Ok(maps)) => Ok(maps),
+            // Bad sizes and patterns are the caller's error on either engine.
+            Ok(Err(
+                e @ (crate::synth::SynthError::Size(_) | crate::synth::SynthError::Pattern(_)),
+            )) => Err(e.into()),
+            Ok(Err(crate::synth::SynthError::Gpu(_))) | Err(_) => {
+                Ok(swatch_core::maps::maps_at(material, size, images)?)
+            }
+        },
+    }
+}

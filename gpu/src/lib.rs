@@ -15,6 +15,8 @@
 //!   chain them with their buffers allocated once. Data stays on the device between ops.
 //! * [`vgg::GpuVgg`] and [`vgg::GpuLoss`] run the texture loss on prepared [`Plan`]s over
 //!   [`GpuMaps`] (feature maps split into channel parts where one binding cannot hold them).
+//! * [`synth`] renders a material's maps at any resolution in tiles (kernel-resampling rule,
+//!   separable depth-wise layers), so 8192² maps fit in a few hundred MB of device memory.
 //! * [`shaders`] compiles in the WGSL files of the workspace's `shaders/` folder, one file
 //!   per op (`<op>.wgsl`, entry points `<op>_fwd` and `<op>_bwd`).
 //!
@@ -46,6 +48,7 @@ mod error;
 mod maps;
 pub mod ops;
 pub mod shaders;
+pub mod synth;
 pub mod vgg;
 
 pub use context::{

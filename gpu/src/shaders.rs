@@ -68,6 +68,12 @@ shader!(
 );
 
 shader!(
+    /// Separable depth-wise correlation on a haloed tile (map synthesis above R0).
+    SEPARABLE,
+    "separable.wgsl"
+);
+
+shader!(
     /// 3×3 convolution (VGG) forward and input gradient.
     CONV3X3,
     "conv3x3.wgsl"
@@ -114,8 +120,9 @@ shader!(
 );
 
 /// Every shader, for tools that want to validate them all.
-pub const ALL: [&Shader; 16] = [
+pub const ALL: [&Shader; 17] = [
     &REDUCE,
+    &SEPARABLE,
     &POINTWISE,
     &DEPTHWISE,
     &LEAKY_RELU,

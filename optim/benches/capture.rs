@@ -3,16 +3,21 @@
 //!
 //! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
-//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_PHOTOS`,
-//! `SWATCH_VGG_WEIGHTS` (default: the data directory's imported VGG16).
+//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_ONLY` (photos
+//! whose path contains this text), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
+//! `photo | re-render | albedo | normal | roughness | height` is written there as
+//! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
+//! data directory's imported VGG16).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
+use swatch_core::maps::{MapSet, synthesize};
 use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
-use swatch_core::{Architecture, Tensor};
-use swatch_optim::capture::{Control, optimise};
+use swatch_core::render::{NormalConvention, render};
+use swatch_core::{Architecture, Tensor, export};
+use swatch_optim::capture::{Control, material, optimise};
 use swatch_optim::engine::{CpuEngine, Engine, initial_state};
 use swatch_optim::metrics::spectrum_distance;
 use swatch_optim::pipeline::render_image;
@@ -60,7 +65,27 @@ fn photos() -> Vec<(String, PathBuf)> {
         }
     }
     out.sort();
+    let only = std::env::var("SWATCH_BENCH_ONLY").unwrap_or_default();
+    out.retain(|(_, p)| p.to_string_lossy().contains(&only));
     out
+}
+
+/// Writes the preview strip of a fitted capture to `SWATCH_BENCH_OUT`, when it is set.
+fn write_preview(name: &str, m: &swatch_core::Material, inputs: &Tensor<f32>, photo: &Tensor<f32>) {
+    let Some(dir) = std::env::var_os("SWATCH_BENCH_OUT").map(PathBuf::from) else {
+        return;
+    };
+    let maps = synthesize(m, inputs);
+    let image = render(&maps, m.height_scale, m.light_scale);
+    let strip = MapSet::new(m, &maps).preview(photo, &image, NormalConvention::OpenGl);
+    let file = dir.join(format!("{}.png", name.replace(['/', '.'], "_")));
+    let written = std::fs::create_dir_all(&dir)
+        .map_err(|e| e.to_string())
+        .and_then(|()| export::png_rgb8(&strip).map_err(|e| e.to_string()))
+        .and_then(|png| std::fs::write(&file, png).map_err(|e| e.to_string()));
+    if let Err(e) = written {
+        println!("cannot write {}: {e}", file.display());
+    }
 }
 
 /// A heavily blurred copy: the "flat material" that TD scores almost as well as the photo.
@@ -147,6 +172,7 @@ fn quality(vgg: &Vgg<f32>) {
         optimise(&mut engine, iters, 50, |_, _| Control::Continue).expect("optimise");
         let per = t0.elapsed().as_secs_f64() / iters as f64;
         let image = render_image(&arch, &engine.state().params, &inputs);
+        let fitted = material(arch, res as u32, &engine.state(), specs.clone());
         let mut eval = GramLoss::new(vgg.clone(), &target).expect("loss");
         let (_, td, l1) = eval.value_only(&image).expect("loss");
         let spec = spectrum_distance(&image, &target);
@@ -155,6 +181,7 @@ fn quality(vgg: &Vgg<f32>) {
             "{class_name}/{}",
             path.file_name().unwrap_or_default().to_string_lossy()
         );
+        write_preview(&name, &fitted, &inputs, &target);
         println!(
             "{name:<28} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3}",
             flat_td

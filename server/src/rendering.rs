@@ -7,7 +7,7 @@ use swatch_core::Material;
 use swatch_core::patterns::{ImageInputs, PatternSpec};
 use swatch_store::{ObjectStorage, PatternImageRef};
 use swatch_worker::{
-    EncodedMap, MapChoice, PatternImageError, RenderError, fetch_pattern_images,
+    Device, EncodedMap, MapChoice, PatternImageError, RenderError, fetch_pattern_images,
     pattern_image_refs, render_map,
 };
 
@@ -26,13 +26,13 @@ fn worker_request(req: &MapRequest) -> swatch_worker::MapRequest {
     }
 }
 
-/// Synthesises and encodes `req` (CPU-bound: run it on a blocking thread).
+/// Synthesises and encodes `req` on the CPU (in-request sizes; run it on a blocking thread).
 pub fn draw(
     material: &Material,
     images: &ImageInputs,
     req: &MapRequest,
 ) -> Result<EncodedMap, RenderError> {
-    render_map(material, images, &worker_request(req))
+    render_map(material, images, &worker_request(req), Device::Cpu)
 }
 
 /// The digests of the user images `material` refers to.

@@ -7,6 +7,8 @@
 mod bad_input;
 #[path = "e2e/crash.rs"]
 mod crash;
+#[path = "e2e/docker.rs"]
+mod docker;
 #[path = "e2e/load.rs"]
 mod load;
 #[path = "e2e/pipeline.rs"]

@@ -27,7 +27,8 @@ pub struct Problem {
 /// Why no engine could be made.
 pub type MakeEngineError = swatch_gpu::engines::EngineChoiceError;
 
-fn preference(device: Device) -> DevicePreference {
+/// The GPU crate's name for a worker's device setting.
+pub(crate) fn preference(device: Device) -> DevicePreference {
     match device {
         Device::Auto => DevicePreference::Auto,
         Device::Cpu => DevicePreference::Cpu,

@@ -44,7 +44,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         let (inner, span) = (inner.clone(), tracing::Span::current());
         tokio::task::spawn_blocking(move || {
             let _entered = span.enter();
-            inner.in_pool(|| render_map(&material, &images, &request))
+            inner.in_pool(|| render_map(&material, &images, &request, inner.config.device))
         })
     };
     let encoded = supervise(inner, claimed.id, &shared, rx, task)

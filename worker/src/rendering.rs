@@ -6,10 +6,11 @@ use std::collections::HashSet;
 
 use serde_json::Value;
 use sha2::{Digest, Sha256};
-use swatch_core::maps::{self, MapFormat, MapKind, MapSet, MapsError};
+use swatch_core::maps::{self, MapFormat, MapKind, MapSet};
 use swatch_core::patterns::{self, ImageInputs, PatternError, PatternSpec};
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Material, export};
+use swatch_gpu::engines::MapsChoiceError;
 use swatch_store::{ObjectError, ObjectStorage, PatternImageRef, RenderJob};
 
 /// Largest map side (the kernel-resampling rule's limit).
@@ -56,7 +57,7 @@ pub enum RenderError {
     Size(u32),
     /// The maps could not be synthesised (a missing user image, for instance).
     #[error(transparent)]
-    Maps(#[from] MapsError),
+    Maps(#[from] MapsChoiceError),
     /// The image could not be encoded.
     #[error(transparent)]
     Export(#[from] export::ExportError),
@@ -129,17 +130,23 @@ pub fn strong_etag(bytes: &[u8]) -> String {
         .collect()
 }
 
-/// Synthesises and encodes one map (CPU-bound: call it off the async runtime). `images` must
-/// hold every user image the material refers to.
+/// Synthesises and encodes one map on `device` (blocking: call it off the async runtime).
+/// `images` must hold every user image the material refers to.
 pub fn render_map(
     material: &Material,
     images: &ImageInputs,
     request: &MapRequest,
+    device: crate::Device,
 ) -> Result<EncodedMap, RenderError> {
     if request.size == 0 || request.size > MAX_MAP_SIZE {
         return Err(RenderError::Size(request.size));
     }
-    let synth = maps::maps_at(material, request.size as usize, images)?;
+    let synth = swatch_gpu::engines::maps_at(
+        crate::engine::preference(device),
+        material,
+        request.size as usize,
+        images,
+    )?;
     let bytes = match request.map {
         MapChoice::Map(kind) => {
             MapSet::new(material, &synth).encode(kind, request.format, request.normal)?
@@ -274,6 +281,7 @@ pub async fn fetch_pattern_images(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Device;
     use swatch_core::Architecture;
     use swatch_core::patterns::{MaterialClass, class_defaults};
 
@@ -320,7 +328,7 @@ mod tests {
         let m = material();
         for (map, format) in [("albedo", "png"), ("height", "png16"), ("render", "png")] {
             let req = MapRequest::parse(map, 40, format, "gl").unwrap();
-            let out = render_map(&m, &ImageInputs::new(), &req).unwrap();
+            let out = render_map(&m, &ImageInputs::new(), &req, Device::Cpu).unwrap();
             assert_eq!(out.content_type, "image/png");
             assert_eq!(out.etag, strong_etag(&out.bytes));
             assert_eq!(out.etag.len(), 64);
@@ -331,6 +339,7 @@ mod tests {
             &m,
             &ImageInputs::new(),
             &MapRequest::parse("normal", 16, "exr", "gl").unwrap(),
+            Device::Cpu,
         )
         .unwrap();
         assert_eq!(exr.content_type, "image/x-exr");
@@ -343,7 +352,7 @@ mod tests {
         m.patterns[0] = PatternSpec::Image { sha256: [7; 32] };
         let req = MapRequest::parse("albedo", 16, "png", "gl").unwrap();
         assert!(matches!(
-            render_map(&m, &ImageInputs::new(), &req),
+            render_map(&m, &ImageInputs::new(), &req, Device::Cpu),
             Err(RenderError::Maps(_))
         ));
     }

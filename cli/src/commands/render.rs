@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use swatch_core::maps::{self, MapSet};
+use swatch_core::maps::MapSet;
 use swatch_core::patterns::{self, ImageInputs};
 use swatch_core::render::render;
 use swatch_core::{blob, export};
@@ -25,6 +25,9 @@ pub struct Args {
     /// Grayscale images the material uses as inputs (matched by content hash).
     #[arg(long = "pattern-image")]
     pattern_images: Vec<PathBuf>,
+    /// Where to synthesise: auto (a real GPU if there is one), cpu or gpu.
+    #[arg(long, default_value = "auto", value_parser = ["auto", "cpu", "gpu"])]
+    device: String,
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
@@ -44,7 +47,9 @@ pub fn run(args: Args) -> Result<()> {
         images.insert(patterns::sha256(&b), img);
     }
     let started = Instant::now();
-    let maps = maps::maps_at(&material, args.size, &images).context("synthesising maps")?;
+    let device: swatch_gpu::DevicePreference = args.device.parse()?;
+    let maps = swatch_gpu::engines::maps_at(device, &material, args.size, &images)
+        .context("synthesising maps")?;
     let synth = started.elapsed();
     let conv = crate::outputs::normal_convention(&args.normal);
     std::fs::create_dir_all(&args.out)

@@ -104,6 +104,33 @@ impl MapSet {
         }
     }
 
+    /// The preview strip: `photo | re-render | albedo | normal | roughness | height`, with
+    /// albedo in sRGB and normals encoded in `normals`; `photo` and `render` must be
+    /// `3 × size × size`.
+    pub fn preview(
+        &self,
+        photo: &Tensor<f32>,
+        render: &Tensor<f32>,
+        normals: NormalConvention,
+    ) -> Tensor<f32> {
+        let mut albedo = self.albedo.clone();
+        albedo
+            .data
+            .iter_mut()
+            .for_each(|v| *v = export::srgb_encode(*v));
+        let r = self.size;
+        let gray = |p: &[f32]| Tensor::from_vec(1, r, r, p.to_vec());
+        let panels = [
+            photo.clone(),
+            render.clone(),
+            albedo,
+            encode_normal_map(&self.normal, normals),
+            gray(&self.roughness),
+            gray(&self.height),
+        ];
+        export::side_by_side(&panels, 4)
+    }
+
     /// Raw normal vectors in the asked convention (DirectX flips y), for float exports.
     fn normal_for(&self, conv: NormalConvention) -> Tensor<f32> {
         let mut n = self.normal.clone();

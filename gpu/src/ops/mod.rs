@@ -24,6 +24,7 @@ pub(crate) mod reduce;
 pub mod relu;
 pub mod render;
 pub mod resize;
+pub mod separable;
 
 use crate::GpuArray;
 use crate::error::GpuError;

@@ -155,3 +155,34 @@ fn authenticated_routes_say_so_and_operations_routes_do_not() {
         }
     }
 }
+
+#[test]
+fn response_links_name_real_operations_and_their_path_parameters() {
+    let doc = document();
+    let ops = operations(&doc);
+    let mut links = 0;
+    for (_, _, op) in &ops {
+        for (_, response) in map(&op["responses"]) {
+            let Some(found) = resolve(&doc, response).get("links") else {
+                continue;
+            };
+            for (name, link) in map(found) {
+                let target = s(&link["operationId"]);
+                let (_, path, _) = ops
+                    .iter()
+                    .find(|(_, _, o)| o["operationId"].as_str() == Some(target))
+                    .unwrap_or_else(|| panic!("link {name:?}: no operation {target}"));
+                for (param, expr) in map(&link["parameters"]) {
+                    assert!(
+                        path.contains(&format!("{{{}}}", s(param))),
+                        "link {name:?}: {target} ({path}) has no path parameter {param:?}"
+                    );
+                    assert!(s(expr).starts_with("$response.body#/"), "link {name:?}");
+                }
+                links += 1;
+            }
+        }
+    }
+    // Submitting a capture and importing a material lead to the operations on their ids.
+    assert!(links >= 7, "only {links} links");
+}

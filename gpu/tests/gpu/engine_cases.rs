@@ -1,0 +1,106 @@
+//! The GPU engine against the CPU engine.
+
+use super::*;
+use swatch_gpu::GpuEngine;
+use swatch_optim::GramLoss;
+use swatch_optim::engine::{CpuEngine, Engine, initial_state};
+use swatch_optim::vgg::{Vgg, VggArch};
+
+/// Smooth periodic patterns with a little noise (the prior's inputs).
+fn inputs(n: usize, r: usize, seed: u64) -> Tensor<f32> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut t = Tensor::zeros(n, r, r);
+    for c in 0..n {
+        let (fx, fy, ph): (f32, f32, f32) = (
+            rng.random_range(1..4) as f32,
+            rng.random_range(1..4) as f32,
+            rng.random(),
+        );
+        for y in 0..r {
+            for x in 0..r {
+                let (u, v) = (x as f32 / r as f32, y as f32 / r as f32);
+                let a = std::f32::consts::TAU * (fx * u + fy * v + ph);
+                t.data[(c * r + y) * r + x] = 0.5 + 0.3 * a.sin() + 0.1 * rng.random::<f32>();
+            }
+        }
+    }
+    t
+}
+
+fn target(arch: &Architecture, r: usize) -> Tensor<f32> {
+    let mut p = initial_state(arch, 77).params;
+    let n = p.len();
+    p[n - 2] = -6.0;
+    p[n - 1] = 0.8;
+    swatch_optim::pipeline::render_image(arch, &p, &inputs(arch.inputs as usize, r, 3))
+}
+
+pub fn a_twenty_step_capture_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
+    let arch = Architecture::default();
+    let r = 32;
+    let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 5, [4, 8, 8, 8, 8]);
+    let x = inputs(arch.inputs as usize, r, 1);
+    let photo = target(&arch, r);
+    let state = initial_state(&arch, 4);
+    let loss = GramLoss::new(vgg.clone(), &photo).expect("valid target");
+    let mut cpu = CpuEngine::new(arch, x.clone(), loss, state.clone());
+    let mut gpu = GpuEngine::new(ctx, arch, &x, &photo, &vgg, state)?;
+    assert_eq!(gpu.name(), "gpu");
+    let (mut hc, mut hg) = (Vec::new(), Vec::new());
+    for _ in 0..20 {
+        cpu.run(1, &mut hc).expect("cpu step");
+        gpu.run(1, &mut hg).expect("gpu step");
+    }
+    assert_eq!(hg.len(), 20);
+    let mut worst = 0.0f64;
+    for (c, g) in hc.iter().zip(&hg) {
+        assert_eq!(c.iteration, g.iteration);
+        let rel = (c.terms.total - g.terms.total).abs() / c.terms.total.abs();
+        worst = worst.max(rel);
+        assert!(
+            rel < 1e-3,
+            "iteration {}: cpu loss {} vs gpu {} (rel {rel:.1e})",
+            c.iteration,
+            c.terms.total,
+            g.terms.total
+        );
+    }
+    assert!(
+        hc[19].terms.total < hc[0].terms.total,
+        "the capture does not descend"
+    );
+    let (sc, sg) = (cpu.state(), gpu.state());
+    assert_eq!(sg.adam.step, 20);
+    let dp = sc
+        .params
+        .iter()
+        .zip(&sg.params)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f32, f32::max);
+    // 20 Adam steps of lr 0.005 move each parameter by at most 0.1.
+    assert!(dp < 2e-3, "final parameters differ by up to {dp}");
+    println!("engine: worst loss rel error {worst:.1e}, params max diff {dp:.1e}");
+    Ok(())
+}
+
+pub fn state_round_trips_and_a_bad_state_is_refused(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
+    let arch = Architecture::default();
+    let r = 32;
+    let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 5, [2, 2, 2, 2, 2]);
+    let x = inputs(arch.inputs as usize, r, 1);
+    let photo = target(&arch, r);
+    let state = initial_state(&arch, 4);
+    let mut gpu = GpuEngine::new(ctx, arch, &x, &photo, &vgg, state.clone())?;
+    let mut h = Vec::new();
+    gpu.run(3, &mut h).expect("three steps");
+    assert_eq!(h.len(), 1, "one record per run");
+    assert_eq!(h[0].iteration, 3);
+    let after = gpu.state();
+    assert_ne!(after.params, state.params);
+    gpu.set_state(state.clone()).expect("same shape");
+    assert_eq!(gpu.state(), state);
+    let mut bad = state;
+    bad.params.pop();
+    assert!(gpu.set_state(bad).is_err());
+    Ok(())
+}
