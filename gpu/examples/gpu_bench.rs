@@ -1,13 +1,19 @@
-//! Seconds per optimisation iteration of the GPU engine at several resolutions.
+//! The GPU benchmark: seconds per optimisation iteration of the GPU engine at several
+//! resolutions, device memory, and map synthesis times at several sizes.
 //!
-//! `cargo run --release -p swatch-gpu --example gpu_bench -- [--res 256,512] [--iters 20]`
-//! VGG16 with random ImageNet-width filters unless `SWATCH_VGG_WEIGHTS` names a safetensors
-//! file. A software adapter is used only with `SWATCH_ALLOW_SOFTWARE=1`.
+//! `cargo run --release -p swatch-gpu --example gpu_bench -- [--res 256,512] [--iters 20]
+//! [--maps 2048,4096,8192]`; `scripts/gpu_bench_bundle.sh` packs it to run on a machine
+//! without a Rust toolchain. VGG16 with random ImageNet-width filters unless
+//! `SWATCH_VGG_WEIGHTS` names a safetensors file. A software adapter is used only with
+//! `SWATCH_ALLOW_SOFTWARE=1`.
 
 use std::sync::Arc;
 use std::time::Instant;
 
-use swatch_core::{Architecture, Tensor};
+use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::prior::init_weights;
+use swatch_core::{Architecture, Material, Tensor};
+use swatch_gpu::synth::{self, SynthOptions};
 use swatch_gpu::{AdapterOptions, DevicePreference, GpuContext, GpuEngine};
 use swatch_optim::engine::{Engine, initial_state};
 use swatch_optim::vgg::{Vgg, VggArch};
@@ -30,6 +36,7 @@ fn pattern(n: usize, r: usize, phase: f32) -> Tensor<f32> {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut res = vec![256usize, 512];
     let mut iters = 20u32;
+    let mut map_sizes = vec![2048usize, 4096, 8192];
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -42,6 +49,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .collect::<Result<_, _>>()?
             }
             "--iters" => iters = args.next().ok_or("--iters needs a count")?.parse()?,
+            "--maps" => {
+                map_sizes = args
+                    .next()
+                    .ok_or("--maps needs a list")?
+                    .split(',')
+                    .filter(|s| !s.is_empty())
+                    .map(str::parse)
+                    .collect::<Result<_, _>>()?
+            }
             other => return Err(format!("unknown argument {other:?}").into()),
         }
     }
@@ -78,9 +94,58 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let loss = engine.run(iters, &mut history)?;
         let per = t1.elapsed().as_secs_f64() / iters as f64;
         println!(
-            "res {r}: {per:.4} s/iteration over {iters} iterations (setup {setup:.2} s), \
-             loss {:.5}, device buffers {:.1} MiB",
+            "res {r}: {per:.4} s/iteration over {iters} iterations ({:.1} s for 2000; setup \
+             {setup:.2} s), loss {:.5}, device buffers {:.1} MiB",
+            2000.0 * per,
             loss.total,
+            (ctx.storage_bytes_allocated() - before) as f64 / (1 << 20) as f64
+        );
+        drop(engine);
+        report_memory(&ctx);
+    }
+    maps(&ctx, &map_sizes)
+}
+
+/// Device memory as the allocator reports it, where the backend reports it.
+fn report_memory(ctx: &GpuContext) {
+    match ctx.device().generate_allocator_report() {
+        Some(r) => println!(
+            "  device memory: {:.1} MiB allocated, {:.1} MiB reserved",
+            r.total_allocated_bytes as f64 / (1 << 20) as f64,
+            r.total_reserved_bytes as f64 / (1 << 20) as f64
+        ),
+        None => println!("  device memory: no allocator report on this backend"),
+    }
+}
+
+/// Map synthesis from a 256² material (wood defaults, a strong random prior) at each size:
+/// pattern generation on the CPU and the prior on the GPU, timed apart, after one warm-up.
+fn maps(ctx: &GpuContext, sizes: &[usize]) -> Result<(), Box<dyn std::error::Error>> {
+    let arch = Architecture::default();
+    let material = Material {
+        arch,
+        r0: 256,
+        weights: init_weights(&arch, 1).iter().map(|v| v * 3.0).collect(),
+        height_scale: 10.0,
+        light_scale: 1.0,
+        patterns: class_defaults(MaterialClass::Wood, 0),
+    };
+    let warm = generate_inputs(&material.patterns, 256, &ImageInputs::new())?;
+    synth::synthesize(ctx, &material, &warm, SynthOptions::default())?;
+    for &size in sizes {
+        let before = ctx.storage_bytes_allocated();
+        let t0 = Instant::now();
+        let inputs = generate_inputs(&material.patterns, size, &ImageInputs::new())?;
+        let t1 = Instant::now();
+        let out = synth::synthesize(ctx, &material, &inputs, SynthOptions::default())?;
+        let t2 = Instant::now();
+        let mean = out.data.iter().map(|&v| v as f64).sum::<f64>() / out.data.len() as f64;
+        println!(
+            "maps {size}x{size}: {:.3} s on the GPU + {:.3} s of patterns on the CPU \
+             ({} threads), device buffers {:.1} MiB, mean value {mean:.4}",
+            (t2 - t1).as_secs_f64(),
+            (t1 - t0).as_secs_f64(),
+            std::thread::available_parallelism().map_or(1, usize::from),
             (ctx.storage_bytes_allocated() - before) as f64 / (1 << 20) as f64
         );
     }

@@ -20,6 +20,38 @@ pub struct Resampled {
     pub row: Vec<f32>,
     /// Number of separable terms (the original kernel's side).
     pub rank: usize,
+    /// Per term, the non-zero second differences of its column factor (see [`Knots`]).
+    pub col_knots: Vec<Knots>,
+    /// Per term, the non-zero second differences of its row factor.
+    pub row_knots: Vec<Knots>,
+}
+
+/// A piecewise-linear filter `f` (`size` taps) as its sparse second differences `g`, in f64:
+/// `f[j] = Σ_{l ≤ j} (j − l + 1)·g[l]`, so that correlating with `f` costs two running
+/// sums and one multiply-add per knot, whatever the filter's length. Bilinear hats and their
+/// combinations have at most two knots per breakpoint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Knots(pub Vec<(usize, f64)>);
+
+impl Knots {
+    /// The second differences of `f` (zero outside it) that are not rounding noise.
+    pub fn of(f: &[f64]) -> Self {
+        let at = |i: usize, back: usize| -> f64 {
+            i.checked_sub(back)
+                .and_then(|j| f.get(j))
+                .copied()
+                .unwrap_or(0.0)
+        };
+        let max = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        // True knots are at least max/size; f64 noise is ~1e-16·max.
+        let floor = 1e-9 * max;
+        Self(
+            (0..f.len() + 2)
+                .map(|l| (l, at(l, 0) - 2.0 * at(l, 1) + at(l, 2)))
+                .filter(|(_, g)| g.abs() > floor)
+                .collect(),
+        )
+    }
 }
 
 /// Below this fraction of the kernel's L1 norm a sum counts as "near zero".
@@ -86,21 +118,25 @@ pub fn resample(kernel: &[f32], k0: usize, factor: f64) -> Resampled {
         }
     };
     // Separable factors: K' = scale · Σ_a hat_a ⊗ (Σ_b w[a][b] hat_b).
-    let mut row = vec![0f32; k0 * size];
-    for a in 0..k0 {
-        for j in 0..size {
-            let v: f64 = (0..k0)
-                .map(|b| kernel[a * k0 + b] as f64 * hat[b * size + j])
-                .sum();
-            row[a * size + j] = (v * scale) as f32;
-        }
-    }
+    let row: Vec<f64> = (0..k0)
+        .flat_map(|a| {
+            let hat = &hat;
+            (0..size).map(move |j| {
+                scale
+                    * (0..k0)
+                        .map(|b| kernel[a * k0 + b] as f64 * hat[b * size + j])
+                        .sum::<f64>()
+            })
+        })
+        .collect();
     Resampled {
         size,
         taps: taps.iter().map(|v| (v * scale) as f32).collect(),
         col: hat.iter().map(|&v| v as f32).collect(),
-        row,
+        row: row.iter().map(|&v| v as f32).collect(),
         rank: k0,
+        col_knots: hat.chunks(size).map(Knots::of).collect(),
+        row_knots: row.chunks(size).map(Knots::of).collect(),
     }
 }
 
@@ -158,6 +194,30 @@ mod tests {
         let n0 = k.iter().map(|v| v * v).sum::<f32>().sqrt();
         let n1 = r.taps.iter().map(|v| v * v).sum::<f32>().sqrt();
         assert!((n1 - n0 / 4.0).abs() < 1e-5 * n0);
+    }
+
+    #[test]
+    fn knots_rebuild_each_factor_and_stay_few_whatever_the_size() {
+        let k = kernel(5);
+        for factor in [1.0, 2.0, 3.3, 8.0, 32.0] {
+            let r = resample(&k, 5, factor);
+            for (factors, knots) in [(&r.col, &r.col_knots), (&r.row, &r.row_knots)] {
+                for (f, kn) in factors.chunks(r.size).zip(knots) {
+                    // A hat has 3 breakpoints, a row factor at most 7: two knots each.
+                    assert!(kn.0.len() <= 14, "{} knots at factor {factor}", kn.0.len());
+                    // Past the filter's end the knots must rebuild zeros.
+                    let padded = f.iter().copied().chain([0.0; 3]);
+                    for (j, want) in padded.enumerate() {
+                        let got: f64 =
+                            kn.0.iter()
+                                .filter(|(l, _)| *l <= j)
+                                .map(|(l, g)| (j - l + 1) as f64 * g)
+                                .sum();
+                        assert!((got - want as f64).abs() < 1e-6, "factor {factor} tap {j}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

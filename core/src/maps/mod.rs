@@ -26,6 +26,10 @@ const DIRECT_MAX: usize = 11;
 /// Output rows per band (a floor; bands grow to keep the halo overhead at most half).
 const BAND_ROWS: usize = 128;
 
+/// Pixels per band worth aiming for: narrow maps take taller bands, so less of the work goes
+/// into the halo, while a band's activations stay near 2M pixels × 16 channels.
+const BAND_PIXELS: usize = 1 << 21;
+
 /// Runs the (resampled) prior on `inputs`, which are the material's inputs sampled at
 /// `R = inputs.h` (≥ R0). Returns the 5 maps (height, albedo RGB linear, roughness).
 pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
@@ -63,7 +67,7 @@ pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
 
     let o = crate::Architecture::OUTPUTS;
     let mut out = Tensor::zeros(o, h, w);
-    let band = BAND_ROWS.max(4 * r);
+    let band = BAND_ROWS.max(4 * r).max(BAND_PIXELS / w.max(1));
     let mut y0 = 0;
     while y0 < h {
         let y1 = (y0 + band).min(h);

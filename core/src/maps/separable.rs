@@ -1,11 +1,15 @@
-//! Circular-in-x, valid-in-y depth-wise correlation with kernels given as sums of separable
-//! terms: `K = Σₐ colₐ ⊗ rowₐ`. For a `K × K` kernel of rank `k0` this costs `2·k0·K`
-//! multiply-adds per pixel instead of `K²`, which is what makes 8192² maps from a 256²
-//! capture (129 × 129 kernels) affordable.
+//! Circular-in-x, valid-in-y depth-wise correlation with resampled kernels, through their
+//! separable form `K = Σₐ colₐ ⊗ rowₐ` and the knots of each factor ([`Knots`]).
+//!
+//! Every factor of a resampled kernel is piecewise linear (a bilinear hat, or a combination
+//! of hats), so correlating with it is two running sums and a multiply-add per knot: the cost
+//! per pixel no longer grows with the kernel, and 8192² maps from a 64² capture (513-tap
+//! kernels) cost what 2048² maps from a 512² one do. Running sums are kept in f64: they reach
+//! about `width²/2` times the values, and the knots' weights cancel to the f32 result.
 
 use rayon::prelude::*;
 
-use super::kernel::Resampled;
+use super::kernel::{Knots, Resampled};
 
 /// Same contract as [`crate::prior::depthwise::correlate_rows`], one [`Resampled`] kernel per
 /// channel (all of one size).
@@ -26,49 +30,89 @@ pub fn correlate_rows(
         .for_each(|(ch, plane_out)| {
             let plane_in = &input[ch * rows_in * width..(ch + 1) * rows_in * width];
             let kern = &kernels[ch];
-            plane_out.fill(bias[ch]);
-            let mut tmp = vec![0f32; rows_in * width];
-            for a in 0..kern.rank {
-                let row_f = &kern.row[a * size..(a + 1) * size];
-                let col_f = &kern.col[a * size..(a + 1) * size];
-                if col_f.iter().all(|&v| v == 0.0) || row_f.iter().all(|&v| v == 0.0) {
-                    continue;
+            let mut acc = vec![bias[ch] as f64; rows_out * width];
+            let terms: Vec<usize> = (0..kern.rank)
+                .filter(|&a| !kern.row_knots[a].0.is_empty() && !kern.col_knots[a].0.is_empty())
+                .collect();
+            // Horizontal pass of every term (f32 suffices for its results), one row at a
+            // time: the row's double suffix sums serve all terms.
+            let mut horizontal = vec![0f32; terms.len() * rows_in * width];
+            let padded = width + size - 1;
+            let mut row = vec![0f32; padded];
+            let mut line = vec![0f64; padded + size + 2];
+            let mut out_row = vec![0f64; width];
+            for y in 0..rows_in {
+                let src = &plane_in[y * width..(y + 1) * width];
+                let start = (width * (r / width + 1) - r) % width;
+                for (p, v) in row.iter_mut().enumerate() {
+                    *v = src[(start + p) % width];
                 }
-                // Horizontal pass, circular.
-                tmp.par_chunks_mut(width).enumerate().for_each(|(y, trow)| {
-                    let src = &plane_in[y * width..(y + 1) * width];
-                    let mut padded = Vec::with_capacity(width + size - 1);
-                    for xx in 0..width + size - 1 {
-                        padded.push(src[(xx + width * (r / width + 1) - r) % width]);
+                let (mut u, mut t) = (0f64, 0f64);
+                for (p, &v) in row.iter().enumerate().rev() {
+                    u += v as f64;
+                    t += u;
+                    line[p] = t;
+                }
+                for (i, &a) in terms.iter().enumerate() {
+                    apply(&kern.row_knots[a], &line, &mut out_row);
+                    let dst = &mut horizontal[(i * rows_in + y) * width..][..width];
+                    for (d, &o) in dst.iter_mut().zip(&out_row) {
+                        *d = o as f32;
                     }
-                    trow.fill(0.0);
-                    for (v, &wt) in row_f.iter().enumerate() {
-                        if wt == 0.0 {
-                            continue;
-                        }
-                        for (t, &p) in trow.iter_mut().zip(&padded[v..v + width]) {
-                            *t += wt * p;
-                        }
-                    }
-                });
-                // Vertical pass, valid.
-                plane_out
-                    .par_chunks_mut(width)
-                    .enumerate()
-                    .for_each(|(y, orow)| {
-                        for (u, &wt) in col_f.iter().enumerate() {
-                            if wt == 0.0 {
-                                continue;
-                            }
-                            for (o, &t) in orow
-                                .iter_mut()
-                                .zip(&tmp[(y + u) * width..(y + u + 1) * width])
-                            {
-                                *o += wt * t;
+                }
+            }
+            let mut sums = vec![0f64; rows_in * width];
+            for (i, &a) in terms.iter().enumerate() {
+                double_suffix_sums(
+                    &horizontal[i * rows_in * width..][..rows_in * width],
+                    width,
+                    &mut sums,
+                );
+                for (y, orow) in acc.chunks_mut(width).enumerate() {
+                    for &(l, g) in &kern.col_knots[a].0 {
+                        if y + l < rows_in {
+                            for (o, &s) in orow.iter_mut().zip(&sums[(y + l) * width..]) {
+                                *o += g * s;
                             }
                         }
-                    });
+                    }
+                }
+            }
+            for (o, a) in plane_out.iter_mut().zip(&acc) {
+                *o = *a as f32;
             }
         });
     out
+}
+
+/// `out[x] = Σ_(l, g) g · sums[x + l]`: the correlation of the row whose double suffix sums
+/// are `sums` (zero past their end) with the filter of `knots`.
+fn apply(knots: &Knots, sums: &[f64], out: &mut [f64]) {
+    out.fill(0.0);
+    for &(l, g) in &knots.0 {
+        let n = out.len().min(sums.len().saturating_sub(l));
+        for (o, &s) in out[..n].iter_mut().zip(&sums[l..l + n]) {
+            *o += g * s;
+        }
+    }
+}
+
+/// Column-wise `T[p] = Σ_{q ≥ p} Σ_{t ≥ q} x[t]` over the rows of `x` (`width` columns).
+fn double_suffix_sums(x: &[f32], width: usize, out: &mut [f64]) {
+    let rows = x.len() / width;
+    let mut u = vec![0f64; width];
+    let mut t = vec![0f64; width];
+    for p in (0..rows).rev() {
+        let src = &x[p * width..(p + 1) * width];
+        for (((ui, ti), &v), o) in u
+            .iter_mut()
+            .zip(t.iter_mut())
+            .zip(src)
+            .zip(&mut out[p * width..(p + 1) * width])
+        {
+            *ui += v as f64;
+            *ti += *ui;
+            *o = *ti;
+        }
+    }
 }

@@ -50,23 +50,31 @@ fn separable_and_direct_correlation_agree() {
     let kernel: Vec<f32> = (0..25)
         .map(|i| ((i * 37 % 17) as f32 - 8.0) / 20.0)
         .collect();
-    let rs = [
-        kernel::resample(&kernel, 5, 2.4),
-        kernel::resample(&kernel, 5, 2.4),
-    ];
-    let (w, rows_out, size) = (23, 9, rs[0].size);
-    let input: Vec<f32> = (0..2 * (rows_out + size - 1) * w)
-        .map(|i| ((i * 13 % 29) as f32) / 29.0)
-        .collect();
-    let taps: Vec<f32> = rs.iter().flat_map(|k| k.taps.clone()).collect();
-    let direct = depthwise::correlate_rows(&input, 2, w, &taps, size, Some(&[0.1, -0.2]));
-    let sep = separable::correlate_rows(&input, 2, w, &rs, &[0.1, -0.2]);
-    let worst = direct
-        .iter()
-        .zip(&sep)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f32::max);
-    assert!(worst < 1e-4, "separable differs by {worst}");
+    // 11 taps on rows wider than the kernel; 37 and 129 taps on rows it wraps around
+    // several times (the running sums must follow the circular padding).
+    for (factor, w, rows_out) in [(2.4, 23, 9), (9.3, 23, 5), (32.0, 50, 3)] {
+        let rs = [
+            kernel::resample(&kernel, 5, factor),
+            kernel::resample(&kernel, 5, factor),
+        ];
+        let size = rs[0].size;
+        let input: Vec<f32> = (0..2 * (rows_out + size - 1) * w)
+            .map(|i| ((i * 13 % 29) as f32) / 29.0)
+            .collect();
+        let taps: Vec<f32> = rs.iter().flat_map(|k| k.taps.clone()).collect();
+        let direct = depthwise::correlate_rows(&input, 2, w, &taps, size, Some(&[0.1, -0.2]));
+        let sep = separable::correlate_rows(&input, 2, w, &rs, &[0.1, -0.2]);
+        let scale = direct.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+        let worst = direct
+            .iter()
+            .zip(&sep)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f32::max);
+        assert!(
+            worst < 1e-5 * scale.max(1.0),
+            "{size} taps: separable differs by {worst} (scale {scale})"
+        );
+    }
 }
 
 #[test]

@@ -1,0 +1,54 @@
+//! Map synthesis on the CPU: seconds to regenerate the patterns and run the resampled prior
+//! at each size, for materials optimised at 64² and 256² (kernels resampled by up to 128×).
+//!
+//! `cargo bench -p swatch-core --bench maps`; `SWATCH_BENCH_MAPS=1024,2048,4096` picks sizes.
+
+use std::time::Instant;
+
+use swatch_core::maps::synthesize;
+use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::prior::init_weights;
+use swatch_core::{Architecture, Material};
+
+fn main() {
+    let sizes: Vec<usize> = std::env::var("SWATCH_BENCH_MAPS")
+        .unwrap_or_else(|_| "1024,2048,4096".into())
+        .split(',')
+        .filter_map(|s| s.trim().parse().ok())
+        .collect();
+    println!(
+        "== CPU map synthesis ({} rayon threads)",
+        rayon::current_num_threads()
+    );
+    for r0 in [64u32, 256] {
+        let arch = Architecture::default();
+        let material = Material {
+            arch,
+            r0,
+            weights: init_weights(&arch, 1).iter().map(|v| v * 3.0).collect(),
+            height_scale: 10.0,
+            light_scale: 1.0,
+            patterns: class_defaults(MaterialClass::Wood, 0),
+        };
+        for &size in &sizes {
+            let t0 = Instant::now();
+            let Ok(inputs) = generate_inputs(&material.patterns, size, &ImageInputs::new()) else {
+                println!("size {size}: cannot generate the patterns");
+                continue;
+            };
+            let t1 = Instant::now();
+            let maps = synthesize(&material, &inputs);
+            let t2 = Instant::now();
+            let side = swatch_core::maps::kernel::resampled_radius(2, size as f64 / r0 as f64);
+            println!(
+                "r0 {r0:>3} -> {size:>4}x{size:<4} ({:>3}-tap kernels): prior {:.2} s, patterns {:.2} s, \
+                 total {:.2} s (mean {:.4})",
+                2 * side + 1,
+                (t2 - t1).as_secs_f64(),
+                (t1 - t0).as_secs_f64(),
+                (t2 - t0).as_secs_f64(),
+                maps.data.iter().map(|&v| v as f64).sum::<f64>() / maps.data.len() as f64
+            );
+        }
+    }
+}
