@@ -2,7 +2,8 @@
 //! resolutions, device memory, and map synthesis times at several sizes.
 //!
 //! `cargo run --release -p swatch-gpu --example gpu_bench -- [--res 256,512] [--iters 20]
-//! [--maps 2048,4096,8192]`; `scripts/gpu_bench_bundle.sh` packs it to run on a machine
+//! [--maps 2048,4096,8192] [--precision f32,f16-forward,f16]` (each precision on the same
+//! problem: its time per iteration and final loss, the f16 paths' effect on the loss); `scripts/gpu_bench_bundle.sh` packs it to run on a machine
 //! without a Rust toolchain. VGG16 with random ImageNet-width filters unless
 //! `SWATCH_VGG_WEIGHTS` names a safetensors file. A software adapter is used only with
 //! `SWATCH_ALLOW_SOFTWARE=1`.
@@ -13,7 +14,9 @@ use std::time::Instant;
 use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
 use swatch_core::prior::init_weights;
 use swatch_core::{Architecture, Material, Tensor};
+use swatch_gpu::ops::conv3x3::Precision;
 use swatch_gpu::synth::{self, SynthOptions};
+use swatch_gpu::vgg::VggOptions;
 use swatch_gpu::{AdapterOptions, DevicePreference, GpuContext, GpuEngine};
 use swatch_optim::engine::{Engine, initial_state};
 use swatch_optim::vgg::{Vgg, VggArch};
@@ -37,6 +40,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut res = vec![256usize, 512];
     let mut iters = 20u32;
     let mut map_sizes = vec![2048usize, 4096, 8192];
+    let mut precisions = vec![Precision::F32];
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -49,6 +53,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .collect::<Result<_, _>>()?
             }
             "--iters" => iters = args.next().ok_or("--iters needs a count")?.parse()?,
+            "--precision" => {
+                precisions = args
+                    .next()
+                    .ok_or("--precision needs a list")?
+                    .split(',')
+                    .map(str::parse)
+                    .collect::<Result<_, _>>()?
+            }
             "--maps" => {
                 map_sizes = args
                     .next()
@@ -79,13 +91,32 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let arch = Architecture::default();
     let n = arch.inputs as usize;
-    for r in res {
+    for (r, precision) in res
+        .iter()
+        .flat_map(|&r| precisions.iter().map(move |&p| (r, p)))
+    {
+        if precision.needs_f16() && !ctx.has_f16() {
+            println!("res {r} {precision:?}: skipped, the adapter has no f16 shaders");
+            continue;
+        }
         let inputs = pattern(n, r, 0.0);
         let target = pattern(3, r, 0.3);
         let state = initial_state(&arch, 0);
         let before = ctx.storage_bytes_allocated();
         let t0 = Instant::now();
-        let mut engine = GpuEngine::new(Arc::clone(&ctx), arch, &inputs, &target, &vgg, state)?;
+        let options = VggOptions {
+            precision,
+            ..VggOptions::default()
+        };
+        let mut engine = GpuEngine::with_options(
+            Arc::clone(&ctx),
+            arch,
+            &inputs,
+            &target,
+            &vgg,
+            state,
+            options,
+        )?;
         let setup = t0.elapsed().as_secs_f64();
         let mut history = Vec::new();
         // One warm-up iteration compiles the remaining pipelines.
@@ -94,14 +125,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let loss = engine.run(iters, &mut history)?;
         let per = t1.elapsed().as_secs_f64() / iters as f64;
         println!(
-            "res {r}: {per:.4} s/iteration over {iters} iterations ({:.1} s for 2000; setup \
+            "res {r} {precision:?}: {per:.4} s/iteration over {iters} iterations ({:.1} s for 2000; setup \
              {setup:.2} s), loss {:.5}, device buffers {:.1} MiB",
             2000.0 * per,
             loss.total,
             (ctx.storage_bytes_allocated() - before) as f64 / (1 << 20) as f64
         );
-        drop(engine);
+        // While the engine's buffers are alive: they are all allocated up front.
         report_memory(&ctx);
+        drop(engine);
     }
     maps(&ctx, &map_sizes)
 }

@@ -77,6 +77,20 @@ impl GpuEngine {
         vgg: &Vgg<f32>,
         state: OptimState,
     ) -> Result<Self, GpuError> {
+        Self::with_options(ctx, arch, inputs, target, vgg, state, VggOptions::default())
+    }
+
+    /// [`GpuEngine::new`] with the texture loss's network run as `options` say (f16
+    /// convolutions, for instance).
+    pub fn with_options(
+        ctx: Arc<GpuContext>,
+        arch: Architecture,
+        inputs: &Tensor<f32>,
+        target: &Tensor<f32>,
+        vgg: &Vgg<f32>,
+        state: OptimState,
+        options: VggOptions,
+    ) -> Result<Self, GpuError> {
         let r = inputs.h;
         if inputs.c != arch.inputs as usize
             || inputs.w != r
@@ -96,7 +110,7 @@ impl GpuEngine {
         check_state(&state, n).map_err(|e| GpuError::Shape(e.to_string()))?;
         let prior = GpuPrior::new(&ctx, &arch, r, r)?;
         let renderer = GpuRenderer::new(&ctx, r)?;
-        let gpu_vgg = GpuVgg::new(&ctx, vgg, VggOptions::default())?;
+        let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?;
         let loss = GpuLoss::new(&ctx, gpu_vgg, target)?;
         let pixels = r * r;
         let me = Self {

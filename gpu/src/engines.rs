@@ -10,6 +10,8 @@ use swatch_core::{Architecture, Tensor};
 use swatch_optim::engine::{CpuEngine, Engine, OptimState};
 use swatch_optim::{GramLoss, LossError, Vgg};
 
+use crate::ops::conv3x3::Precision;
+use crate::vgg::VggOptions;
 use crate::{DevicePreference, GpuContext, GpuEngine, GpuError};
 
 /// Why no engine could be made.
@@ -48,9 +50,24 @@ pub fn device_available(device: DevicePreference) -> bool {
 }
 
 /// The engine for `inputs` (`N × R × R`) against `photo` (`3 × h × w` in [0, 1]) on
-/// `device`, starting from `state`.
+/// `device`, starting from `state`, with the GPU's convolutions in f32.
 pub fn make_engine(
     device: DevicePreference,
+    arch: Architecture,
+    inputs: Tensor<f32>,
+    photo: &Tensor<f32>,
+    vgg: Arc<Vgg<f32>>,
+    state: OptimState,
+) -> Result<Box<dyn Engine>, EngineChoiceError> {
+    make_engine_with(device, Precision::F32, arch, inputs, photo, vgg, state)
+}
+
+/// [`make_engine`] with the GPU engine's convolutions in `precision` (the CPU engine is
+/// always f32). A GPU without f16 arithmetic is an error for `gpu` and takes the CPU
+/// engine for `auto`.
+pub fn make_engine_with(
+    device: DevicePreference,
+    precision: Precision,
     arch: Architecture,
     inputs: Tensor<f32>,
     photo: &Tensor<f32>,
@@ -61,15 +78,19 @@ pub fn make_engine(
         let loss = GramLoss::new(Arc::clone(&vgg), photo)?;
         Ok(Box::new(CpuEngine::new(arch, inputs, loss, state)))
     };
+    let options = VggOptions {
+        precision,
+        ..VggOptions::default()
+    };
+    let gpu = |ctx, state| GpuEngine::with_options(ctx, arch, &inputs, photo, &vgg, state, options);
     match device {
         DevicePreference::Cpu => cpu(inputs, state),
         DevicePreference::Gpu => {
             let ctx = shared_gpu_context().map_err(EngineChoiceError::GpuUnavailable)?;
-            let engine = GpuEngine::new(ctx, arch, &inputs, photo, &vgg, state)?;
-            Ok(Box::new(engine))
+            Ok(Box::new(gpu(ctx, state)?))
         }
         DevicePreference::Auto => match shared_gpu_context() {
-            Ok(ctx) => match GpuEngine::new(ctx, arch, &inputs, photo, &vgg, state.clone()) {
+            Ok(ctx) => match gpu(ctx, state.clone()) {
                 Ok(engine) => Ok(Box::new(engine)),
                 // A GPU that cannot take this capture (memory, limits): the CPU still can.
                 Err(_) => cpu(inputs, state),

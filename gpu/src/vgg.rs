@@ -67,7 +67,7 @@ pub struct GpuVgg {
 impl GpuVgg {
     /// Uploads the filters of `vgg`.
     pub fn new(ctx: &GpuContext, vgg: &Vgg<f32>, options: VggOptions) -> Result<Self, GpuError> {
-        if options.precision == Precision::F16 && !ctx.has_f16() {
+        if options.precision.needs_f16() && !ctx.has_f16() {
             return Err(GpuError::Invalid(
                 "f16 convolutions need an adapter with SHADER_F16".into(),
             ));

@@ -51,6 +51,10 @@ pub struct Args {
     /// Engine: auto (a real GPU if there is one, else the CPU), cpu, or gpu.
     #[arg(long, default_value = "auto", value_parser = ["auto", "cpu", "gpu"])]
     device: String,
+    /// GPU convolution arithmetic: f32, f16, or f16-forward (f16 forward pass, f32
+    /// gradients); needs an adapter with f16 shaders. The CPU engine is always f32.
+    #[arg(long, default_value = "f32", value_parser = swatch_gpu::ops::conv3x3::Precision::NAMES)]
+    gpu_precision: String,
 }
 
 /// Builds the input pattern list: explicit `--patterns`, or the class defaults.
@@ -120,8 +124,10 @@ pub fn run(args: Args) -> Result<()> {
     };
     let vgg = load_vgg(args.weights.as_deref())?;
     let device: DevicePreference = args.device.parse()?;
-    let mut engine = swatch_gpu::engines::make_engine(
+    let precision: swatch_gpu::ops::conv3x3::Precision = args.gpu_precision.parse()?;
+    let mut engine = swatch_gpu::engines::make_engine_with(
         device,
+        precision,
         arch,
         inputs.clone(),
         &photo,

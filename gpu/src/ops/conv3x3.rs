@@ -52,8 +52,37 @@ pub enum Precision {
     #[default]
     F32,
     /// f16 staging and products, each input channel's 9 taps summed in f16, channel sums
-    /// in f32. Needs [`GpuContext::has_f16`]; values beyond ±65504 overflow.
+    /// in f32. Needs [`GpuContext::has_f16`]; values beyond ±65504 overflow, and gradients
+    /// below f16's smallest normal (6e-5) lose precision.
     F16,
+    /// The forward pass as [`Precision::F16`], the input gradients in f32: half of the
+    /// convolution work in f16 without flushing small gradients.
+    F16Forward,
+}
+
+impl Precision {
+    /// The names `f32`, `f16` and `f16-forward`.
+    pub const NAMES: [&'static str; 3] = ["f32", "f16", "f16-forward"];
+
+    /// True when some kernel needs [`GpuContext::has_f16`].
+    pub fn needs_f16(self) -> bool {
+        self != Precision::F32
+    }
+}
+
+impl std::str::FromStr for Precision {
+    type Err = GpuError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "f32" => Ok(Self::F32),
+            "f16" => Ok(Self::F16),
+            "f16-forward" => Ok(Self::F16Forward),
+            other => Err(GpuError::Invalid(format!(
+                "unknown precision {other:?}: expected f32, f16 or f16-forward"
+            ))),
+        }
+    }
 }
 
 #[repr(C)]
@@ -145,7 +174,7 @@ impl GpuConv3x3 {
     ) -> Result<(), GpuError> {
         let kernel = match precision {
             Precision::F32 => &FWD,
-            Precision::F16 => &FWD_F16,
+            Precision::F16 | Precision::F16Forward => &FWD_F16,
         };
         let last = if relu { RELU } else { 0 };
         self.record(ctx, plan, kernel, x, y, None, false, last)
@@ -164,7 +193,7 @@ impl GpuConv3x3 {
         precision: Precision,
     ) -> Result<(), GpuError> {
         let kernel = match precision {
-            Precision::F32 => &BWD,
+            Precision::F32 | Precision::F16Forward => &BWD,
             Precision::F16 => &BWD_F16,
         };
         if let Some(m) = relu_of

@@ -104,3 +104,42 @@ pub fn state_round_trips_and_a_bad_state_is_refused(ctx: Arc<GpuContext>) -> Res
     assert!(gpu.set_state(bad).is_err());
     Ok(())
 }
+
+/// The f16 paths' effect on a 20-step capture: final loss relative to the f32 engine's.
+pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
+    use swatch_gpu::ops::conv3x3::Precision;
+    use swatch_gpu::vgg::VggOptions;
+    if !ctx.has_f16() {
+        println!("skipped: the adapter has no SHADER_F16");
+        return Ok(());
+    }
+    let arch = Architecture::default();
+    let r = 32;
+    let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 5, [8, 16, 16, 16, 16]);
+    let x = inputs(arch.inputs as usize, r, 1);
+    let photo = target(&arch, r);
+    let state = initial_state(&arch, 4);
+    let final_loss = |precision| -> Result<f64, GpuError> {
+        let options = VggOptions {
+            precision,
+            ..VggOptions::default()
+        };
+        let mut e =
+            GpuEngine::with_options(ctx.clone(), arch, &x, &photo, &vgg, state.clone(), options)?;
+        let mut h = Vec::new();
+        Ok(e.run(20, &mut h)
+            .map_err(|e| GpuError::Invalid(e.to_string()))?
+            .total)
+    };
+    let base = final_loss(Precision::F32)?;
+    for (precision, tol) in [(Precision::F16Forward, 0.02), (Precision::F16, 0.05)] {
+        let l = final_loss(precision)?;
+        let rel = (l - base).abs() / base;
+        println!(
+            "  {precision:?}: final loss {l:.6} vs f32 {base:.6} ({:+.2e} relative)",
+            (l - base) / base
+        );
+        assert!(rel < tol, "{precision:?}: final loss {l} vs f32 {base}");
+    }
+    Ok(())
+}

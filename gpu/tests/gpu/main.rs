@@ -230,3 +230,11 @@ fn state_round_trips_and_a_bad_state_is_refused() {
         engine_cases::state_round_trips_and_a_bad_state_is_refused,
     );
 }
+
+#[test]
+fn f16_convolutions_change_the_final_loss_little() {
+    run_engine(
+        "f16_convolutions_change_the_final_loss_little",
+        engine_cases::f16_convolutions_change_the_final_loss_little,
+    );
+}
