@@ -3,7 +3,8 @@
 # toolchain and no package registry: the release `gpu_bench` binary, this machine's Vulkan
 # loader (libvulkan.so.1), scripts/bench_torch.py and a run.sh, into DIR (default
 # target/gpu-bench) and DIR.tar.gz. On the GPU machine: `bash DIR/run.sh` (about 3 minutes:
-# wgpu engine at 256² and 512², device memory, maps at 2048², 4096², 8192², then PyTorch).
+# wgpu engine at 256² and 512² in f32 and f16-forward, device memory, maps at 2048², 4096²,
+# 8192², then PyTorch). RES, ITERS, MAPS and PRECISION override the lists.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target="${CARGO_TARGET_DIR:-$PWD/target}"
@@ -33,11 +34,13 @@ for icd in /usr/share/vulkan/icd.d/nvidia_icd.json /etc/vulkan/icd.d/nvidia_icd.
   if [ -z "${VK_DRIVER_FILES:-}" ] && [ -f "$icd" ]; then export VK_DRIVER_FILES="$icd"; fi
 done
 iters="${ITERS:-50}"
+res="${RES:-256,512}"
 echo "== Swatch, wgpu on Vulkan"
-timeout 200 "$here/gpu_bench" --res 256,512 --iters "$iters" --maps 2048,4096,8192
+timeout 200 "$here/gpu_bench" --res "$res" --iters "$iters" --maps "${MAPS:-2048,4096,8192}" \
+  --precision "${PRECISION:-f32,f16-forward}"
 echo "== PyTorch on the same GPU"
 if python3 -c 'import torch; assert torch.cuda.is_available()' 2>/dev/null; then
-  for r in 256 512; do
+  for r in ${res//,/ }; do
     timeout 60 python3 "$here/bench_torch.py" --res "$r" --iters "$iters" --device cuda
   done
 else
