@@ -751,7 +751,7 @@ components:
         class:
           $ref: '#/components/schemas/MaterialClass'
         patterns:
-          description: Explicit patterns (else the class defaults), as a list or in `--patterns` syntax.
+          description: Explicit patterns, as a list or in `--patterns` syntax; without them, the class defaults fitted to the photo (grain direction, brick courses and joints).
           oneOf:
             - type: string
               maxLength: 16384

@@ -3,8 +3,9 @@
 //!
 //! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
-//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_ONLY` (photos
-//! whose path contains this text), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
+//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
+//! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONLY` (photos
+//! whose path contains one of these comma-separated texts), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
 //! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
 //! data directory's imported VGG16).
@@ -14,7 +15,9 @@ use std::time::Instant;
 
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::{MapSet, synthesize};
-use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::patterns::{
+    ImageInputs, MaterialClass, adapt_to_photo, class_defaults, generate_inputs,
+};
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Architecture, Tensor, export};
 use swatch_optim::capture::{Control, material, optimise};
@@ -66,7 +69,7 @@ fn photos() -> Vec<(String, PathBuf)> {
     }
     out.sort();
     let only = std::env::var("SWATCH_BENCH_ONLY").unwrap_or_default();
-    out.retain(|(_, p)| p.to_string_lossy().contains(&only));
+    out.retain(|(_, p)| only.split(',').any(|o| p.to_string_lossy().contains(o)));
     out
 }
 
@@ -158,7 +161,13 @@ fn quality(vgg: &Vgg<f32>) {
     for (class_name, path) in photos() {
         let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
         let target = load_photo_file(&path, res as u32, &PhotoLimits::default()).expect("photo");
-        let specs = class_defaults(class, 0);
+        let mut specs = class_defaults(class, 0);
+        if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_none() {
+            let (_, changes) = adapt_to_photo(&mut specs, &target);
+            if !changes.is_empty() {
+                println!("  {}: {}", path.display(), changes.join(", "));
+            }
+        }
         let inputs = generate_inputs(&specs, res, &ImageInputs::new()).expect("patterns");
         let arch = Architecture {
             inputs: specs.len() as u16,

@@ -37,6 +37,8 @@ struct Prepared {
 /// What the compute task hands back.
 struct Finished {
     state: OptimState,
+    /// The patterns optimised against: the job's, or the class defaults fitted to the photo.
+    specs: Vec<PatternSpec>,
     arch: Architecture,
     history: Vec<LossRecord>,
     engine: &'static str,
@@ -126,7 +128,7 @@ async fn load_checkpoint(
 fn optimise_blocking(
     inner: &Inner,
     id: swatch_store::JobId,
-    p: Prepared,
+    mut p: Prepared,
     shared: &Shared,
     checkpoints: mpsc::Sender<CheckpointMsg>,
 ) -> Result<Finished, JobError> {
@@ -135,6 +137,13 @@ fn optimise_blocking(
         ImageIoError::Io(_) => JobError::transient(format!("photo: {e}")),
         _ => JobError::permanent(format!("photo: {e}")),
     })?;
+    if p.job.patterns.is_none() {
+        // Deterministic in the photo, so a resumed attempt fits the same patterns.
+        let (_, changes) = patterns::adapt_to_photo(&mut p.specs, &photo);
+        if !changes.is_empty() {
+            tracing::info!(changes = %changes.join(", "), "class defaults fitted to the photo");
+        }
+    }
     let inputs = patterns::generate_inputs(&p.specs, res as usize, &p.images)
         .map_err(|e| JobError::permanent(format!("patterns: {e}")))?;
     let arch = Architecture {
@@ -223,6 +232,7 @@ fn optimise_blocking(
     })?;
     Ok(Finished {
         state: engine.state(),
+        specs: p.specs,
         arch,
         history,
         engine: engine.name(),
@@ -249,7 +259,6 @@ pub fn subsample(history: &[LossRecord], max: usize) -> Vec<LossRecord> {
 pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<Step, JobError> {
     let prepared = prepare(inner, claimed).await?;
     let job = prepared.job.clone();
-    let specs = prepared.specs.clone();
     let shared = Arc::new(Shared::default());
     let (tx, rx) = mpsc::channel(1);
     let task = {
@@ -282,6 +291,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         }
         return Err(JobError::transient("optimisation stopped early"));
     }
+    let specs = finished.specs.clone();
     let material = capture::material(
         finished.arch,
         job.resolution,

@@ -114,7 +114,13 @@ pub fn run(args: Args) -> Result<()> {
     }
     let photo = load_photo_file(&args.photo, args.res, &PhotoLimits::default())
         .with_context(|| format!("loading photo {}", args.photo.display()))?;
-    let (specs, images) = resolve_patterns(args.patterns.as_deref(), &args.class, args.seed)?;
+    let (mut specs, images) = resolve_patterns(args.patterns.as_deref(), &args.class, args.seed)?;
+    if args.patterns.is_none() {
+        let (_, changes) = patterns::adapt_to_photo(&mut specs, &photo);
+        if !changes.is_empty() {
+            println!("class defaults fitted to the photo: {}", changes.join(", "));
+        }
+    }
     let r = args.res as usize;
     let inputs =
         patterns::generate_inputs(&specs, r, &images).context("generating input patterns")?;

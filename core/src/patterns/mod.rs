@@ -12,7 +12,8 @@
 //! so normalisation does not depend on resolution.
 //!
 //! Entry points: [`generate`] (one map), [`generate_inputs`] (the prior's `N × R × R` stack),
-//! [`parse_list`] / [`format_spec`] (the `--patterns` syntax), [`class_defaults`],
+//! [`parse_list`] / [`format_spec`] (the `--patterns` syntax), [`class_defaults`] and
+//! [`adapt_to_photo`] (the defaults turned and counted to match a photo),
 //! [`catalogue`], [`preview_png`], and user images through [`decode_gray`] and [`sha256`].
 //!
 //! # The `--patterns` syntax
@@ -38,6 +39,7 @@
 //! Example: `fbm:octaves=5,seed=3;bricks:rows=8,cols=4,seed=1`. [`format_spec`] writes every
 //! parameter and the seed, and parses back to an equal spec.
 
+mod adapt;
 mod bricks;
 mod catalogue;
 mod cellular;
@@ -53,6 +55,7 @@ mod strokes;
 mod weave;
 mod wood;
 
+pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
 pub use classes::{MaterialClass, class_defaults};
 pub use error::PatternError;
