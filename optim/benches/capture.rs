@@ -4,7 +4,8 @@
 //! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
 //! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
-//! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONLY` (photos
+//! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONE_START` (no choice between
+//! initialisations), `SWATCH_BENCH_ONLY` (photos
 //! whose path contains one of these comma-separated texts), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
 //! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
@@ -20,7 +21,7 @@ use swatch_core::patterns::{
 };
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Architecture, Tensor, export};
-use swatch_optim::capture::{Control, material, optimise};
+use swatch_optim::capture::{Control, Starts, choose_start, material, optimise_into};
 use swatch_optim::engine::{CpuEngine, Engine, initial_state};
 use swatch_optim::metrics::spectrum_distance;
 use swatch_optim::pipeline::render_image;
@@ -178,7 +179,21 @@ fn quality(vgg: &Vgg<f32>) {
         let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
         let mut engine = CpuEngine::new(arch, inputs.clone(), loss, initial_state(&arch, 0));
         let t0 = Instant::now();
-        optimise(&mut engine, iters, 50, |_, _| Control::Continue).expect("optimise");
+        let mut history = Vec::new();
+        let starts = if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
+            Starts {
+                count: 1,
+                ..Starts::default()
+            }
+        } else {
+            Starts::default()
+        };
+        let chosen =
+            choose_start(&mut engine, &arch, 0, iters, starts, &mut history).expect("starts");
+        optimise_into(&mut engine, iters, 50, &mut history, |_, _, _| {
+            Control::Continue
+        })
+        .expect("optimise");
         let per = t0.elapsed().as_secs_f64() / iters as f64;
         let image = render_image(&arch, &engine.state().params, &inputs);
         let fitted = material(arch, res as u32, &engine.state(), specs.clone());
@@ -191,6 +206,9 @@ fn quality(vgg: &Vgg<f32>) {
             path.file_name().unwrap_or_default().to_string_lossy()
         );
         write_preview(&name, &fitted, &inputs, &target);
+        if let Some(k) = chosen {
+            println!("  {name}: start {k} of {}", starts.count);
+        }
         println!(
             "{name:<28} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3}",
             flat_td

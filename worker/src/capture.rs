@@ -181,6 +181,19 @@ fn optimise_blocking(
         }
     }
     let total = u64::from(p.job.iterations);
+    // A fresh capture first tries a few initialisations (a resumed one has already chosen).
+    let chosen = capture::choose_start(
+        engine.as_mut(),
+        &arch,
+        p.job.seed,
+        total,
+        capture::Starts::default(),
+        &mut history,
+    )
+    .map_err(|e| JobError::permanent(format!("optimisation failed: {e}")))?;
+    if let Some(k) = chosen {
+        tracing::info!(start = k, "initialisation chosen");
+    }
     let every = u64::from(inner.config.checkpoint_every);
     let mut last_checkpoint = engine.state().iteration();
     shared.set_progress(Progress {

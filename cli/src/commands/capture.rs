@@ -152,14 +152,40 @@ pub fn run(args: Args) -> Result<()> {
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let started = Instant::now();
-    let history = capture::optimise(engine.as_mut(), args.iters as u64, 10, |p, _| {
-        bar.set_position(p.iteration);
-        bar.set_message(format!(
-            "{:.5} (TD {:.5}, L1 {:.4})",
-            p.loss.total, p.loss.td, p.loss.l1
+    let mut history = Vec::new();
+    let starts = capture::Starts::default();
+    bar.set_message(format!(
+        "trying {} starts for {} iterations each",
+        starts.count, starts.warmup
+    ));
+    let chosen = capture::choose_start(
+        engine.as_mut(),
+        &arch,
+        args.seed,
+        args.iters as u64,
+        starts,
+        &mut history,
+    )?;
+    capture::optimise_into(
+        engine.as_mut(),
+        args.iters as u64,
+        10,
+        &mut history,
+        |p, _, _| {
+            bar.set_position(p.iteration);
+            bar.set_message(format!(
+                "{:.5} (TD {:.5}, L1 {:.4})",
+                p.loss.total, p.loss.td, p.loss.l1
+            ));
+            Control::Continue
+        },
+    )?;
+    if let Some(k) = chosen {
+        bar.println(format!(
+            "start {k} of {} chosen after {} iterations each",
+            starts.count, starts.warmup
         ));
-        Control::Continue
-    })?;
+    }
     bar.finish();
     let seconds = started.elapsed().as_secs_f64();
 
