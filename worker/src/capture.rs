@@ -187,7 +187,7 @@ fn optimise_blocking(
         &arch,
         p.job.seed,
         total,
-        capture::Starts::default(),
+        inner.config.starts,
         &mut history,
     )
     .map_err(|e| JobError::permanent(format!("optimisation failed: {e}")))?;

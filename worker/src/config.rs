@@ -93,6 +93,8 @@ pub struct WorkerConfig {
     /// Threads of this worker's compute pool; `None` shares rayon's global pool. Results are
     /// bit-identical only between runs with the same thread count.
     pub threads: Option<usize>,
+    /// How fresh captures choose their initialisation (several starts, the best goes on).
+    pub starts: swatch_optim::capture::Starts,
 }
 
 /// Default lease.
@@ -125,6 +127,7 @@ impl WorkerConfig {
             poll_interval: DEFAULT_POLL_INTERVAL,
             vgg,
             threads: None,
+            starts: swatch_optim::capture::Starts::default(),
         }
     }
 

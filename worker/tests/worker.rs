@@ -191,7 +191,37 @@ async fn a_small_capture_runs_end_to_end_and_stores_a_decodable_material() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrupted_run() {
+    resumes_bit_identical(None, 10).await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_capture_that_chose_among_starts_resumes_bit_identical_too() {
+    // Three starts of 5 iterations: the winner goes on from iteration 5, so the first
+    // checkpoint (every 10) falls at 15.
+    let starts = capture::Starts {
+        count: 3,
+        warmup: 5,
+        min_total: 30,
+    };
+    resumes_bit_identical(Some(starts), 15).await;
+}
+
+/// Runs one 40-iteration capture uninterrupted and one that dies after its first checkpoint
+/// and is resumed by another worker; both must store the same blob.
+async fn resumes_bit_identical(starts: Option<capture::Starts>, first_checkpoint: u64) {
     let env = env().await;
+    let config = |env: &Env| {
+        let mut c = config(env);
+        if let Some(s) = starts {
+            c.starts = s;
+        }
+        c
+    };
+    let worker = |env: &Env| {
+        let c = config(env);
+        let (store, storage) = (env.store.clone(), env.storage.clone());
+        async move { Worker::with_store(c, store, storage).await.unwrap() }
+    };
     put_photo(&env, "uploads/photo.png").await;
     let reference = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 40)).await;
     let crashed = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 40)).await;
@@ -223,7 +253,7 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
             .unwrap()
             .state
             .iteration(),
-        10
+        first_checkpoint
     );
 
     // A second worker takes it over once the lease has expired, and resumes.
@@ -245,7 +275,7 @@ async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrup
         .await
         .unwrap();
     let b = env.store.get_material(resumed, env.tenant).await.unwrap();
-    assert_eq!(b.metadata["resumed_from"], 10);
+    assert_eq!(b.metadata["resumed_from"], first_checkpoint);
     assert_eq!(b.metadata["attempt"], 2);
     assert_eq!(b.metadata["history"].as_array().unwrap().len(), 40);
     assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);
