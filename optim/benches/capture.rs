@@ -188,8 +188,16 @@ fn quality(vgg: &Vgg<f32>) {
         } else {
             Starts::default()
         };
-        let chosen =
-            choose_start(&mut engine, &arch, 0, iters, starts, &mut history).expect("starts");
+        let chosen = choose_start(
+            &mut engine,
+            &arch,
+            0,
+            iters,
+            starts,
+            &mut history,
+            |_, _| Control::Continue,
+        )
+        .expect("starts");
         optimise_into(&mut engine, iters, 50, &mut history, |_, _, _| {
             Control::Continue
         })

@@ -155,6 +155,10 @@ pub fn start_state(arch: &Architecture, seed: u64, k: u32) -> OptimState {
 /// lowest loss, its records appended to `history`; returns which start won. Nothing happens
 /// (`None`) for short captures or an engine that has already run (a resumed checkpoint).
 /// Deterministic: the same seed picks the same start.
+///
+/// `on_start(k, loss)` hears of each start as it finishes; when it answers [`Control::Stop`]
+/// the engine goes back to the seed's fresh state (so a resumed job makes the same choice)
+/// and `None` is returned.
 pub fn choose_start(
     engine: &mut dyn Engine,
     arch: &Architecture,
@@ -162,6 +166,7 @@ pub fn choose_start(
     total: u64,
     starts: Starts,
     history: &mut Vec<LossRecord>,
+    mut on_start: impl FnMut(u32, f64) -> Control,
 ) -> Result<Option<u32>, EngineError> {
     if engine.state().iteration() != 0
         || starts.count < 2
@@ -179,6 +184,10 @@ pub fn choose_start(
         let better = loss.is_finite() && best.as_ref().is_none_or(|b| loss < b.0);
         if better {
             best = Some((loss, k, engine.state(), records));
+        }
+        if on_start(k, loss) == Control::Stop {
+            engine.set_state(start_state(arch, seed, 0))?;
+            return Ok(None);
         }
     }
     match best {
@@ -322,7 +331,21 @@ mod tests {
                 .unwrap();
             let mut engine = Bowl(start_state(&arch, seed, 0));
             let mut history = Vec::new();
-            let won = choose_start(&mut engine, &arch, seed, 1000, starts, &mut history).unwrap();
+            let mut heard = Vec::new();
+            let won = choose_start(
+                &mut engine,
+                &arch,
+                seed,
+                1000,
+                starts,
+                &mut history,
+                |k, l| {
+                    heard.push((k, l));
+                    Control::Continue
+                },
+            )
+            .unwrap();
+            assert_eq!(heard.iter().map(|h| h.0).collect::<Vec<_>>(), [0, 1, 2, 3]);
             assert_eq!(won, Some(want), "seed {seed}");
             // The winner's state after its warm-up, and only its records.
             let mut alone = Bowl(start_state(&arch, seed, want));
@@ -347,7 +370,10 @@ mod tests {
         let mut engine = Bowl(fresh.clone());
         let mut history = Vec::new();
         assert_eq!(
-            choose_start(&mut engine, &arch, 3, 100, starts, &mut history).unwrap(),
+            choose_start(&mut engine, &arch, 3, 100, starts, &mut history, |_, _| {
+                Control::Continue
+            })
+            .unwrap(),
             None
         );
         assert_eq!(engine.state(), fresh);
@@ -355,10 +381,42 @@ mod tests {
         let resumed = engine.state();
         history.clear();
         assert_eq!(
-            choose_start(&mut engine, &arch, 3, 2000, starts, &mut history).unwrap(),
+            choose_start(&mut engine, &arch, 3, 2000, starts, &mut history, |_, _| {
+                Control::Continue
+            })
+            .unwrap(),
             None
         );
         assert_eq!(engine.state(), resumed);
+        assert!(history.is_empty());
+    }
+
+    #[test]
+    fn a_stop_during_the_choice_leaves_the_fresh_state() {
+        let arch = Architecture::default();
+        let fresh = start_state(&arch, 9, 0);
+        let mut engine = Bowl(fresh.clone());
+        let mut history = Vec::new();
+        let mut seen = 0;
+        let won = choose_start(
+            &mut engine,
+            &arch,
+            9,
+            2000,
+            Starts::default(),
+            &mut history,
+            |_, _| {
+                seen += 1;
+                if seen == 2 {
+                    Control::Stop
+                } else {
+                    Control::Continue
+                }
+            },
+        )
+        .unwrap();
+        assert_eq!((won, seen), (None, 2));
+        assert_eq!(engine.state(), fresh);
         assert!(history.is_empty());
     }
 

@@ -189,6 +189,19 @@ fn optimise_blocking(
         total,
         inner.config.starts,
         &mut history,
+        |_, loss| {
+            shared.set_progress(Progress {
+                iteration: 0,
+                total: p.job.iterations,
+                loss: Some(loss).filter(|l| l.is_finite()),
+                eta_seconds: None,
+            });
+            if shared.stopped().is_some() || inner.shutting_down() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        },
     )
     .map_err(|e| JobError::permanent(format!("optimisation failed: {e}")))?;
     if let Some(k) = chosen {
@@ -204,42 +217,48 @@ fn optimise_blocking(
     });
     let started = Instant::now();
     let report = REPORT_EVERY.min(inner.config.checkpoint_every);
-    capture::optimise_into(
-        engine.as_mut(),
-        total,
-        report,
-        &mut history,
-        |prog, eng, hist| {
-            shared.set_progress(Progress {
-                iteration: prog.iteration as u32,
-                total: p.job.iterations,
-                loss: Some(prog.loss.total).filter(|l| l.is_finite()),
-                eta_seconds: Some(prog.eta.as_secs_f64()).filter(|e| e.is_finite()),
-            });
-            if shared.stopped().is_some() || inner.shutting_down() {
-                return Control::Stop;
-            }
-            if prog.iteration < total && prog.iteration >= last_checkpoint + every {
-                last_checkpoint = prog.iteration;
-                let checkpoint = Checkpoint {
-                    job: id,
-                    state: eng.state(),
-                    history: hist.to_vec(),
-                    seconds: prior_seconds + started.elapsed().as_secs_f64(),
-                };
-                let (reply, answer) = oneshot::channel();
-                if checkpoints
-                    .blocking_send(CheckpointMsg { checkpoint, reply })
-                    .is_err()
-                {
+    // Stopped while choosing: hand back the fresh state, so a resumed job chooses again.
+    let interrupted = shared.stopped().is_some() || inner.shutting_down();
+    let run = if interrupted {
+        Ok(())
+    } else {
+        capture::optimise_into(
+            engine.as_mut(),
+            total,
+            report,
+            &mut history,
+            |prog, eng, hist| {
+                shared.set_progress(Progress {
+                    iteration: prog.iteration as u32,
+                    total: p.job.iterations,
+                    loss: Some(prog.loss.total).filter(|l| l.is_finite()),
+                    eta_seconds: Some(prog.eta.as_secs_f64()).filter(|e| e.is_finite()),
+                });
+                if shared.stopped().is_some() || inner.shutting_down() {
                     return Control::Stop;
                 }
-                return answer.blocking_recv().unwrap_or(Control::Stop);
-            }
-            Control::Continue
-        },
-    )
-    .map_err(|e| match e {
+                if prog.iteration < total && prog.iteration >= last_checkpoint + every {
+                    last_checkpoint = prog.iteration;
+                    let checkpoint = Checkpoint {
+                        job: id,
+                        state: eng.state(),
+                        history: hist.to_vec(),
+                        seconds: prior_seconds + started.elapsed().as_secs_f64(),
+                    };
+                    let (reply, answer) = oneshot::channel();
+                    if checkpoints
+                        .blocking_send(CheckpointMsg { checkpoint, reply })
+                        .is_err()
+                    {
+                        return Control::Stop;
+                    }
+                    return answer.blocking_recv().unwrap_or(Control::Stop);
+                }
+                Control::Continue
+            },
+        )
+    };
+    run.map_err(|e| match e {
         EngineError::StateMismatch { .. } => JobError::transient(e.to_string()),
         _ => JobError::permanent(format!("optimisation failed: {e}")),
     })?;

@@ -165,6 +165,15 @@ pub fn run(args: Args) -> Result<()> {
         args.iters as u64,
         starts,
         &mut history,
+        |k, loss| {
+            bar.set_message(format!(
+                "start {} of {} reached {loss:.5} after {} iterations",
+                k + 1,
+                starts.count,
+                starts.warmup
+            ));
+            Control::Continue
+        },
     )?;
     capture::optimise_into(
         engine.as_mut(),
