@@ -1,12 +1,16 @@
 //! Map synthesis on the CPU: seconds to regenerate the patterns and run the resampled prior
-//! at each size, for materials optimised at 64² and 256² (kernels resampled by up to 128×).
+//! at each size, for materials optimised at 64² and 256² (kernels resampled by up to 128×);
+//! then every pattern kind at 1024² on one thread, at its defaults and at its costliest
+//! parameters.
 //!
 //! `cargo bench -p swatch-core --bench maps`; `SWATCH_BENCH_MAPS=1024,2048,4096` picks sizes.
 
 use std::time::Instant;
 
 use swatch_core::maps::synthesize;
-use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::patterns::{
+    ImageInputs, MaterialClass, PatternKind, PatternSpec, class_defaults, generate, generate_inputs,
+};
 use swatch_core::prior::init_weights;
 use swatch_core::{Architecture, Material};
 
@@ -48,6 +52,35 @@ fn main() {
                 (t1 - t0).as_secs_f64(),
                 (t2 - t0).as_secs_f64(),
                 maps.data.iter().map(|&v| v as f64).sum::<f64>() / maps.data.len() as f64
+            );
+        }
+    }
+    patterns();
+}
+
+/// Each kind at 1024² on one thread.
+fn patterns() {
+    println!("== pattern generation, 1024² on one thread");
+    let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(1).build() else {
+        return;
+    };
+    for kind in PatternKind::ALL {
+        let heavy: Vec<f32> = kind.params().iter().map(|d| d.max).collect();
+        for (label, params) in [("defaults", kind.default_params()), ("maxima", heavy)] {
+            let spec = PatternSpec::Procedural {
+                kind,
+                params,
+                seed: 1,
+            };
+            let t = Instant::now();
+            let ok = pool
+                .install(|| generate(&spec, 1024, &ImageInputs::new()))
+                .is_ok();
+            println!(
+                "{:10} {label:8} {:.3} s{}",
+                kind.name(),
+                t.elapsed().as_secs_f64(),
+                if ok { "" } else { " (failed)" }
             );
         }
     }

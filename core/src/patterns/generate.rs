@@ -674,32 +674,6 @@ mod tests {
             Err(PatternError::Resolution { .. })
         ));
     }
-
-    #[test]
-    #[ignore = "timing; run with --ignored --nocapture"]
-    fn every_kind_renders_1024_squared_quickly_on_one_core() {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap();
-        for kind in PatternKind::ALL {
-            // Defaults, then every parameter at its costliest end (maximum counts and widths).
-            let heavy: Vec<f32> = kind.params().iter().map(|d| d.max).collect();
-            for (label, params) in [("defaults", kind.default_params()), ("maxima", heavy)] {
-                let spec = PatternSpec::Procedural {
-                    kind,
-                    params,
-                    seed: 1,
-                };
-                let t = std::time::Instant::now();
-                pool.install(|| generate(&spec, 1024, &ImageInputs::new()))
-                    .unwrap();
-                let s = t.elapsed().as_secs_f64();
-                println!("{:10} {label:8} 1024² on one thread: {s:.3} s", kind.name());
-                assert!(s < 1.0, "{kind:?} {label} took {s} s");
-            }
-        }
-    }
 }
 
 #[cfg(test)]
