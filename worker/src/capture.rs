@@ -14,7 +14,7 @@ use swatch_store::{CaptureJob, ClaimedJob, JobResult, MaterialInput, ObjectError
 use tokio::sync::{mpsc, oneshot};
 
 use crate::checkpoint::{Checkpoint, MAX_CHECKPOINT_BYTES};
-use crate::engine::{MakeEngineError, Problem, make_engine};
+use crate::engine::{MakeEngineError, Problem, make_engine_with};
 use crate::error::JobError;
 use crate::rendering::fetch_pattern_images;
 use crate::supervise::{CheckpointMsg, Shared, supervise};
@@ -157,14 +157,15 @@ fn optimise_blocking(
         vgg: inner.vgg.clone(),
         state: initial_state(&arch, p.job.seed),
     };
-    let mut engine = make_engine(inner.config.device, problem).map_err(|e| match e {
-        MakeEngineError::Loss(_) => JobError::permanent(e.to_string()),
-        MakeEngineError::GpuUnavailable(_) => JobError::transient(e.to_string()),
-        MakeEngineError::Gpu(swatch_gpu::GpuError::Shape(_) | swatch_gpu::GpuError::Invalid(_)) => {
-            JobError::permanent(e.to_string())
-        }
-        MakeEngineError::Gpu(_) => JobError::transient(e.to_string()),
-    })?;
+    let mut engine = make_engine_with(inner.config.device, inner.config.gpu_precision, problem)
+        .map_err(|e| match e {
+            MakeEngineError::Loss(_) => JobError::permanent(e.to_string()),
+            MakeEngineError::GpuUnavailable(_) => JobError::transient(e.to_string()),
+            MakeEngineError::Gpu(
+                swatch_gpu::GpuError::Shape(_) | swatch_gpu::GpuError::Invalid(_),
+            ) => JobError::permanent(e.to_string()),
+            MakeEngineError::Gpu(_) => JobError::transient(e.to_string()),
+        })?;
     let mut history = Vec::new();
     let mut resumed_from = None;
     let mut prior_seconds = 0.0;

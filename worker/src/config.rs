@@ -95,6 +95,8 @@ pub struct WorkerConfig {
     pub threads: Option<usize>,
     /// How fresh captures choose their initialisation (several starts, the best goes on).
     pub starts: swatch_optim::capture::Starts,
+    /// Arithmetic of the GPU engine's VGG convolutions (f32 by default).
+    pub gpu_precision: swatch_gpu::ops::conv3x3::Precision,
 }
 
 /// Default lease.
@@ -128,6 +130,7 @@ impl WorkerConfig {
             vgg,
             threads: None,
             starts: swatch_optim::capture::Starts::default(),
+            gpu_precision: swatch_gpu::ops::conv3x3::Precision::F32,
         }
     }
 

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use swatch_core::{Architecture, Tensor};
 use swatch_gpu::DevicePreference;
+use swatch_gpu::ops::conv3x3::Precision;
 use swatch_optim::Vgg;
 use swatch_optim::engine::{Engine, OptimState};
 
@@ -45,8 +46,19 @@ pub fn device_available(device: Device) -> bool {
 /// (an error without a real adapter), `auto` the GPU engine where a real adapter exists and
 /// the CPU engine otherwise (software adapters such as lavapipe are never taken).
 pub fn make_engine(device: Device, problem: Problem) -> Result<Box<dyn Engine>, MakeEngineError> {
-    swatch_gpu::engines::make_engine(
+    make_engine_with(device, Precision::F32, problem)
+}
+
+/// [`make_engine`] with the GPU engine's VGG convolutions in `precision` (the CPU engine is
+/// always f32).
+pub fn make_engine_with(
+    device: Device,
+    precision: Precision,
+    problem: Problem,
+) -> Result<Box<dyn Engine>, MakeEngineError> {
+    swatch_gpu::engines::make_engine_with(
         preference(device),
+        precision,
         problem.arch,
         problem.inputs,
         &problem.photo,
@@ -102,6 +114,12 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_cpu_engine_ignores_the_gpu_precision() {
+        let e = make_engine_with(Device::Cpu, Precision::F16, problem()).unwrap();
+        assert_eq!(e.name(), "cpu");
     }
 
     #[test]

@@ -104,7 +104,7 @@ pub use config::{
     DEFAULT_CHECKPOINT_EVERY, DEFAULT_HEARTBEAT, DEFAULT_LEASE, DEFAULT_POLL_INTERVAL, Device,
     MAX_THREADS, VggSource, WorkerConfig, default_worker_id,
 };
-pub use engine::{MakeEngineError, Problem, device_available, make_engine};
+pub use engine::{MakeEngineError, Problem, device_available, make_engine, make_engine_with};
 pub use error::WorkerError;
 pub use rendering::{
     EncodedMap, MAX_MAP_SIZE, MAX_PATTERN_IMAGE_BYTES, MapChoice, MapRequest, PatternImageError,

@@ -23,6 +23,11 @@ struct Args {
     /// Where captures run: auto, cpu or gpu.
     #[arg(long, default_value = "auto", env = "SWATCH_DEVICE")]
     device: Device,
+    /// GPU convolution arithmetic: f32, f16 or f16-forward (needs f16 shaders; the CPU
+    /// engine is always f32).
+    #[arg(long, default_value = "f32", env = "SWATCH_GPU_PRECISION",
+          value_parser = swatch_gpu::ops::conv3x3::Precision::NAMES)]
+    gpu_precision: String,
     /// VGG weights (safetensors); default: the data directory's `weights/vgg16-hed.safetensors`.
     #[arg(long, env = "SWATCH_WEIGHTS")]
     weights: Option<PathBuf>,
@@ -75,6 +80,7 @@ fn config(args: Args) -> Result<WorkerConfig> {
     let mut c = WorkerConfig::new(args.database_url, args.storage, VggSource::File(weights));
     c.worker_id = args.worker_id.unwrap_or_else(default_worker_id);
     c.device = args.device;
+    c.gpu_precision = args.gpu_precision.parse()?;
     c.kinds = args.kinds.iter().map(|k| kind(k)).collect::<Result<_>>()?;
     c.kinds.dedup();
     c.lease = seconds("lease", args.lease)?;
