@@ -63,6 +63,31 @@ impl Problem {
         }
     }
 
+    /// 404 `not-found`.
+    pub fn not_found(detail: impl Into<String>) -> Self {
+        Self::new(StatusCode::NOT_FOUND, "not-found", "Not found", detail)
+    }
+
+    /// 400 `malformed-request`: a body, header or query that cannot be parsed.
+    pub fn malformed(detail: impl Into<String>) -> Self {
+        Self::new(
+            StatusCode::BAD_REQUEST,
+            "malformed-request",
+            "Malformed request",
+            detail,
+        )
+    }
+
+    /// 422 `invalid-parameters`: well-formed values outside what the API accepts.
+    pub fn invalid_parameters(detail: impl Into<String>) -> Self {
+        Self::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-parameters",
+            "Invalid parameters",
+            detail,
+        )
+    }
+
     /// A problem that means no more than its status (`type: about:blank`).
     pub fn plain(status: StatusCode, detail: impl Into<String>) -> Self {
         Self {
@@ -101,12 +126,7 @@ impl Problem {
     /// The answer to a failed store call that the handler has no more specific answer for.
     pub fn store(err: &StoreError) -> Self {
         match err {
-            StoreError::NotFound => Self::new(
-                StatusCode::NOT_FOUND,
-                "not-found",
-                "Not found",
-                "no such resource",
-            ),
+            StoreError::NotFound => Self::not_found("no such resource"),
             StoreError::QueueFull { scope, limit } => Self::queue_full(*scope, *limit),
             StoreError::Invalid(why) => Self::new(
                 StatusCode::UNPROCESSABLE_ENTITY,

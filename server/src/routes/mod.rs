@@ -164,12 +164,7 @@ pub fn router(state: AppState) -> Router {
 }
 
 async fn not_found() -> Problem {
-    Problem::new(
-        StatusCode::NOT_FOUND,
-        "not-found",
-        "Not found",
-        "no such endpoint",
-    )
+    Problem::not_found("no such endpoint")
 }
 
 #[cfg(test)]

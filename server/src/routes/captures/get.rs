@@ -2,7 +2,6 @@
 
 use axum::Json;
 use axum::extract::{Path, State};
-use axum::http::StatusCode;
 use swatch_store::StoreError;
 
 use super::{CaptureView, find};
@@ -25,12 +24,7 @@ impl ShowCaptureError {
     /// The answer.
     pub fn problem(&self) -> Problem {
         match self {
-            Self::NotFound(_) => Problem::new(
-                StatusCode::NOT_FOUND,
-                "not-found",
-                "Not found",
-                self.to_string(),
-            ),
+            Self::NotFound(_) => Problem::not_found(self.to_string()),
             Self::Store(e) => Problem::store(e),
         }
     }

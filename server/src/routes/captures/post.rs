@@ -108,12 +108,7 @@ impl SubmitError {
                 "Unsupported media type",
                 detail,
             ),
-            Self::Malformed(_) => Problem::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-request",
-                "Malformed request",
-                detail,
-            ),
+            Self::Malformed(_) => Problem::malformed(detail),
             Self::TooLarge(_) => Problem::new(
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "too-large",
@@ -136,12 +131,7 @@ impl SubmitError {
                 ImageIoError::Io(err) => Problem::internal(err),
                 _ => unprocessable("invalid-image", "Invalid image"),
             },
-            Self::IdempotencyKey => Problem::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-request",
-                "Malformed request",
-                detail,
-            ),
+            Self::IdempotencyKey => Problem::malformed(detail),
             Self::IdempotencyConflict(_) => {
                 unprocessable("idempotency-conflict", "Idempotency key reused")
             }

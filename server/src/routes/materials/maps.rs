@@ -70,21 +70,9 @@ impl MapError {
         let detail = self.to_string();
         match self {
             Self::Lookup(e) => e.problem(),
-            Self::UnknownMap(_) => {
-                Problem::new(StatusCode::NOT_FOUND, "not-found", "Not found", detail)
-            }
-            Self::Request(_) => Problem::new(
-                StatusCode::UNPROCESSABLE_ENTITY,
-                "invalid-parameters",
-                "Invalid parameters",
-                detail,
-            ),
-            Self::Query(_) => Problem::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-request",
-                "Malformed request",
-                detail,
-            ),
+            Self::UnknownMap(_) => Problem::not_found(detail),
+            Self::Request(_) => Problem::invalid_parameters(detail),
+            Self::Query(_) => Problem::malformed(detail),
             Self::Images(e) if e.is_permanent() => Problem::new(
                 StatusCode::CONFLICT,
                 "missing-pattern-image",

@@ -8,7 +8,6 @@ pub mod post;
 
 use std::collections::BTreeMap;
 
-use axum::http::StatusCode;
 use chrono::{DateTime, Utc};
 use serde::Serialize;
 use swatch_core::{Material, blob as blob_format, patterns};
@@ -144,12 +143,7 @@ impl LookupError {
     /// The answer.
     pub fn problem(&self) -> Problem {
         match self {
-            Self::NotFound(_) => Problem::new(
-                StatusCode::NOT_FOUND,
-                "not-found",
-                "Not found",
-                self.to_string(),
-            ),
+            Self::NotFound(_) => Problem::not_found(self.to_string()),
             Self::Corrupt { .. } => Problem::internal(self),
             Self::Store(e) => Problem::store(e),
         }

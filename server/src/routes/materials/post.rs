@@ -61,12 +61,7 @@ impl ImportError {
                 "Blob too large",
                 detail,
             ),
-            Self::Body(_) => Problem::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-request",
-                "Malformed request",
-                detail,
-            ),
+            Self::Body(_) => Problem::malformed(detail),
             Self::Blob(BlobError::TooLarge) => Problem::new(
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "too-large",

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use axum::extract::rejection::QueryRejection;
 use axum::extract::{Path, Query, State};
-use axum::http::{HeaderMap, StatusCode};
+use axum::http::HeaderMap;
 use axum::response::Response;
 use swatch_core::patterns::{self, PatternKind, PatternSpec};
 
@@ -42,21 +42,9 @@ impl PreviewError {
     pub fn problem(&self) -> Problem {
         let detail = self.to_string();
         match self {
-            Self::UnknownKind(_) => {
-                Problem::new(StatusCode::NOT_FOUND, "not-found", "Not found", detail)
-            }
-            Self::Parameters(_) => Problem::new(
-                StatusCode::UNPROCESSABLE_ENTITY,
-                "invalid-parameters",
-                "Invalid parameters",
-                detail,
-            ),
-            Self::Query(_) => Problem::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-request",
-                "Malformed request",
-                detail,
-            ),
+            Self::UnknownKind(_) => Problem::not_found(detail),
+            Self::Parameters(_) => Problem::invalid_parameters(detail),
+            Self::Query(_) => Problem::malformed(detail),
             Self::Draw(_) => Problem::internal(self),
         }
     }
