@@ -220,29 +220,8 @@ pub fn gray_png(w: u32, h: u32, seed: u8) -> Vec<u8> {
     out.into_inner()
 }
 
-/// A PNG whose header claims `w × h` RGB pixels, with a tiny (bogus) image stream.
-pub fn png_claiming(w: u32, h: u32) -> Vec<u8> {
-    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
-        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
-        let mut body = kind.to_vec();
-        body.extend_from_slice(data);
-        out.extend_from_slice(&body);
-        out.extend_from_slice(&crc32fast::hash(&body).to_be_bytes());
-    }
-    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
-    let mut ihdr = Vec::new();
-    ihdr.extend_from_slice(&w.to_be_bytes());
-    ihdr.extend_from_slice(&h.to_be_bytes());
-    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
-    chunk(&mut out, b"IHDR", &ihdr);
-    chunk(
-        &mut out,
-        b"IDAT",
-        &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01],
-    );
-    chunk(&mut out, b"IEND", &[]);
-    out
-}
+/// A PNG whose header claims `w × h` RGB pixels (shared with the end-to-end harness).
+pub use swatch_e2e::png_claiming;
 
 /// A valid material: the optimiser's seeded initial weights with the stone class defaults.
 pub fn test_material() -> Material {
