@@ -23,6 +23,13 @@
 // layer's input) and writes one output part (channels co_off … co_off + cout_g − 1). With
 // several input parts the host accumulates (ACCUM) over them, adding the bias in the first
 // dispatch and applying ReLU or the mask in the last.
+//
+// Precision. gpu/src/shaders.rs builds two modules from this file, appending the two
+// definitions it leaves out: `stage`, the type of the staged inputs, filters and products,
+// and SPLIT:
+//   f32: stage = f32, SPLIT false: every tap is added straight onto the f32 accumulators.
+//   f16 (`enable f16;` in front): stage = f16, SPLIT true: each input channel's 9 taps are
+//   summed in f16 and then added to the f32 accumulators, so sums over channels stay in f32.
 
 struct Params {
     h: u32,          // rows
@@ -54,8 +61,8 @@ const MASK: u32 = 8u;
 @group(0) @binding(5) var<storage, read_write> y: array<f32>;
 
 // CI × 18 × 18 inputs, then CI × 9 taps × 8 vec4s of output channels.
-var<workgroup> s_in: array<f32, 2592>;
-var<workgroup> s_w: array<vec4<f32>, 576>;
+var<workgroup> s_in: array<stage, 2592>;
+var<workgroup> s_w: array<vec4<stage>, 576>;
 
 // Accumulators: a(2·px + half) holds pixel px's output channels 4·half … 4·half + 3.
 var<private> a0: vec4<f32>;
@@ -66,19 +73,76 @@ var<private> a4: vec4<f32>;
 var<private> a5: vec4<f32>;
 var<private> a6: vec4<f32>;
 var<private> a7: vec4<f32>;
+// One input channel's taps, h(i) going to a(i) (see begin_channel).
+var<private> h0: vec4<stage>;
+var<private> h1: vec4<stage>;
+var<private> h2: vec4<stage>;
+var<private> h3: vec4<stage>;
+var<private> h4: vec4<stage>;
+var<private> h5: vec4<stage>;
+var<private> h6: vec4<stage>;
+var<private> h7: vec4<stage>;
 
 // One filter tap for the 4 pixels, whose inputs under this tap are v0 … v3.
-fn tap4(v0: f32, v1: f32, v2: f32, v3: f32, k: u32) {
+fn tap4(v0: stage, v1: stage, v2: stage, v3: stage, k: u32) {
     let wa = s_w[k];
     let wb = s_w[k + 1u];
-    a0 = fma(vec4<f32>(v0), wa, a0);
-    a1 = fma(vec4<f32>(v0), wb, a1);
-    a2 = fma(vec4<f32>(v1), wa, a2);
-    a3 = fma(vec4<f32>(v1), wb, a3);
-    a4 = fma(vec4<f32>(v2), wa, a4);
-    a5 = fma(vec4<f32>(v2), wb, a5);
-    a6 = fma(vec4<f32>(v3), wa, a6);
-    a7 = fma(vec4<f32>(v3), wb, a7);
+    h0 = fma(vec4<stage>(v0), wa, h0);
+    h1 = fma(vec4<stage>(v0), wb, h1);
+    h2 = fma(vec4<stage>(v1), wa, h2);
+    h3 = fma(vec4<stage>(v1), wb, h3);
+    h4 = fma(vec4<stage>(v2), wa, h4);
+    h5 = fma(vec4<stage>(v2), wb, h5);
+    h6 = fma(vec4<stage>(v3), wa, h6);
+    h7 = fma(vec4<stage>(v3), wb, h7);
+}
+
+// Before an input channel's taps. SPLIT: its sums start from zero. Otherwise h continues
+// a, so the f32 module rounds exactly as accumulating into a directly (the copies compile
+// away; SPLIT is a constant).
+fn begin_channel() {
+    if SPLIT {
+        h0 = vec4<stage>(0.0);
+        h1 = vec4<stage>(0.0);
+        h2 = vec4<stage>(0.0);
+        h3 = vec4<stage>(0.0);
+        h4 = vec4<stage>(0.0);
+        h5 = vec4<stage>(0.0);
+        h6 = vec4<stage>(0.0);
+        h7 = vec4<stage>(0.0);
+    } else {
+        h0 = vec4<stage>(a0);
+        h1 = vec4<stage>(a1);
+        h2 = vec4<stage>(a2);
+        h3 = vec4<stage>(a3);
+        h4 = vec4<stage>(a4);
+        h5 = vec4<stage>(a5);
+        h6 = vec4<stage>(a6);
+        h7 = vec4<stage>(a7);
+    }
+}
+
+// After an input channel's taps: SPLIT adds its sums to a, otherwise a takes h back.
+fn end_channel() {
+    if SPLIT {
+        a0 += vec4<f32>(h0);
+        a1 += vec4<f32>(h1);
+        a2 += vec4<f32>(h2);
+        a3 += vec4<f32>(h3);
+        a4 += vec4<f32>(h4);
+        a5 += vec4<f32>(h5);
+        a6 += vec4<f32>(h6);
+        a7 += vec4<f32>(h7);
+    } else {
+        a0 = vec4<f32>(h0);
+        a1 = vec4<f32>(h1);
+        a2 = vec4<f32>(h2);
+        a3 = vec4<f32>(h3);
+        a4 = vec4<f32>(h4);
+        a5 = vec4<f32>(h5);
+        a6 = vec4<f32>(h6);
+        a7 = vec4<f32>(h7);
+    }
 }
 
 fn weight(row: u32, co: u32, end: u32) -> f32 {
@@ -119,7 +183,7 @@ fn accumulate(wid: vec3<u32>, lid: u32) {
             if gy >= 0 && gy < i32(p.h) && gx >= 0 && gx < i32(p.w) {
                 v = x[(c0 + ci) * hw + u32(gy) * p.w + u32(gx)];
             }
-            s_in[e] = f32(v);
+            s_in[e] = stage(v);
         }
         for (var e = lid; e < nci * 72u; e += WG) {
             let t = e / 8u;
@@ -134,10 +198,11 @@ fn accumulate(wid: vec3<u32>, lid: u32) {
                 weight(row_at, co + 2u, co_end),
                 weight(row_at, co + 3u, co_end),
             );
-            s_w[e] = vec4<f32>(v);
+            s_w[e] = vec4<stage>(v);
         }
         workgroupBarrier();
         for (var ci = 0u; ci < nci; ci++) {
+            begin_channel();
             for (var r = 0u; r < 3u; r++) {
                 let b = ci * HALO2 + (row + r) * HALO + 4u * cg;
                 let v0 = s_in[b];
@@ -151,6 +216,7 @@ fn accumulate(wid: vec3<u32>, lid: u32) {
                 tap4(v1, v2, v3, v4, k + 8u);
                 tap4(v2, v3, v4, v5, k + 16u);
             }
+            end_channel();
         }
     }
 }

@@ -13,7 +13,8 @@
 //
 // K (c × k × k) sits at `at` in the flat weight array and b (c) right after it, as in
 // swatch_core::prior::Layout. The parameter sums are deterministic: one partial per chunk
-// of 4096 pixels of a plane (fixed tree), then reduce_rows (reduce.wgsl).
+// of 4096 pixels of a plane (fixed tree), then reduce_rows (reduce.wgsl). WG, STEPS, CHUNK
+// and tree_sum come from reduce_common.wgsl.
 
 struct Params {
     c: u32,       // channels
@@ -26,10 +27,6 @@ struct Params {
     _pad1: u32,
 }
 
-const WG: u32 = 256u;
-const STEPS: u32 = 16u;
-const CHUNK: u32 = 4096u;
-
 @group(0) @binding(0) var<uniform> p: Params;
 @group(0) @binding(1) var<storage, read> a: array<f32>;
 @group(0) @binding(2) var<storage, read> weights: array<f32>;
@@ -37,8 +34,6 @@ const CHUNK: u32 = 4096u;
 @group(0) @binding(4) var<storage, read> g: array<f32>;
 @group(0) @binding(5) var<storage, read_write> dx: array<f32>;
 @group(0) @binding(6) var<storage, read_write> partials: array<f32>;
-
-var<workgroup> tree: array<f32, 256>;
 
 // (t − r) mod size for t ≥ 0, without negative intermediates; r may exceed size at tiny
 // resolutions, hence the multiple of size added first (as the CPU code does).
@@ -137,15 +132,8 @@ fn depthwise_bwd_params(
             }
         }
     }
-    tree[lid] = acc;
-    workgroupBarrier();
-    for (var s = WG / 2u; s > 0u; s >>= 1u) {
-        if lid < s {
-            tree[lid] += tree[lid + s];
-        }
-        workgroupBarrier();
-    }
+    let sum = tree_sum(lid, acc);
     if lid == 0u {
-        partials[row * p.chunks + chunk] = tree[0];
+        partials[row * p.chunks + chunk] = sum;
     }
 }

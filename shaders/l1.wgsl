@@ -6,7 +6,8 @@
 //
 // The sum is deterministic: l1_fwd leaves one partial per chunk of 4096 values (16 steps per
 // invocation, then a fixed binary tree in workgroup memory) and reduce_rows adds the
-// partials in a fixed order with the factor 1/n. No float atomics.
+// partials in a fixed order with the factor 1/n. No float atomics. WG, STEPS, CHUNK and
+// tree_sum come from reduce_common.wgsl.
 
 struct Params {
     n: u32,      // values compared
@@ -19,17 +20,11 @@ struct Params {
     _pad2: u32,
 }
 
-const WG: u32 = 256u;
-const STEPS: u32 = 16u;
-const CHUNK: u32 = 4096u;
-
 @group(0) @binding(0) var<uniform> p: Params;
 @group(0) @binding(1) var<storage, read> a: array<f32>;
 @group(0) @binding(2) var<storage, read> b: array<f32>;
 @group(0) @binding(3) var<storage, read_write> partials: array<f32>;
 @group(0) @binding(4) var<storage, read_write> grad: array<f32>;
-
-var<workgroup> tree: array<f32, 256>;
 
 // Workgroup `chunk` leaves partials[chunk] = Σ_(i in chunk) |a_i − b_i|.
 @compute @workgroup_size(256)
@@ -46,16 +41,9 @@ fn l1_fwd(
             acc += abs(a[p.a_at + i] - b[p.b_at + i]);
         }
     }
-    tree[lid] = acc;
-    workgroupBarrier();
-    for (var s = WG / 2u; s > 0u; s >>= 1u) {
-        if lid < s {
-            tree[lid] += tree[lid + s];
-        }
-        workgroupBarrier();
-    }
+    let sum = tree_sum(lid, acc);
     if lid == 0u {
-        partials[chunk] = tree[0];
+        partials[chunk] = sum;
     }
 }
 

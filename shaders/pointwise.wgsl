@@ -10,7 +10,8 @@
 // W (cout × cin) sits at `at` in the flat weight array and b (cout) right after it, as in
 // swatch_core::prior::Layout; the parameter gradients are written in the same order.
 // The sums over pixels are deterministic: pointwise_bwd_params leaves one partial per
-// chunk of 4096 pixels (fixed tree, see reduce.wgsl) and reduce_rows adds the partials.
+// chunk of 4096 pixels (fixed tree) and reduce_rows adds the partials. WG, STEPS, CHUNK and
+// tree_sum come from reduce_common.wgsl.
 
 struct Params {
     n: u32,       // pixels
@@ -23,11 +24,6 @@ struct Params {
     _pad2: u32,
 }
 
-const WG: u32 = 256u;
-// Pixels per reduction chunk: 256 threads × 16 steps each.
-const STEPS: u32 = 16u;
-const CHUNK: u32 = 4096u;
-
 @group(0) @binding(0) var<uniform> p: Params;
 @group(0) @binding(1) var<storage, read> x: array<f32>;
 @group(0) @binding(2) var<storage, read> weights: array<f32>;
@@ -35,8 +31,6 @@ const CHUNK: u32 = 4096u;
 @group(0) @binding(4) var<storage, read> g: array<f32>;
 @group(0) @binding(5) var<storage, read_write> dx: array<f32>;
 @group(0) @binding(6) var<storage, read_write> partials: array<f32>;
-
-var<workgroup> tree: array<f32, 256>;
 
 // One thread per output value z[o][q]; the sum runs over i in order, bias first, exactly as
 // the CPU loop does.
@@ -108,15 +102,8 @@ fn pointwise_bwd_params(
             }
         }
     }
-    tree[lid] = acc;
-    workgroupBarrier();
-    for (var s = WG / 2u; s > 0u; s >>= 1u) {
-        if lid < s {
-            tree[lid] += tree[lid + s];
-        }
-        workgroupBarrier();
-    }
+    let sum = tree_sum(lid, acc);
     if lid == 0u {
-        partials[row * p.chunks + chunk] = tree[0];
+        partials[row * p.chunks + chunk] = sum;
     }
 }

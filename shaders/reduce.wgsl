@@ -9,7 +9,8 @@
 // Thread `lid` first adds the partials t = lid, lid + 256, lid + 512, … in that order, then
 // the 256 thread sums are added pairwise in a fixed binary tree (stride 128, 64, …, 1).
 // The order of every addition depends only on `m`, never on timing: no float atomics, the
-// same bits on every run and every GPU that rounds f32 the same way.
+// same bits on every run and every GPU that rounds f32 the same way. WG and tree_sum come
+// from reduce_common.wgsl.
 
 struct Params {
     m: u32,        // partials per row
@@ -22,13 +23,9 @@ struct Params {
     _pad2: u32,
 }
 
-const WG: u32 = 256u;
-
 @group(0) @binding(0) var<uniform> p: Params;
 @group(0) @binding(1) var<storage, read> src: array<f32>;
 @group(0) @binding(2) var<storage, read_write> out: array<f32>;
-
-var<workgroup> tree: array<f32, 256>;
 
 @compute @workgroup_size(256)
 fn reduce_rows(
@@ -44,15 +41,8 @@ fn reduce_rows(
             acc += src[p.src_at + row * p.m + t];
         }
     }
-    tree[lid] = acc;
-    workgroupBarrier();
-    for (var s = WG / 2u; s > 0u; s >>= 1u) {
-        if lid < s {
-            tree[lid] += tree[lid + s];
-        }
-        workgroupBarrier();
-    }
+    let sum = tree_sum(lid, acc);
     if valid && lid == 0u {
-        out[p.out_at + row] = tree[0] * p.scale;
+        out[p.out_at + row] = sum * p.scale;
     }
 }

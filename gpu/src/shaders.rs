@@ -2,11 +2,17 @@
 //!
 //! An op's name names its file and its entry points (`pointwise.wgsl`: `pointwise_fwd`,
 //! `pointwise_bwd`, `pointwise_bwd_params`), so a [`Kernel`] is a shader plus an entry point.
+//!
+//! WGSL has no includes or generics, so a module may be a file with text around it, joined
+//! by `concat!` at compile time: the chunked-reduction shaders get `reduce_common.wgsl`
+//! appended, and `conv3x3.wgsl` becomes two modules through the definitions appended to it,
+//! which pick its staging type (f32, or f16 with `enable f16;` in front).
 
-/// One WGSL source file.
+/// One WGSL module.
 #[derive(Debug)]
 pub struct Shader {
-    /// File name, also the pipeline cache key.
+    /// Its file name (with the variant after it for a file compiled twice), also the
+    /// pipeline cache key.
     pub name: &'static str,
     /// WGSL source.
     pub source: &'static str,
@@ -21,12 +27,24 @@ pub struct Kernel {
     pub entry: &'static str,
 }
 
+/// The text of `shaders/<file>`.
+macro_rules! wgsl {
+    ($file:literal) => {
+        include_str!(concat!("../../shaders/", $file))
+    };
+}
+
 macro_rules! shader {
+    // One file as it is.
     ($(#[$doc:meta])* $konst:ident, $file:literal) => {
+        shader!($(#[$doc])* $konst, $file, wgsl!($file));
+    };
+    // A module joined from pieces: files (`wgsl!`) and literal WGSL, in order.
+    ($(#[$doc:meta])* $konst:ident, $name:literal, $($piece:expr),+) => {
         $(#[$doc])*
         pub const $konst: Shader = Shader {
-            name: $file,
-            source: include_str!(concat!("../../shaders/", $file)),
+            name: $name,
+            source: concat!($($piece),+),
         };
     };
 }
@@ -34,17 +52,23 @@ macro_rules! shader {
 shader!(
     /// Deterministic row sums, the second stage of every parameter-gradient reduction.
     REDUCE,
-    "reduce.wgsl"
+    "reduce.wgsl",
+    wgsl!("reduce.wgsl"),
+    wgsl!("reduce_common.wgsl")
 );
 shader!(
     /// 1×1 convolution forward, input gradient, weight and bias gradient.
     POINTWISE,
-    "pointwise.wgsl"
+    "pointwise.wgsl",
+    wgsl!("pointwise.wgsl"),
+    wgsl!("reduce_common.wgsl")
 );
 shader!(
     /// Circular depth-wise convolution forward, input gradient, kernel and bias gradient.
     DEPTHWISE,
-    "depthwise.wgsl"
+    "depthwise.wgsl",
+    wgsl!("depthwise.wgsl"),
+    wgsl!("reduce_common.wgsl")
 );
 shader!(
     /// LeakyReLU(0.2) forward and backward.
@@ -73,15 +97,23 @@ shader!(
     "separable.wgsl"
 );
 
+// The two precisions of conv3x3.wgsl differ only in the definitions of `stage` and `SPLIT`.
+// They go after the file, so that naga's and wgpu's line numbers are the file's; `enable f16;`
+// must come first and shares the file's first (comment) line.
 shader!(
     /// 3×3 convolution (VGG) forward and input gradient.
     CONV3X3,
-    "conv3x3.wgsl"
+    "conv3x3.wgsl",
+    wgsl!("conv3x3.wgsl"),
+    "\nalias stage = f32;\nconst SPLIT: bool = false;\n"
 );
 shader!(
     /// 3×3 convolution staged and multiplied in f16 (needs `SHADER_F16`).
     CONV3X3_F16,
-    "conv3x3_f16.wgsl"
+    "conv3x3.wgsl (f16)",
+    "enable f16; ",
+    wgsl!("conv3x3.wgsl"),
+    "\nalias stage = f16;\nconst SPLIT: bool = true;\n"
 );
 shader!(
     /// ReLU forward and backward.
@@ -106,7 +138,9 @@ shader!(
 shader!(
     /// Mean absolute difference (L1 and the texture distance) and its gradient.
     L1,
-    "l1.wgsl"
+    "l1.wgsl",
+    wgsl!("l1.wgsl"),
+    wgsl!("reduce_common.wgsl")
 );
 shader!(
     /// VGG input preprocessing and its backward.
@@ -142,6 +176,8 @@ pub const ALL: [&Shader; 17] = [
 
 #[cfg(test)]
 mod tests {
+    use naga::valid::{Capabilities, ValidationFlags, Validator};
+
     use super::*;
 
     fn parse(s: &Shader) -> naga::Module {
@@ -149,23 +185,58 @@ mod tests {
             .unwrap_or_else(|e| panic!("{}: {}", s.name, e.emit_to_string(s.source)))
     }
 
+    fn validate(s: &Shader, caps: Capabilities) -> Result<(), String> {
+        Validator::new(ValidationFlags::all(), caps)
+            .validate(&parse(s))
+            .map(drop)
+            .map_err(|e| e.emit_to_string(s.source))
+    }
+
+    /// The modules as compiled in (pieces joined, headers applied), not the files alone:
+    /// every one validates with no capabilities but f16, which only CONV3X3_F16 needs.
     #[test]
-    fn every_shader_parses_and_validates_without_a_device() {
+    fn every_module_parses_and_validates_without_a_device() {
         for s in ALL {
-            let module = parse(s);
-            naga::valid::Validator::new(
-                naga::valid::ValidationFlags::all(),
-                naga::valid::Capabilities::SHADER_FLOAT16,
-            )
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{}: {}", s.name, e.emit_to_string(s.source)));
+            let caps = if s.name == CONV3X3_F16.name {
+                Capabilities::SHADER_FLOAT16
+            } else {
+                Capabilities::empty()
+            };
+            validate(s, caps).unwrap_or_else(|e| panic!("{}: {e}", s.name));
         }
+    }
+
+    #[test]
+    fn the_f16_convolution_is_f16() {
+        let e = validate(&CONV3X3_F16, Capabilities::empty())
+            .expect_err("the f16 module validated without SHADER_FLOAT16");
+        assert!(e.contains("Using `f16` values requires"), "{e}");
+    }
+
+    /// The host binds and dispatches both precisions alike.
+    #[test]
+    fn the_convolution_precisions_share_entry_points_and_bindings() {
+        let interface = |s: &Shader| {
+            let m = parse(s);
+            let entries: Vec<_> = m
+                .entry_points
+                .iter()
+                .map(|e| (e.name.clone(), e.workgroup_size))
+                .collect();
+            let bindings: Vec<_> = m
+                .global_variables
+                .iter()
+                .filter_map(|(_, v)| Some((v.binding?, v.name.clone(), v.space)))
+                .collect();
+            (entries, bindings)
+        };
+        assert_eq!(interface(&CONV3X3), interface(&CONV3X3_F16));
     }
 
     #[test]
     fn entry_points_are_named_after_their_file() {
         for s in ALL {
-            let op = s.name.trim_end_matches(".wgsl");
+            let op = s.name.split(".wgsl").next().unwrap();
             let module = parse(s);
             assert!(
                 !module.entry_points.is_empty(),
@@ -178,6 +249,23 @@ mod tests {
                     "{}: entry point {} does not start with {op}_",
                     s.name,
                     e.name
+                );
+            }
+        }
+    }
+
+    /// No file in shaders/ is left out, such as a hand-written twin of a generated variant.
+    #[test]
+    fn every_shader_file_is_compiled_in() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shaders");
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "wgsl") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                assert!(
+                    ALL.iter().any(|s| s.source.contains(&text)),
+                    "{} is in no module of shaders::ALL",
+                    path.display()
                 );
             }
         }

@@ -1,4 +1,4 @@
-//! 3×3 convolution, stride 1, zero padding 1 (`conv3x3.wgsl`, `conv3x3_f16.wgsl`), twin of
+//! 3×3 convolution, stride 1, zero padding 1 (`conv3x3.wgsl`, in f32 and f16), twin of
 //! `swatch_optim::cpu::conv3x3`: forward with bias and fused ReLU, and the input gradient
 //! (the network is frozen) with the fused mask of the ReLU that fed the layer.
 //!
@@ -26,11 +26,11 @@ const BWD: Kernel = Kernel {
 };
 const FWD_F16: Kernel = Kernel {
     shader: &CONV3X3_F16,
-    entry: "conv3x3_f16_fwd",
+    entry: "conv3x3_fwd",
 };
 const BWD_F16: Kernel = Kernel {
     shader: &CONV3X3_F16,
-    entry: "conv3x3_f16_bwd",
+    entry: "conv3x3_bwd",
 };
 
 /// Output tile side of a workgroup (must match `TILE` in the shaders).
@@ -236,7 +236,8 @@ impl GpuConv3x3 {
                 y.width()
             )));
         }
-        if std::ptr::eq(kernel.shader, &CONV3X3_F16) {
+        // By name: each use of a `const` may have its own address.
+        if kernel.shader.name == CONV3X3_F16.name {
             if !ctx.has_f16() {
                 return Err(GpuError::Invalid(
                     "the f16 convolution needs an adapter with SHADER_F16".into(),

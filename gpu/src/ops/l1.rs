@@ -6,7 +6,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::reduce;
+use super::reduce::{self, CHUNK};
 use super::{need, u32_of};
 use crate::context::Plan;
 use crate::shaders::{Kernel, L1};
@@ -20,9 +20,6 @@ const BWD: Kernel = Kernel {
     shader: &L1,
     entry: "l1_bwd",
 };
-
-/// Values per first-stage partial (must match `CHUNK` in l1.wgsl).
-const CHUNK: usize = 4096;
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]

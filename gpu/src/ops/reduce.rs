@@ -12,8 +12,8 @@ const ROWS: Kernel = Kernel {
     entry: "reduce_rows",
 };
 
-/// Pixels per first-stage partial in the convolution parameter reductions (must match
-/// `CHUNK` in pointwise.wgsl and depthwise.wgsl).
+/// Values per first-stage partial in the chunked reductions (must match `CHUNK` in
+/// reduce_common.wgsl).
 pub(crate) const CHUNK: usize = 4096;
 
 #[repr(C)]
