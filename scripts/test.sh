@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Runs the whole test suite. Installs what the tests need on a fresh machine: Mesa's software
 # Vulkan (lavapipe) for the shader tests, and the VGG weights for the real-weights tests.
+# Tests whose PostgreSQL, moto_server, Vulkan adapter, weights or photos are missing print
+# `skipped: ...` and pass, unless CI=true or SWATCH_REQUIRE (e.g. `postgres,s3,vulkan,weights,
+# photos`, or `all`) demands them: then they fail (see testkit/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; then
+if command -v apt-get >/dev/null && ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; then
   echo "installing mesa-vulkan-drivers (software Vulkan for shader tests)"
-  (apt-get install -y -qq mesa-vulkan-drivers || { apt-get update -qq && apt-get install -y -qq mesa-vulkan-drivers; }) >/dev/null
+  (apt-get install -y -qq mesa-vulkan-drivers || { apt-get update -qq && apt-get install -y -qq mesa-vulkan-drivers; }) >/dev/null \
+    || echo "warning: mesa-vulkan-drivers did not install; GPU tests without an adapter will skip (fail where vulkan is required)"
 fi
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
 
@@ -18,7 +22,7 @@ weights="$SWATCH_DATA_DIR/weights/vgg16-hed.safetensors"
 cargo test --workspace --no-run
 if [ ! -f "$weights" ]; then
   "${CARGO_TARGET_DIR:-target}/debug/swatch" weights import \
-    || echo "warning: VGG weight import failed; real-weights tests will skip"
+    || echo "warning: VGG weight import failed; real-weights tests will skip (fail where weights are required)"
 fi
 [ -f "$weights" ] && export SWATCH_VGG_WEIGHTS="$weights"
 # The build above made swatch-server and swatch-worker (their own tests need them): the

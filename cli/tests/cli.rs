@@ -16,15 +16,17 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).to_string()
 }
 
-/// The real VGG weights, or `None` (with a printed reason) where they are not installed.
+/// The real VGG weights, or `None` (with a printed reason) where they are not installed; a
+/// failure instead where the weights are demanded (`swatch_testkit`: `CI=true`,
+/// `SWATCH_REQUIRE=weights`).
 fn weights() -> Option<String> {
-    match std::env::var("SWATCH_VGG_WEIGHTS") {
-        Ok(p) if Path::new(&p).exists() => Some(p),
-        _ => {
-            println!("skipped: SWATCH_VGG_WEIGHTS is unset (scripts/test.sh imports the weights)");
-            None
-        }
-    }
+    let why = match std::env::var("SWATCH_VGG_WEIGHTS") {
+        Ok(p) if Path::new(&p).is_file() => return Some(p),
+        Ok(p) => format!("SWATCH_VGG_WEIGHTS={p} is not a file"),
+        Err(_) => "SWATCH_VGG_WEIGHTS is unset (scripts/test.sh imports the weights)".into(),
+    };
+    swatch_testkit::unavailable(swatch_testkit::Need::Weights, why);
+    None
 }
 
 /// A synthetic "flash photo": a bright centre over a striped texture, not square.

@@ -433,22 +433,40 @@ mod tests {
 
     /// With the HED VGG16 and its Gram scale, two different real photos are about 0.004 apart
     /// (SPEC.md); a photo is closer to a shifted crop of itself than to another material.
-    /// Skipped unless `SWATCH_VGG_WEIGHTS` is set and the shared photos are present.
+    /// Skipped unless `SWATCH_VGG_WEIGHTS` names a file and the shared photos (`SWATCH_PHOTOS`,
+    /// default `../shared/photos`) are present; fails instead where either is demanded
+    /// (`swatch_testkit`: `CI=true`, `SWATCH_REQUIRE=weights,photos`).
     #[test]
     fn real_photos_are_a_few_thousandths_apart_with_the_hed_weights() {
-        let Ok(weights) = std::env::var("SWATCH_VGG_WEIGHTS") else {
-            eprintln!(
-                "skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py"
-            );
-            return;
+        use swatch_testkit::{Need, unavailable};
+        let dir = std::env::var_os("SWATCH_PHOTOS")
+            .map(std::path::PathBuf::from)
+            .unwrap_or_else(|| {
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/photos")
+            });
+        let weights = match std::env::var("SWATCH_VGG_WEIGHTS") {
+            Ok(p) if std::path::Path::new(&p).is_file() => Ok(p),
+            Ok(p) => Err(format!("SWATCH_VGG_WEIGHTS={p} is not a file")),
+            Err(_) => Err(
+                "set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py".into(),
+            ),
         };
-        let dir = std::path::Path::new("/work/shared/photos");
-        let (Some(a), Some(b), Some(c)) = (
+        let photos = match (
             photo(&dir.join("stone/granite_floor.jpg"), 256),
             photo(&dir.join("fabric/jeans.jpg"), 256),
             photo(&dir.join("tiles/bricks10.png"), 256),
-        ) else {
-            eprintln!("skipped: photos not found under {}", dir.display());
+        ) {
+            (Some(a), Some(b), Some(c)) => Ok((a, b, c)),
+            _ => Err(format!("photos not found under {}", dir.display())),
+        };
+        // Both are reported, so a demanded one fails whatever the other does.
+        if let Err(why) = &weights {
+            unavailable(Need::Weights, why);
+        }
+        if let Err(why) = &photos {
+            unavailable(Need::Photos, why);
+        }
+        let (Ok(weights), Ok((a, b, c))) = (weights, photos) else {
             return;
         };
         let vgg = std::sync::Arc::new(Vgg::load_safetensors(&weights).expect("weights load"));

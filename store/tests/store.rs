@@ -1,11 +1,13 @@
 //! The store's behaviour, run against SQLite (a temporary file) and PostgreSQL (a fresh database
-//! per test on 127.0.0.1:5432, skipped with a message when unreachable), plus object storage on
-//! local disk and on an S3 endpoint served by `moto_server`.
+//! per test on 127.0.0.1:5432), plus object storage on local disk and on an S3 endpoint served by
+//! `moto_server`. Without PostgreSQL or `moto_server` those tests print `skipped: …` and pass,
+//! or fail where CI demands them (`swatch_testkit`: `CI=true`, `SWATCH_REQUIRE=postgres,s3`).
 
 use std::collections::HashSet;
 use std::time::Duration;
 
 use swatch_store::*;
+use swatch_testkit::Need;
 
 mod harness {
     use std::future::Future;
@@ -13,6 +15,7 @@ mod harness {
 
     use sqlx::{AssertSqlSafe, Connection, Row};
     use swatch_store::{Store, StoreConfig};
+    use swatch_testkit::Need;
 
     /// Which database a test runs on.
     #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -136,11 +139,13 @@ mod harness {
                 let mut conn = match tokio::time::timeout(Duration::from_secs(5), connect).await {
                     Ok(Ok(c)) => c,
                     Ok(Err(e)) => {
-                        println!("skipped: PostgreSQL not reachable at {admin}: {e}");
+                        let why = format!("PostgreSQL not reachable at {admin}: {e}");
+                        swatch_testkit::unavailable(Need::Postgres, why);
                         return;
                     }
                     Err(_) => {
-                        println!("skipped: PostgreSQL not reachable at {admin}: timed out");
+                        let why = format!("PostgreSQL not reachable at {admin}: timed out");
+                        swatch_testkit::unavailable(Need::Postgres, why);
                         return;
                     }
                 };
@@ -1041,7 +1046,8 @@ mod objects {
         let _moto = match child {
             Ok(c) => Moto(c),
             Err(e) => {
-                println!("skipped: cannot start moto_server ({e}); pip install 'moto[server]'");
+                let why = format!("cannot start moto_server ({e}); pip install 'moto[server]'");
+                swatch_testkit::unavailable(Need::S3, why);
                 return;
             }
         };
@@ -1057,7 +1063,8 @@ mod objects {
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
         if !up {
-            println!("skipped: moto_server did not listen on port {port} within 10 s");
+            let why = format!("moto_server did not listen on port {port} within 10 s");
+            swatch_testkit::unavailable(Need::S3, why);
             return;
         }
         let answer = create_bucket(port, "swatch-test").await.unwrap();
@@ -1074,7 +1081,7 @@ mod objects {
         };
         let storage = match ObjectStorage::open_with("s3://swatch-test", &config) {
             Err(ObjectError::S3Disabled) => {
-                println!("skipped: built without the `s3` feature");
+                swatch_testkit::unavailable(Need::S3, "built without the `s3` feature");
                 return;
             }
             other => other.unwrap(),

@@ -21,6 +21,7 @@ use futures_util::StreamExt;
 use reqwest::Client;
 use reqwest::multipart::{Form, Part};
 use sqlx::{AssertSqlSafe, Connection};
+use swatch_testkit::Need;
 use tempfile::TempDir;
 
 /// The workspace root (this crate's parent folder).
@@ -78,17 +79,20 @@ pub fn binaries() -> &'static Binaries {
     }
 }
 
-/// The VGG weights from `SWATCH_VGG_WEIGHTS`, or `None` (with the reason printed) when unset
-/// or missing: tests that need a worker then skip.
+/// The VGG weights from `SWATCH_VGG_WEIGHTS`, or `None` when unset or missing: tests that
+/// need a worker then skip, with the reason printed, or fail where the weights are demanded
+/// ([`swatch_testkit`]: `CI=true`, `SWATCH_REQUIRE=weights`).
 pub fn weights() -> Option<PathBuf> {
     match std::env::var_os("SWATCH_VGG_WEIGHTS").map(PathBuf::from) {
         Some(p) if p.is_file() => Some(p),
         Some(p) => {
-            println!("skipped: SWATCH_VGG_WEIGHTS={} is not a file", p.display());
+            let why = format!("SWATCH_VGG_WEIGHTS={} is not a file", p.display());
+            swatch_testkit::unavailable(Need::Weights, why);
             None
         }
         None => {
-            println!("skipped: SWATCH_VGG_WEIGHTS is unset (run scripts/test.sh)");
+            let why = "SWATCH_VGG_WEIGHTS is unset (run scripts/test.sh)";
+            swatch_testkit::unavailable(Need::Weights, why);
             None
         }
     }
@@ -122,7 +126,9 @@ pub struct Env {
 }
 
 impl Env {
-    /// A new environment, or `None` (reason printed) when PostgreSQL is unreachable.
+    /// A new environment, or `None` (reason printed) when PostgreSQL is unreachable; panics
+    /// instead where PostgreSQL is demanded ([`swatch_testkit`]: `CI=true`,
+    /// `SWATCH_REQUIRE=postgres`).
     pub async fn new(kind: DbKind) -> Option<Env> {
         let dir = tempfile::tempdir().expect("temp dir");
         let storage = dir.path().join("objects");
@@ -139,11 +145,13 @@ impl Env {
                 let mut conn = match tokio::time::timeout(Duration::from_secs(5), connect).await {
                     Ok(Ok(c)) => c,
                     Ok(Err(e)) => {
-                        println!("skipped: PostgreSQL not reachable at {admin}: {e}");
+                        let why = format!("PostgreSQL not reachable at {admin}: {e}");
+                        swatch_testkit::unavailable(Need::Postgres, why);
                         return None;
                     }
                     Err(_) => {
-                        println!("skipped: PostgreSQL not reachable at {admin}: timed out");
+                        let why = format!("PostgreSQL not reachable at {admin}: timed out");
+                        swatch_testkit::unavailable(Need::Postgres, why);
                         return None;
                     }
                 };

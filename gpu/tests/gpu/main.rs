@@ -1,7 +1,8 @@
 //! Every GPU op against its CPU twin in `swatch_core`, at small sizes.
 //!
 //! One context serves the whole binary. Without any adapter the tests print why and pass;
-//! with `SWATCH_REQUIRE_GPU=1` they fail instead, so a machine that should have one (CI with
+//! where Vulkan is demanded (`swatch_testkit`: `CI=true`, `SWATCH_REQUIRE=vulkan`, or the older
+//! `SWATCH_REQUIRE_GPU=1`) they fail instead, so a machine that should have one (CI with
 //! lavapipe) cannot skip silently. Run them with
 //! `WGPU_BACKEND=vulkan cargo test -p swatch-gpu -- --nocapture` to see the adapter and times.
 
@@ -47,12 +48,9 @@ fn context() -> Option<&'static GpuContext> {
         })
         .as_deref();
     if ctx.is_none() {
-        assert!(
-            std::env::var("SWATCH_REQUIRE_GPU").as_deref() != Ok("1"),
-            "SWATCH_REQUIRE_GPU=1 but there is no wgpu adapter"
-        );
-        println!(
-            "skipped: no wgpu adapter (install mesa-vulkan-drivers and set WGPU_BACKEND=vulkan)"
+        swatch_testkit::unavailable(
+            swatch_testkit::Need::Vulkan,
+            "no wgpu adapter (install mesa-vulkan-drivers and set WGPU_BACKEND=vulkan)",
         );
     }
     ctx

@@ -382,17 +382,27 @@ mod tests {
         );
     }
 
+    /// `SWATCH_VGG_WEIGHTS` when it names a file; otherwise `None`, after
+    /// [`swatch_testkit::unavailable`] (a skip, or a failure where the weights are demanded).
+    fn real_weights() -> Option<String> {
+        let why = match std::env::var("SWATCH_VGG_WEIGHTS") {
+            Ok(p) if std::path::Path::new(&p).is_file() => return Some(p),
+            Ok(p) => format!("SWATCH_VGG_WEIGHTS={p} is not a file"),
+            Err(_) => {
+                "set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py".into()
+            }
+        };
+        swatch_testkit::unavailable(swatch_testkit::Need::Weights, why);
+        None
+    }
+
     /// Checks a real converted HED file (`scripts/import_hed_weights.py`) against values read
     /// from `hed_bsds500.weights.h5` with h5py (kernel `[:, :, in, out]`, so torch
-    /// `[out][in][r][s]` is h5 `[r][s][in][out]`). Skipped unless `SWATCH_VGG_WEIGHTS` is set.
+    /// `[out][in][r][s]` is h5 `[r][s][in][out]`). Skipped unless `SWATCH_VGG_WEIGHTS` names
+    /// a file; fails instead where the weights are demanded (`swatch_testkit`).
     #[test]
     fn imported_hed_weights_hold_the_numbers_h5py_reads() {
-        let Ok(path) = std::env::var("SWATCH_VGG_WEIGHTS") else {
-            eprintln!(
-                "skipped: set SWATCH_VGG_WEIGHTS to a file written by scripts/import_hed_weights.py"
-            );
-            return;
-        };
+        let Some(path) = real_weights() else { return };
         let vgg = Vgg::load_safetensors(&path).expect("weights load");
         assert_eq!(vgg.arch(), VggArch::Vgg16);
         assert_eq!(vgg.preprocess(), Preprocess::Caffe);
