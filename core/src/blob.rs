@@ -69,12 +69,11 @@ fn invalid(msg: impl Into<String>) -> BlobError {
     BlobError::Invalid(msg.into())
 }
 
-/// How many parameters `kind` takes, where the pattern module says so.
-// TODO: once `PatternKind::params()` exists, return `Some(kind.params().len())` here.
+/// Checks the architecture's shape: as many inputs as a capture may have patterns, and the
+/// prior's width and kernel within what the format describes.
 fn check_arch(arch: &Architecture) -> Result<(), BlobError> {
-    if !(1..=64).contains(&arch.inputs) {
-        return Err(invalid(format!("inputs {} outside 1..=64", arch.inputs)));
-    }
+    crate::limits::check_pattern_count(arch.inputs as usize)
+        .map_err(|e| invalid(format!("inputs: {e}")))?;
     if !(1..=64).contains(&arch.channels) {
         return Err(invalid(format!(
             "channels {} outside 1..=64",
@@ -91,12 +90,7 @@ fn check_arch(arch: &Architecture) -> Result<(), BlobError> {
 }
 
 fn check_r0(r0: u32) -> Result<(), BlobError> {
-    if !(64..=1024).contains(&r0) || !r0.is_multiple_of(32) {
-        return Err(invalid(format!(
-            "R0 {r0} is not a multiple of 32 in 64..=1024"
-        )));
-    }
-    Ok(())
+    crate::limits::check_resolution(r0).map_err(|e| invalid(format!("R0: {e}")))
 }
 
 fn check_finite(what: &str, v: f32) -> Result<(), BlobError> {
@@ -488,7 +482,7 @@ mod tests {
     #[test]
     fn a_valid_architecture_too_big_for_a_blob_is_refused_by_encode() {
         let arch = Architecture {
-            inputs: 64,
+            inputs: 16,
             channels: 64,
             kernel: 15,
         };
@@ -498,7 +492,7 @@ mod tests {
             weights: vec![0.0; arch.param_count()],
             height_scale: 1.0,
             light_scale: 1.0,
-            patterns: (0..64).map(|i| procedural(1 + i % 11, i as u64)).collect(),
+            patterns: (0..16).map(|i| procedural(1 + i % 11, i as u64)).collect(),
         };
         assert_eq!(encode(&m), Err(BlobError::TooLarge));
     }
@@ -516,7 +510,7 @@ mod tests {
             ("even kernel", Box::new(|m| m.arch.kernel = 4)),
             ("big kernel", Box::new(|m| m.arch.kernel = 17)),
             ("no channels", Box::new(|m| m.arch.channels = 0)),
-            ("many inputs", Box::new(|m| m.arch.inputs = 65)),
+            ("many inputs", Box::new(|m| m.arch.inputs = 17)),
             ("pattern count", Box::new(|m| drop(m.patterns.pop()))),
             ("nan param", Box::new(|m| m.patterns[0] = nan_param())),
             (

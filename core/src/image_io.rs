@@ -41,12 +41,9 @@ pub struct PhotoLimits {
 }
 
 impl Default for PhotoLimits {
+    /// The product's bounds ([`crate::limits`]).
     fn default() -> Self {
-        Self {
-            max_bytes: 20 * 1024 * 1024,
-            max_side: 8192,
-            max_decoded_bytes: 512 * 1024 * 1024,
-        }
+        crate::limits::photo_limits()
     }
 }
 

@@ -2,7 +2,8 @@
 //! or PostgreSQL with embedded migrations; tenants and hashed API keys; the durable job queue
 //! (leases, heartbeats, reclaim, backoff, cancellation, checkpoints, exactly one result);
 //! materials; idempotency keys; the render cache index; and [`ObjectStorage`] for photos,
-//! checkpoints and renders (local folder or S3).
+//! checkpoints and renders (local folder or S3), and loading a material's user pattern images
+//! back from it.
 #![deny(missing_docs)]
 
 mod db;
@@ -12,6 +13,7 @@ mod ids;
 mod keys;
 mod materials;
 mod objects;
+mod pattern_images;
 mod payloads;
 mod queue;
 mod renders;
@@ -24,6 +26,10 @@ pub use ids::{JobId, KeyId, MaterialId, TenantId};
 pub use keys::{pattern_image_key, photo_key, render_key};
 pub use materials::{MAX_MATERIAL_BLOB_BYTES, MAX_METADATA_BYTES, MaterialInput, MaterialRecord};
 pub use objects::{MAX_OBJECT_KEY_LEN, ObjectStorage, S3Config, validate_object_key};
+pub use pattern_images::{
+    MAX_PATTERN_IMAGE_BYTES, PatternImageError, fetch_pattern_images, load_material_images,
+    pattern_image_refs,
+};
 pub use payloads::{CaptureJob, PatternImageRef, RenderJob};
 pub use queue::{
     CancelOutcome, ClaimedJob, CompleteOutcome, FailOutcome, HeartbeatOutcome, Job, JobKind,

@@ -3,9 +3,11 @@
 //! At the optimised resolution R0 this is the prior's forward pass. Above it, the inputs are
 //! regenerated at the new resolution and each depth-wise kernel is resampled (see [`kernel`]);
 //! below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with
-//! a halo, so memory stays bounded at 8192² whatever the kernel size.
+//! a halo, so memory stays bounded at 8192² whatever the kernel size. [`MapRequest`] names one
+//! map at one size in one format, as the API and the render jobs ask for it.
 
 pub mod kernel;
+mod request;
 mod separable;
 mod set;
 
@@ -15,10 +17,14 @@ use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
 pub use kernel::Resampled;
+pub use request::{
+    DEFAULT_SIZE, DrawError, EncodedMap, MapRequest, MapRequestError, Target, content_type, draw,
+    encode, strong_etag,
+};
 pub use set::{MapFormat, MapKind, MapSet};
 
 /// Largest map side we synthesise.
-pub const MAX_SIZE: usize = 8192;
+pub const MAX_SIZE: usize = crate::limits::MAX_MAP_SIZE as usize;
 
 /// Kernels larger than this are applied as separable terms rather than directly.
 const DIRECT_MAX: usize = 11;

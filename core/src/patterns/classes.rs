@@ -53,6 +53,18 @@ impl MaterialClass {
     }
 }
 
+/// A class name that is none of [`MaterialClass::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown class `{0}` (expected one of wood, leather, stone, metal, tiles, fabric)")]
+pub struct UnknownClass(pub String);
+
+impl std::str::FromStr for MaterialClass {
+    type Err = UnknownClass;
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        Self::from_name(name).ok_or_else(|| UnknownClass(name.chars().take(32).collect()))
+    }
+}
+
 /// A spec of `kind` at its defaults with some parameters changed. Names and values are ours
 /// and valid (a test generates every class), so a mismatch would be a bug caught there.
 fn spec(kind: PatternKind, seed: u64, set: &[(&str, f32)]) -> PatternSpec {
@@ -160,6 +172,15 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
 mod tests {
     use super::*;
     use crate::patterns::generate::validate;
+
+    #[test]
+    fn class_names_parse_and_unknown_ones_name_the_known() {
+        for c in MaterialClass::ALL {
+            assert_eq!(c.name().parse::<MaterialClass>(), Ok(c));
+        }
+        let e = "cheese".parse::<MaterialClass>().unwrap_err().to_string();
+        assert!(e.contains("cheese") && e.contains("fabric"), "{e}");
+    }
 
     #[test]
     fn names_round_trip() {

@@ -20,7 +20,7 @@ use crate::Tensor;
 /// Largest side length a map may be generated at.
 pub const MAX_RES: usize = 16384;
 /// Largest number of maps in one input stack.
-pub const MAX_PATTERNS: usize = 16;
+pub const MAX_PATTERNS: usize = crate::limits::MAX_PATTERNS;
 /// Largest side length of a preview PNG.
 pub const MAX_PREVIEW: usize = 4096;
 

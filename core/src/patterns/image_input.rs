@@ -41,6 +41,19 @@ pub fn hex(digest: &[u8; 32]) -> String {
     digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// The digests of the user images `specs` refer to, in order, each once.
+pub fn image_digests(specs: &[super::PatternSpec]) -> Vec<[u8; 32]> {
+    let mut out: Vec<[u8; 32]> = Vec::new();
+    for spec in specs {
+        if let super::PatternSpec::Image { sha256 } = spec
+            && !out.contains(sha256)
+        {
+            out.push(*sha256);
+        }
+    }
+    out
+}
+
 /// Parses 64 hex digits into a digest.
 pub fn parse_hex(s: &str) -> Option<[u8; 32]> {
     let s = s.as_bytes();
@@ -210,6 +223,16 @@ pub(crate) fn resample(img: &GrayImage, res: usize) -> Result<Vec<f32>, PatternE
 mod tests {
     use super::*;
     use image::ImageEncoder;
+
+    #[test]
+    fn image_digests_are_listed_once_each_in_order() {
+        use crate::patterns::{PatternKind, PatternSpec};
+        let img = |b| PatternSpec::Image { sha256: [b; 32] };
+        let noise = PatternSpec::with_defaults(PatternKind::Value, 0);
+        let specs = [img(2), noise, img(1), img(2)];
+        assert_eq!(image_digests(&specs), vec![[2; 32], [1; 32]]);
+        assert!(image_digests(&specs[1..2]).is_empty());
+    }
 
     fn png16(w: u32, h: u32, values: &[u16]) -> Vec<u8> {
         let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_ne_bytes()).collect();

@@ -57,14 +57,15 @@ mod wood;
 
 pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
-pub use classes::{MaterialClass, class_defaults};
+pub use classes::{MaterialClass, UnknownClass, class_defaults};
 pub use error::PatternError;
 pub use generate::{
     MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, preview_png, preview_png_with,
     validate,
 };
 pub use image_input::{
-    GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, parse_hex, sha256,
+    GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, image_digests,
+    parse_hex, sha256,
 };
 pub use parse::{format_list, format_spec, parse_list};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
