@@ -202,6 +202,25 @@ fn bad_inputs_give_clear_errors() {
         stderr(&o)
     );
 
+    // The iteration bound is the product's one (swatch_core::limits), in --help and in the error.
+    let too_many = (swatch_core::limits::MAX_ITERATIONS + 1).to_string();
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--iters",
+        &too_many,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let bound = swatch_core::limits::MAX_ITERATIONS.to_string();
+    assert!(
+        !o.status.success() && stderr(&o).contains(&bound),
+        "{}",
+        stderr(&o)
+    );
+    let help = String::from_utf8_lossy(&swatch(&["capture", "--help"]).stdout).to_string();
+    assert!(help.contains(&format!("1 to {bound}")), "{help}");
+
     let o = swatch(&[
         "capture",
         photo.to_str().unwrap(),

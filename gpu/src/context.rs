@@ -1,13 +1,13 @@
 //! The device, its queue and everything built once per device: the pipeline cache, buffer
 //! helpers, the dispatch helper and the one readback path.
 //!
-//! Adapter choice ([`choose_adapter`], [`DevicePreference`]) is kept apart from the work
+//! Adapter choice ([`choose_adapter`], after the caller's [`Device`]) is kept apart from the work
 //! ([`GpuContext::from_adapter`]), so tests and tools can hand in an adapter of their own.
 
 use std::collections::HashMap;
-use std::str::FromStr;
 use std::sync::{Arc, Mutex, PoisonError};
 
+use swatch_optim::engine::Device;
 use wgpu::util::DeviceExt;
 
 use crate::error::GpuError;
@@ -17,36 +17,11 @@ use crate::shaders::Kernel;
 /// `maxComputeInvocationsPerWorkgroup`). Reductions rely on it: their tree has this width.
 pub(crate) const WORKGROUP: u32 = 256;
 
-/// Which engine the caller wants.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum DevicePreference {
-    /// A real GPU if there is one; otherwise no context, and the caller uses the CPU engine.
-    #[default]
-    Auto,
-    /// No GPU context at all: the caller uses the CPU engine.
-    Cpu,
-    /// A real GPU, or an error.
-    Gpu,
-}
-
-impl FromStr for DevicePreference {
-    type Err = GpuError;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "auto" => Ok(Self::Auto),
-            "cpu" => Ok(Self::Cpu),
-            "gpu" => Ok(Self::Gpu),
-            _ => Err(GpuError::BadPreference(s.chars().take(32).collect())),
-        }
-    }
-}
-
 /// How to pick an adapter.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct AdapterOptions {
     /// What the caller asked for.
-    pub preference: DevicePreference,
+    pub preference: Device,
     /// Accept a software adapter (llvmpipe, lavapipe, WARP) when no real GPU exists. Only
     /// tests should: such an adapter runs slower than the CPU engine.
     pub allow_software: bool,
@@ -128,6 +103,9 @@ pub struct GpuContext {
     error: Arc<Mutex<Option<String>>>,
     /// Bytes of storage arrays created so far (for memory reports).
     storage_bytes: std::sync::atomic::AtomicU64,
+    /// Read-backs still to fail on purpose (tests of the callers' error paths).
+    #[cfg(feature = "fault-injection")]
+    failing_reads: std::sync::atomic::AtomicU32,
 }
 
 impl std::fmt::Debug for GpuContext {
@@ -140,10 +118,10 @@ impl std::fmt::Debug for GpuContext {
 }
 
 impl GpuContext {
-    /// A context on a real GPU as `preference` asks: `Ok(None)` for [`DevicePreference::Cpu`]
-    /// and for [`DevicePreference::Auto`] without a GPU, [`GpuError::NoAdapter`] for
-    /// [`DevicePreference::Gpu`] without one. Software adapters are never used.
-    pub fn new(preference: DevicePreference) -> Result<Option<Self>, GpuError> {
+    /// A context on a real GPU as `preference` asks: `Ok(None)` for [`Device::Cpu`]
+    /// and for [`Device::Auto`] without a GPU, [`GpuError::NoAdapter`] for
+    /// [`Device::Gpu`] without one. Software adapters are never used.
+    pub fn new(preference: Device) -> Result<Option<Self>, GpuError> {
         Self::with_options(AdapterOptions {
             preference,
             allow_software: false,
@@ -153,14 +131,14 @@ impl GpuContext {
     /// A context for tests: a real GPU, else a software adapter, else `Ok(None)`.
     pub fn new_for_tests() -> Result<Option<Self>, GpuError> {
         Self::with_options(AdapterOptions {
-            preference: DevicePreference::Auto,
+            preference: Device::Auto,
             allow_software: true,
         })
     }
 
     /// A context chosen by `options`; backends follow `WGPU_BACKEND` when it is set.
     pub fn with_options(options: AdapterOptions) -> Result<Option<Self>, GpuError> {
-        if options.preference == DevicePreference::Cpu {
+        if options.preference == Device::Cpu {
             return Ok(None);
         }
         let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
@@ -170,7 +148,7 @@ impl GpuContext {
         let kinds: Vec<_> = adapters.iter().map(|a| a.get_info().device_type).collect();
         match choose_adapter(&kinds, options.allow_software) {
             Some(i) => Self::from_adapter(&adapters[i]).map(Some),
-            None if options.preference == DevicePreference::Gpu => Err(GpuError::NoAdapter {
+            None if options.preference == Device::Gpu => Err(GpuError::NoAdapter {
                 seen: adapters
                     .iter()
                     .map(|a| {
@@ -213,6 +191,8 @@ impl GpuContext {
             pipelines: Mutex::new(HashMap::new()),
             error,
             storage_bytes: std::sync::atomic::AtomicU64::new(0),
+            #[cfg(feature = "fault-injection")]
+            failing_reads: std::sync::atomic::AtomicU32::new(0),
         })
     }
 
@@ -345,6 +325,17 @@ impl GpuContext {
 
     /// Reads `array` back to the host, waiting for all submitted work: the one readback path.
     pub fn read(&self, array: &GpuArray) -> Result<Vec<f32>, GpuError> {
+        #[cfg(feature = "fault-injection")]
+        {
+            use std::sync::atomic::Ordering;
+            let failing = &self.failing_reads;
+            if failing
+                .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| n.checked_sub(1))
+                .is_ok()
+            {
+                return Err(GpuError::Readback("injected read-back failure".into()));
+            }
+        }
         let bytes = array.byte_len().max(4);
         let staging = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
@@ -374,6 +365,14 @@ impl GpuContext {
         staging.unmap();
         self.take_error()?;
         Ok(out.into_iter().take(array.len).collect())
+    }
+
+    /// Makes the next `n` read-backs fail with [`GpuError::Readback`], as a lost device
+    /// would (tests of the callers' error paths; only with the `fault-injection` feature).
+    #[cfg(feature = "fault-injection")]
+    pub fn fail_next_reads(&self, n: u32) {
+        self.failing_reads
+            .store(n, std::sync::atomic::Ordering::SeqCst);
     }
 
     /// Waits until all submitted work is done.
@@ -625,23 +624,6 @@ mod tests {
     }
 
     #[test]
-    fn preferences_parse_case_insensitively_and_reject_anything_else() {
-        assert_eq!(
-            "GPU".parse::<DevicePreference>().ok(),
-            Some(DevicePreference::Gpu)
-        );
-        assert_eq!(
-            " auto ".parse::<DevicePreference>().ok(),
-            Some(DevicePreference::Auto)
-        );
-        assert_eq!(
-            "cpu".parse::<DevicePreference>().ok(),
-            Some(DevicePreference::Cpu)
-        );
-        assert!("cuda".parse::<DevicePreference>().is_err());
-    }
-
-    #[test]
     fn workgroups_fold_into_two_dimensions_only_past_the_limit() {
         assert_eq!(fold_groups(0, 8), Some([1, 1, 1]));
         assert_eq!(fold_groups(8, 8), Some([8, 1, 1]));
@@ -652,6 +634,6 @@ mod tests {
 
     #[test]
     fn the_cpu_preference_opens_no_device() {
-        assert!(matches!(GpuContext::new(DevicePreference::Cpu), Ok(None)));
+        assert!(matches!(GpuContext::new(Device::Cpu), Ok(None)));
     }
 }

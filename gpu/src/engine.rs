@@ -39,8 +39,6 @@ pub struct GpuEngine {
     scalars: ScalarsAt,
     config: AdamConfig,
     step: u64,
-    /// The state last set or read, returned by [`Engine::state`] if a readback fails.
-    fallback: OptimState,
 }
 
 impl std::fmt::Debug for GpuEngine {
@@ -107,7 +105,9 @@ impl GpuEngine {
         }
         let weights = Layout::new(&arch).len();
         let n = weights + 2;
-        check_state(&state, n).map_err(|e| GpuError::Shape(e.to_string()))?;
+        state
+            .check_len(n)
+            .map_err(|e| GpuError::Shape(e.to_string()))?;
         let prior = GpuPrior::new(&ctx, &arch, r, r)?;
         let renderer = GpuRenderer::new(&ctx, r)?;
         let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?;
@@ -128,7 +128,6 @@ impl GpuEngine {
             },
             config: state.adam.config,
             step: state.adam.step,
-            fallback: state,
             ctx,
             r,
             prior,
@@ -198,14 +197,6 @@ impl GpuEngine {
     }
 }
 
-fn check_state(state: &OptimState, want: usize) -> Result<(), EngineError> {
-    let got = state.params.len();
-    if got != want || state.adam.m.len() != want || state.adam.v.len() != want {
-        return Err(EngineError::StateMismatch { want, got });
-    }
-    Ok(())
-}
-
 impl Engine for GpuEngine {
     fn name(&self) -> &'static str {
         "gpu"
@@ -247,12 +238,16 @@ impl Engine for GpuEngine {
         Ok(terms)
     }
 
-    fn state(&self) -> OptimState {
-        self.download().unwrap_or_else(|_| self.fallback.clone())
+    fn iteration(&self) -> u64 {
+        self.step
+    }
+
+    fn state(&self) -> Result<OptimState, EngineError> {
+        self.download().map_err(device_error)
     }
 
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError> {
-        check_state(&state, self.params.len())?;
+        state.check_len(self.params.len())?;
         let ctx = &self.ctx;
         ctx.write(&self.params, &state.params)
             .map_err(device_error)?;
@@ -260,7 +255,6 @@ impl Engine for GpuEngine {
         ctx.write(&self.v, &state.adam.v).map_err(device_error)?;
         self.config = state.adam.config;
         self.step = state.adam.step;
-        self.fallback = state;
         Ok(())
     }
 }

@@ -1,39 +1,25 @@
-//! The one place where a capture's engine is chosen, shared by the worker and the CLI.
+//! The one place where a capture's engine and a map synthesis's device are chosen, shared by
+//! the worker and the CLI.
 //!
-//! `auto` takes the GPU engine when a real GPU adapter exists (never a software one such as
-//! llvmpipe/lavapipe) and the CPU engine otherwise; `gpu` makes the absence an error; `cpu`
-//! never opens a device. The GPU context is opened once per process and shared.
+//! `auto` takes the GPU when a real adapter exists (never a software one such as
+//! llvmpipe/lavapipe) and the CPU otherwise; `gpu` makes the absence an error; `cpu` never
+//! opens a device. The GPU context is opened once per process and shared.
 
 use std::sync::{Arc, OnceLock};
 
-use swatch_core::{Architecture, Tensor};
-use swatch_optim::engine::{CpuEngine, Engine, OptimState};
-use swatch_optim::{GramLoss, LossError, Vgg};
+use swatch_core::Tensor;
+use swatch_optim::engine::{CpuEngine, Device, Engine, EngineError, EngineMaker, Problem};
 
 use crate::ops::conv3x3::Precision;
 use crate::vgg::VggOptions;
-use crate::{DevicePreference, GpuContext, GpuEngine, GpuError};
-
-/// Why no engine could be made.
-#[derive(Debug, thiserror::Error)]
-pub enum EngineChoiceError {
-    /// `gpu` was asked for and no real GPU adapter could be opened.
-    #[error("GPU engine not available: {0}")]
-    GpuUnavailable(String),
-    /// The GPU engine could not be set up on the adapter.
-    #[error("cannot set up the GPU engine: {0}")]
-    Gpu(#[from] GpuError),
-    /// The loss could not be prepared against the photo.
-    #[error("cannot prepare the loss: {0}")]
-    Loss(#[from] LossError),
-}
+use crate::{GpuContext, GpuEngine, GpuError};
 
 static CONTEXT: OnceLock<Result<Arc<GpuContext>, String>> = OnceLock::new();
 
 /// The process's context on a real GPU, opened on first use, or why there is none.
 pub fn shared_gpu_context() -> Result<Arc<GpuContext>, String> {
     CONTEXT
-        .get_or_init(|| match GpuContext::new(DevicePreference::Gpu) {
+        .get_or_init(|| match GpuContext::new(Device::Gpu) {
             Ok(Some(ctx)) => Ok(Arc::new(ctx)),
             Ok(None) => Err("no GPU adapter found".into()),
             Err(e) => Err(e.to_string()),
@@ -41,62 +27,72 @@ pub fn shared_gpu_context() -> Result<Arc<GpuContext>, String> {
         .clone()
 }
 
-/// True when captures can run on `device` here (`gpu` needs a real adapter).
-pub fn device_available(device: DevicePreference) -> bool {
+/// True when work can run on `device` here (`gpu` needs a real adapter).
+pub fn device_available(device: Device) -> bool {
     match device {
-        DevicePreference::Auto | DevicePreference::Cpu => true,
-        DevicePreference::Gpu => shared_gpu_context().is_ok(),
+        Device::Auto | Device::Cpu => true,
+        Device::Gpu => shared_gpu_context().is_ok(),
     }
 }
 
-/// The engine for `inputs` (`N × R × R`) against `photo` (`3 × h × w` in [0, 1]) on
-/// `device`, starting from `state`, with the GPU's convolutions in f32.
-pub fn make_engine(
-    device: DevicePreference,
-    arch: Architecture,
-    inputs: Tensor<f32>,
-    photo: &Tensor<f32>,
-    vgg: Arc<Vgg<f32>>,
-    state: OptimState,
-) -> Result<Box<dyn Engine>, EngineChoiceError> {
-    make_engine_with(device, Precision::F32, arch, inputs, photo, vgg, state)
+impl From<GpuError> for EngineError {
+    /// Shapes and sizes the GPU cannot take are the problem's fault; the rest is the device's.
+    fn from(e: GpuError) -> Self {
+        match e {
+            GpuError::Shape(_) | GpuError::Invalid(_) => EngineError::Invalid(e.to_string()),
+            _ => EngineError::Device(e.to_string()),
+        }
+    }
 }
 
-/// [`make_engine`] with the GPU engine's convolutions in `precision` (the CPU engine is
-/// always f32). A GPU without f16 arithmetic is an error for `gpu` and takes the CPU
-/// engine for `auto`.
-pub fn make_engine_with(
-    device: DevicePreference,
-    precision: Precision,
-    arch: Architecture,
-    inputs: Tensor<f32>,
-    photo: &Tensor<f32>,
-    vgg: Arc<Vgg<f32>>,
-    state: OptimState,
-) -> Result<Box<dyn Engine>, EngineChoiceError> {
-    let cpu = |inputs, state| -> Result<Box<dyn Engine>, EngineChoiceError> {
-        let loss = GramLoss::new(Arc::clone(&vgg), photo)?;
-        Ok(Box::new(CpuEngine::new(arch, inputs, loss, state)))
-    };
-    let options = VggOptions {
-        precision,
-        ..VggOptions::default()
-    };
-    let gpu = |ctx, state| GpuEngine::with_options(ctx, arch, &inputs, photo, &vgg, state, options);
-    match device {
-        DevicePreference::Cpu => cpu(inputs, state),
-        DevicePreference::Gpu => {
-            let ctx = shared_gpu_context().map_err(EngineChoiceError::GpuUnavailable)?;
-            Ok(Box::new(gpu(ctx, state)?))
-        }
-        DevicePreference::Auto => match shared_gpu_context() {
-            Ok(ctx) => match gpu(ctx, state.clone()) {
-                Ok(engine) => Ok(Box::new(engine)),
-                // A GPU that cannot take this capture (memory, limits): the CPU still can.
-                Err(_) => cpu(inputs, state),
+/// The engine a device choice gives: [`EngineChoice::make`] is the only way the CLI and the
+/// worker make one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct EngineChoice {
+    /// Where to run.
+    pub device: Device,
+    /// The GPU engine's VGG convolution arithmetic (the CPU engine is always f32).
+    pub precision: Precision,
+}
+
+impl EngineMaker for EngineChoice {
+    /// `cpu` gives the CPU engine, `gpu` the GPU engine (an error without a real adapter or
+    /// when the adapter cannot take the problem), `auto` the GPU engine where it can and the
+    /// CPU engine otherwise.
+    fn make(&self, problem: Problem) -> Result<Box<dyn Engine>, EngineError> {
+        let options = VggOptions {
+            precision: self.precision,
+            ..VggOptions::default()
+        };
+        let gpu = |ctx, p: &Problem| {
+            GpuEngine::with_options(
+                ctx,
+                p.arch,
+                &p.inputs,
+                &p.photo,
+                &p.vgg,
+                p.state.clone(),
+                options,
+            )
+        };
+        let cpu = |p: Problem| -> Result<Box<dyn Engine>, EngineError> {
+            Ok(Box::new(CpuEngine::for_problem(p)?))
+        };
+        match self.device {
+            Device::Cpu => cpu(problem),
+            Device::Gpu => {
+                let ctx = shared_gpu_context().map_err(EngineError::Unavailable)?;
+                Ok(Box::new(gpu(ctx, &problem)?))
+            }
+            Device::Auto => match shared_gpu_context() {
+                Ok(ctx) => match gpu(ctx, &problem) {
+                    Ok(engine) => Ok(Box::new(engine)),
+                    // A GPU that cannot take this capture (memory, limits, no f16): the CPU can.
+                    Err(_) => cpu(problem),
+                },
+                Err(_) => cpu(problem),
             },
-            Err(_) => cpu(inputs, state),
-        },
+        }
     }
 }
 
@@ -117,7 +113,7 @@ pub enum MapsChoiceError {
 /// The material's 5 maps at `size` on `device`: the GPU when asked or, for `auto`, when a
 /// real one exists (falling back to the CPU if the device fails); the CPU otherwise.
 pub fn maps_at(
-    device: DevicePreference,
+    device: Device,
     material: &swatch_core::Material,
     size: usize,
     images: &swatch_core::patterns::ImageInputs,
@@ -126,12 +122,12 @@ pub fn maps_at(
         crate::synth::maps_at(&ctx, material, size, images, Default::default())
     };
     match device {
-        DevicePreference::Cpu => Ok(swatch_core::maps::maps_at(material, size, images)?),
-        DevicePreference::Gpu => {
+        Device::Cpu => Ok(swatch_core::maps::maps_at(material, size, images)?),
+        Device::Gpu => {
             let ctx = shared_gpu_context().map_err(MapsChoiceError::GpuUnavailable)?;
             Ok(gpu(ctx)?)
         }
-        DevicePreference::Auto => match shared_gpu_context().map(gpu) {
+        Device::Auto => match shared_gpu_context().map(gpu) {
             Ok(Ok(maps)) => Ok(maps),
             // Bad sizes and patterns are the caller's error on either engine.
             Ok(Err(
@@ -142,4 +138,26 @@ pub fn maps_at(
             }
         },
     }
+}
+
+/// Why a map could not be drawn on a device.
+#[derive(Debug, thiserror::Error)]
+pub enum DrawOnError {
+    /// The maps could not be synthesised.
+    #[error(transparent)]
+    Maps(#[from] MapsChoiceError),
+    /// The image could not be encoded.
+    #[error(transparent)]
+    Export(#[from] swatch_core::export::ExportError),
+}
+
+/// [`swatch_core::maps::draw`] with the synthesis on `device` (render jobs: large sizes).
+pub fn draw_on(
+    device: Device,
+    material: &swatch_core::Material,
+    images: &swatch_core::patterns::ImageInputs,
+    request: &swatch_core::maps::MapRequest,
+) -> Result<swatch_core::maps::EncodedMap, DrawOnError> {
+    let maps = maps_at(device, material, request.size as usize, images)?;
+    Ok(swatch_core::maps::encode(material, &maps, request)?)
 }

@@ -9,9 +9,6 @@ pub enum GpuError {
         /// The adapters that were seen and passed over, for the message.
         seen: String,
     },
-    /// A device preference that is not `auto`, `cpu` or `gpu`.
-    #[error("unknown device preference {0:?} (expected auto, cpu or gpu)")]
-    BadPreference(String),
     /// The adapter refused to open a device.
     #[error("could not open the GPU device: {0}")]
     RequestDevice(#[from] wgpu::RequestDeviceError),

@@ -6,8 +6,8 @@
 //!
 //! * [`GpuContext`] is built once per device: instance, adapter, device, queue, a pipeline
 //!   cache keyed by shader and entry point, buffer helpers and the one readback path.
-//!   Adapter choice ([`DevicePreference`], [`choose_adapter`]) is separate from the work:
-//!   [`DevicePreference::Auto`] takes a real GPU and otherwise gives no context, so the
+//!   Adapter choice ([`Device`], [`choose_adapter`]) is separate from the work:
+//!   [`Device::Auto`] takes a real GPU and otherwise gives no context, so the
 //!   caller falls back to the CPU engine; a software adapter (llvmpipe, lavapipe) is used
 //!   only when asked for ([`GpuContext::new_for_tests`]).
 //! * [`ops`] holds one Rust driver per op, each recording dispatches into a
@@ -24,9 +24,9 @@
 //! same on every run.
 //!
 //! ```no_run
-//! use swatch_gpu::{DevicePreference, GpuContext};
+//! use swatch_gpu::{Device, GpuContext};
 //! # fn main() -> Result<(), swatch_gpu::GpuError> {
-//! match GpuContext::new(DevicePreference::Auto)? {
+//! match GpuContext::new(Device::Auto)? {
 //!     Some(ctx) => {
 //!         let x = ctx.upload(&[-1.0, 2.0])?;
 //!         let mut enc = ctx.encoder();
@@ -51,10 +51,10 @@ pub mod shaders;
 pub mod synth;
 pub mod vgg;
 
-pub use context::{
-    AdapterOptions, DevicePreference, Dispatch, GpuArray, GpuContext, Plan, choose_adapter,
-};
+pub use context::{AdapterOptions, Dispatch, GpuArray, GpuContext, Plan, choose_adapter};
 pub use engine::GpuEngine;
 pub use error::GpuError;
 pub use maps::{GpuMaps, Part, channels_per_part};
+/// The device choice every engine and map synthesis takes (defined with the engines).
+pub use swatch_optim::engine::Device;
 pub use wgpu;

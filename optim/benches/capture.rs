@@ -14,15 +14,15 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use std::sync::Arc;
+
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::{MapSet, synthesize};
-use swatch_core::patterns::{
-    ImageInputs, MaterialClass, adapt_to_photo, class_defaults, generate_inputs,
-};
+use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Architecture, Tensor, export};
-use swatch_optim::capture::{Control, Starts, choose_start, material, optimise_into};
-use swatch_optim::engine::{CpuEngine, Engine, initial_state};
+use swatch_optim::capture::{CaptureSpec, Control, PhotoSource, Progress, Watch, prepare, run};
+use swatch_optim::engine::{CpuEngine, CpuMaker, Engine, initial_state};
 use swatch_optim::metrics::spectrum_distance;
 use swatch_optim::pipeline::render_image;
 use swatch_optim::{GramLoss, Vgg, VggArch};
@@ -159,63 +159,48 @@ fn quality(vgg: &Vgg<f32>) {
     );
     let mut sums = [0f64; 5];
     let mut n = 0;
+    let shared = Arc::new(vgg.clone());
     for (class_name, path) in photos() {
         let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
-        let target = load_photo_file(&path, res as u32, &PhotoLimits::default()).expect("photo");
-        let mut specs = class_defaults(class, 0);
-        if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_none() {
-            let (_, changes) = adapt_to_photo(&mut specs, &target);
-            if !changes.is_empty() {
-                println!("  {}: {}", path.display(), changes.join(", "));
-            }
+        let bytes = std::fs::read(&path).expect("photo");
+        let mut spec = CaptureSpec {
+            resolution: res as u32,
+            iterations: iters as u32,
+            ..CaptureSpec::new(class)
+        };
+        if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
+            spec.patterns = Some(class_defaults(class, spec.seed));
         }
-        let inputs = generate_inputs(&specs, res, &ImageInputs::new()).expect("patterns");
-        let arch = Architecture {
-            inputs: specs.len() as u16,
-            ..Architecture::default()
-        };
-        let mut loss = GramLoss::new(vgg.clone(), &target).expect("loss");
-        let flat = blurred(&target, res / 16);
+        if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
+            spec.starts.count = 1;
+        }
+        let prepared =
+            prepare(PhotoSource::Bytes(&bytes), spec, &ImageInputs::new()).expect("prepare");
+        if !prepared.adapted.is_empty() {
+            println!("  {}: {}", path.display(), prepared.adapted.join(", "));
+        }
+        let target = &prepared.photo;
+        let mut loss = GramLoss::new(vgg.clone(), target).expect("loss");
+        let flat = blurred(target, res / 16);
         let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
-        let mut engine = CpuEngine::new(arch, inputs.clone(), loss, initial_state(&arch, 0));
         let t0 = Instant::now();
-        let mut history = Vec::new();
-        let starts = if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
-            Starts {
-                count: 1,
-                ..Starts::default()
-            }
-        } else {
-            Starts::default()
-        };
-        let chosen = choose_start(
-            &mut engine,
-            &arch,
-            0,
-            iters,
-            starts,
-            &mut history,
-            |_, _| Control::Continue,
-        )
-        .expect("starts");
-        optimise_into(&mut engine, iters, 50, &mut history, |_, _, _| {
-            Control::Continue
-        })
-        .expect("optimise");
+        let mut watch = Watch(|_: &Progress| Control::Continue);
+        let out =
+            run(&prepared, shared.clone(), &CpuMaker, None, 50, &mut watch).expect("optimise");
         let per = t0.elapsed().as_secs_f64() / iters as f64;
-        let image = render_image(&arch, &engine.state().params, &inputs);
-        let fitted = material(arch, res as u32, &engine.state(), specs.clone());
-        let mut eval = GramLoss::new(vgg.clone(), &target).expect("loss");
+        let image = render_image(&prepared.arch, &out.state.params, &prepared.inputs);
+        let fitted = prepared.material(&out.state);
+        let mut eval = GramLoss::new(vgg.clone(), target).expect("loss");
         let (_, td, l1) = eval.value_only(&image).expect("loss");
-        let spec = spectrum_distance(&image, &target);
-        let flat_spec = spectrum_distance(&flat, &target);
+        let spec = spectrum_distance(&image, target);
+        let flat_spec = spectrum_distance(&flat, target);
         let name = format!(
             "{class_name}/{}",
             path.file_name().unwrap_or_default().to_string_lossy()
         );
-        write_preview(&name, &fitted, &inputs, &target);
-        if let Some(k) = chosen {
-            println!("  {name}: start {k} of {}", starts.count);
+        write_preview(&name, &fitted, &prepared.inputs, target);
+        if let Some(k) = out.chosen_start {
+            println!("  {name}: start {k} of {}", prepared.spec.starts.count);
         }
         println!(
             "{name:<28} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3}",

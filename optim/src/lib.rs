@@ -1,8 +1,10 @@
 //! # swatch-optim
 //!
 //! Fits the prior to a photo: VGG Gram loss, L1 on 32×32 thumbnails, Adam, and the engines
-//! that run it. [`engine::CpuEngine`] runs everything on the CPU (gemm + rayon);
-//! [`capture::optimise`] drives any [`engine::Engine`] with progress and cancellation.
+//! that run it. [`engine::CpuEngine`] runs everything on the CPU (gemm + rayon); the GPU
+//! engine lives in `swatch-gpu` behind the same [`engine::Engine`] trait. [`capture`] is the
+//! one capture recipe (prepare, choose a start, optimise with progress and cancellation, make
+//! the material) that the CLI, the worker and the benchmark share.
 #![deny(missing_docs)]
 
 pub mod adam;

@@ -33,7 +33,7 @@ mod round_trip {
         let history = optimise(&mut engine, 600, 50, |_, _| Control::Continue).expect("optimise");
         assert_eq!(history.len(), 600);
 
-        let fitted = render_image(&arch, &engine.state().params, &inputs);
+        let fitted = render_image(&arch, &engine.state().expect("state").params, &inputs);
         let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 7, [8, 16, 16, 16, 16]);
         let (_, td1, l1) = GramLoss::new(vgg, &target)
             .expect("loss")

@@ -1,87 +1,85 @@
-//! Capture jobs: photo and patterns in, a fitted material out, with checkpoints on the way so
-//! that another worker can finish a job whose worker died, exactly as it would have.
+//! Capture jobs: the optimiser crate's capture recipe ([`swatch_optim::capture`]) run on a
+//! queued job, with checkpoints on the way so that another worker can finish a job whose
+//! worker died, exactly as it would have.
 
 use std::sync::Arc;
 use std::time::Instant;
 
 use serde_json::json;
-use swatch_core::image_io::{ImageIoError, PhotoLimits, load_photo};
-use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternSpec};
-use swatch_core::{Architecture, blob};
-use swatch_optim::capture::{self, Control};
-use swatch_optim::engine::{EngineError, LossRecord, OptimState, initial_state};
-use swatch_store::{CaptureJob, ClaimedJob, JobResult, MaterialInput, ObjectError, Progress};
+use swatch_core::blob;
+use swatch_core::limits::MAX_PHOTO_BYTES;
+use swatch_core::patterns::{self, ImageInputs, MaterialClass};
+use swatch_gpu::engines::EngineChoice;
+use swatch_optim::capture::{
+    self, CaptureError, CaptureSpec, Captured, Control, Observer, PhotoSource, Prepared, Resume,
+};
+use swatch_optim::engine::{Engine, EngineError, LossRecord};
+use swatch_store::{
+    CaptureJob, ClaimedJob, JobResult, MaterialInput, ObjectError, Progress, fetch_pattern_images,
+};
 use tokio::sync::{mpsc, oneshot};
 
 use crate::checkpoint::{Checkpoint, MAX_CHECKPOINT_BYTES};
-use crate::engine::{MakeEngineError, Problem, make_engine_with};
 use crate::error::JobError;
-use crate::rendering::fetch_pattern_images;
 use crate::supervise::{CheckpointMsg, Shared, supervise};
 use crate::{Inner, Step};
 
-/// Iterations between progress reports (and stop checks).
-const REPORT_EVERY: u32 = 10;
 /// Most loss-history points kept in a material's metadata.
 pub const MAX_HISTORY_POINTS: usize = 200;
 
 /// A validated capture job, with everything fetched that the compute task needs.
-struct Prepared {
+struct Fetched {
     job: CaptureJob,
-    specs: Vec<PatternSpec>,
+    spec: CaptureSpec,
     images: ImageInputs,
     photo: Vec<u8>,
     resume: Option<Checkpoint>,
 }
 
-/// What the compute task hands back.
-struct Finished {
-    state: OptimState,
-    /// The patterns optimised against: the job's, or the class defaults fitted to the photo.
-    specs: Vec<PatternSpec>,
-    arch: Architecture,
-    history: Vec<LossRecord>,
-    engine: &'static str,
-    seconds: f64,
-    resumed_from: Option<u64>,
-}
-
 /// Parses and checks the payload, then fetches the photo, the user images and the checkpoint.
-async fn prepare(inner: &Inner, claimed: &ClaimedJob) -> Result<Prepared, JobError> {
+async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError> {
     let job: CaptureJob = serde_json::from_value(claimed.payload.clone())
         .map_err(|e| JobError::permanent(format!("invalid capture job: {e}")))?;
-    capture::check_resolution(job.resolution).map_err(|e| JobError::permanent(e.to_string()))?;
-    capture::check_iterations(job.iterations).map_err(|e| JobError::permanent(e.to_string()))?;
-    let class = MaterialClass::from_name(&job.class).ok_or_else(|| {
-        let names: Vec<_> = MaterialClass::ALL.iter().map(|c| c.name()).collect();
-        JobError::permanent(format!(
-            "unknown class {:?}: expected one of {}",
-            job.class.chars().take(32).collect::<String>(),
-            names.join(", ")
-        ))
-    })?;
-    let specs = match &job.patterns {
-        None => patterns::class_defaults(class, job.seed),
-        Some(list) => {
-            patterns::parse_list(list).map_err(|e| JobError::permanent(format!("patterns: {e}")))?
-        }
+    let class: MaterialClass = job
+        .class
+        .parse()
+        .map_err(|e: patterns::UnknownClass| JobError::permanent(e.to_string()))?;
+    let patterns = match &job.patterns {
+        None => None,
+        Some(list) => Some(
+            patterns::parse_list(list)
+                .map_err(|e| JobError::permanent(format!("patterns: {e}")))?,
+        ),
     };
-    let images = fetch_pattern_images(&inner.storage, &specs, &job.pattern_images)
-        .await
-        .map_err(JobError::from_images)?;
-    let max_photo = PhotoLimits::default().max_bytes as u64;
+    let spec = CaptureSpec {
+        class,
+        patterns,
+        resolution: job.resolution,
+        iterations: job.iterations,
+        seed: job.seed,
+        starts: inner.config.starts,
+    };
+    spec.check()
+        .map_err(|e| JobError::permanent(e.to_string()))?;
+    let images = fetch_pattern_images(
+        &inner.storage,
+        spec.patterns.as_deref().unwrap_or_default(),
+        &job.pattern_images,
+    )
+    .await
+    .map_err(JobError::from_images)?;
     let photo = inner
         .storage
-        .get_bounded(&job.photo_key, max_photo)
+        .get_bounded(&job.photo_key, MAX_PHOTO_BYTES as u64)
         .await
         .map_err(|e| JobError::from_object("photo", e))?;
     let resume = match &claimed.checkpoint_key {
         Some(key) => load_checkpoint(inner, claimed, key, job.iterations).await?,
         None => None,
     };
-    Ok(Prepared {
+    Ok(Fetched {
         job,
-        specs,
+        spec,
         images,
         photo,
         resume,
@@ -124,153 +122,172 @@ async fn load_checkpoint(
     }
 }
 
-/// Builds the problem and optimises, on the calling (blocking) thread.
+fn job_error(e: CaptureError) -> JobError {
+    if e.is_permanent() {
+        JobError::permanent(e.to_string())
+    } else {
+        JobError::transient(e.to_string())
+    }
+}
+
+/// The worker's side of a running capture: progress for the heartbeats, checkpoints handed
+/// to the supervisor (which answers once they are durable), and stops from outside.
+struct JobObserver<'a> {
+    inner: &'a Inner,
+    id: swatch_store::JobId,
+    shared: &'a Shared,
+    checkpoints: mpsc::Sender<CheckpointMsg>,
+    total: u64,
+    every: u64,
+    last_checkpoint: u64,
+    /// Seconds spent by earlier attempts (a resumed checkpoint's).
+    prior_seconds: f64,
+    started: Instant,
+}
+
+impl JobObserver<'_> {
+    fn stop_asked(&self) -> bool {
+        self.shared.stopped().is_some() || self.inner.shutting_down()
+    }
+}
+
+impl Observer for JobObserver<'_> {
+    fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
+        tracing::debug!(start = k, of = count, loss, "start tried");
+        self.shared.set_progress(Progress {
+            iteration: 0,
+            total: self.total as u32,
+            loss: Some(loss).filter(|l| l.is_finite()),
+            eta_seconds: None,
+        });
+        if self.stop_asked() {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    }
+
+    fn optimise_from(&mut self, iteration: u64, loss: Option<f64>) {
+        self.last_checkpoint = iteration;
+        self.shared.set_progress(Progress {
+            iteration: iteration as u32,
+            total: self.total as u32,
+            loss: loss.filter(|l| l.is_finite()),
+            eta_seconds: None,
+        });
+    }
+
+    fn progress(
+        &mut self,
+        p: &capture::Progress,
+        engine: &dyn Engine,
+        history: &[LossRecord],
+    ) -> Result<Control, EngineError> {
+        self.shared.set_progress(Progress {
+            iteration: p.iteration as u32,
+            total: self.total as u32,
+            loss: Some(p.loss.total).filter(|l| l.is_finite()),
+            eta_seconds: Some(p.eta.as_secs_f64()).filter(|e| e.is_finite()),
+        });
+        if self.stop_asked() {
+            return Ok(Control::Stop);
+        }
+        if p.iteration >= self.total || p.iteration < self.last_checkpoint + self.every {
+            return Ok(Control::Continue);
+        }
+        self.last_checkpoint = p.iteration;
+        // A state that cannot be read is an error, never an older one: a checkpoint must not
+        // go backwards.
+        let checkpoint = Checkpoint {
+            job: self.id,
+            state: engine.state()?,
+            history: history.to_vec(),
+            seconds: self.prior_seconds + self.started.elapsed().as_secs_f64(),
+        };
+        let (reply, answer) = oneshot::channel();
+        if self
+            .checkpoints
+            .blocking_send(CheckpointMsg { checkpoint, reply })
+            .is_err()
+        {
+            return Ok(Control::Stop);
+        }
+        Ok(answer.blocking_recv().unwrap_or(Control::Stop))
+    }
+}
+
+/// What the compute task hands back.
+struct Finished {
+    prepared: Prepared,
+    captured: Captured,
+    /// Seconds of every attempt so far.
+    seconds: f64,
+}
+
+/// Prepares and runs the capture on the calling (blocking) thread.
 fn optimise_blocking(
     inner: &Inner,
     id: swatch_store::JobId,
-    mut p: Prepared,
+    f: Fetched,
     shared: &Shared,
     checkpoints: mpsc::Sender<CheckpointMsg>,
 ) -> Result<Finished, JobError> {
-    let res = p.job.resolution;
-    let photo = load_photo(&p.photo, res, &PhotoLimits::default()).map_err(|e| match e {
-        ImageIoError::Io(_) => JobError::transient(format!("photo: {e}")),
-        _ => JobError::permanent(format!("photo: {e}")),
-    })?;
-    if p.job.patterns.is_none() {
-        // Deterministic in the photo, so a resumed attempt fits the same patterns.
-        let (_, changes) = patterns::adapt_to_photo(&mut p.specs, &photo);
-        if !changes.is_empty() {
-            tracing::info!(changes = %changes.join(", "), "class defaults fitted to the photo");
-        }
+    let prepared =
+        capture::prepare(PhotoSource::Bytes(&f.photo), f.spec, &f.images).map_err(job_error)?;
+    if !prepared.adapted.is_empty() {
+        tracing::info!(changes = %prepared.adapted.join(", "), "class defaults fitted to the photo");
     }
-    let inputs = patterns::generate_inputs(&p.specs, res as usize, &p.images)
-        .map_err(|e| JobError::permanent(format!("patterns: {e}")))?;
-    let arch = Architecture {
-        inputs: p.specs.len() as u16,
-        ..Architecture::default()
+    let prior_seconds = f.resume.as_ref().map_or(0.0, |c| c.seconds);
+    let resume = f.resume.map(|c| Resume {
+        state: c.state,
+        history: c.history,
+    });
+    let mut observer = JobObserver {
+        inner,
+        id,
+        shared,
+        checkpoints,
+        total: u64::from(prepared.spec.iterations),
+        every: u64::from(inner.config.checkpoint_every),
+        last_checkpoint: 0,
+        prior_seconds,
+        started: Instant::now(),
     };
-    let problem = Problem {
-        arch,
-        inputs,
-        photo,
-        vgg: inner.vgg.clone(),
-        state: initial_state(&arch, p.job.seed),
+    let maker = EngineChoice {
+        device: inner.config.device,
+        precision: inner.config.gpu_precision,
     };
-    let mut engine = make_engine_with(inner.config.device, inner.config.gpu_precision, problem)
-        .map_err(|e| match e {
-            MakeEngineError::Loss(_) => JobError::permanent(e.to_string()),
-            MakeEngineError::GpuUnavailable(_) => JobError::transient(e.to_string()),
-            MakeEngineError::Gpu(
-                swatch_gpu::GpuError::Shape(_) | swatch_gpu::GpuError::Invalid(_),
-            ) => JobError::permanent(e.to_string()),
-            MakeEngineError::Gpu(_) => JobError::transient(e.to_string()),
-        })?;
-    let mut history = Vec::new();
-    let mut resumed_from = None;
-    let mut prior_seconds = 0.0;
-    if let Some(c) = p.resume {
-        let step = c.state.iteration();
-        match engine.set_state(c.state) {
-            Ok(()) => {
-                tracing::info!(iteration = step, "resuming from checkpoint");
-                history = c.history;
-                resumed_from = Some(step);
-                prior_seconds = c.seconds;
-            }
-            Err(e) => tracing::warn!(error = %e, "checkpoint does not fit the job; starting over"),
-        }
-    }
-    let total = u64::from(p.job.iterations);
-    // A fresh capture first tries a few initialisations (a resumed one has already chosen).
-    let chosen = capture::choose_start(
-        engine.as_mut(),
-        &arch,
-        p.job.seed,
-        total,
-        inner.config.starts,
-        &mut history,
-        |_, loss| {
-            shared.set_progress(Progress {
-                iteration: 0,
-                total: p.job.iterations,
-                loss: Some(loss).filter(|l| l.is_finite()),
-                eta_seconds: None,
-            });
-            if shared.stopped().is_some() || inner.shutting_down() {
-                Control::Stop
-            } else {
-                Control::Continue
-            }
-        },
+    let report = capture::REPORT_EVERY.min(inner.config.checkpoint_every);
+    let captured = capture::run(
+        &prepared,
+        inner.vgg.clone(),
+        &maker,
+        resume,
+        report,
+        &mut observer,
     )
-    .map_err(|e| JobError::permanent(format!("optimisation failed: {e}")))?;
-    if let Some(k) = chosen {
+    .map_err(|e| match e {
+        // A state that did not fit or could not be read: another attempt starts afresh.
+        CaptureError::Engine(EngineError::StateMismatch { .. }) => {
+            JobError::transient(e.to_string())
+        }
+        _ if e.is_permanent() => JobError::permanent(format!("optimisation failed: {e}")),
+        _ => JobError::transient(format!("optimisation failed: {e}")),
+    })?;
+    if let Some(e) = &captured.resume_refused {
+        tracing::warn!(error = %e, "checkpoint does not fit the job; started over");
+    }
+    if let Some(step) = captured.resumed_from {
+        tracing::info!(iteration = step, "resumed from checkpoint");
+    }
+    if let Some(k) = captured.chosen_start {
         tracing::info!(start = k, "initialisation chosen");
     }
-    let every = u64::from(inner.config.checkpoint_every);
-    let mut last_checkpoint = engine.state().iteration();
-    shared.set_progress(Progress {
-        iteration: last_checkpoint as u32,
-        total: p.job.iterations,
-        loss: None,
-        eta_seconds: None,
-    });
-    let started = Instant::now();
-    let report = REPORT_EVERY.min(inner.config.checkpoint_every);
-    // Stopped while choosing: hand back the fresh state, so a resumed job chooses again.
-    let interrupted = shared.stopped().is_some() || inner.shutting_down();
-    let run = if interrupted {
-        Ok(())
-    } else {
-        capture::optimise_into(
-            engine.as_mut(),
-            total,
-            report,
-            &mut history,
-            |prog, eng, hist| {
-                shared.set_progress(Progress {
-                    iteration: prog.iteration as u32,
-                    total: p.job.iterations,
-                    loss: Some(prog.loss.total).filter(|l| l.is_finite()),
-                    eta_seconds: Some(prog.eta.as_secs_f64()).filter(|e| e.is_finite()),
-                });
-                if shared.stopped().is_some() || inner.shutting_down() {
-                    return Control::Stop;
-                }
-                if prog.iteration < total && prog.iteration >= last_checkpoint + every {
-                    last_checkpoint = prog.iteration;
-                    let checkpoint = Checkpoint {
-                        job: id,
-                        state: eng.state(),
-                        history: hist.to_vec(),
-                        seconds: prior_seconds + started.elapsed().as_secs_f64(),
-                    };
-                    let (reply, answer) = oneshot::channel();
-                    if checkpoints
-                        .blocking_send(CheckpointMsg { checkpoint, reply })
-                        .is_err()
-                    {
-                        return Control::Stop;
-                    }
-                    return answer.blocking_recv().unwrap_or(Control::Stop);
-                }
-                Control::Continue
-            },
-        )
-    };
-    run.map_err(|e| match e {
-        EngineError::StateMismatch { .. } => JobError::transient(e.to_string()),
-        _ => JobError::permanent(format!("optimisation failed: {e}")),
-    })?;
+    let seconds = prior_seconds + captured.seconds;
     Ok(Finished {
-        state: engine.state(),
-        specs: p.specs,
-        arch,
-        history,
-        engine: engine.name(),
-        seconds: prior_seconds + started.elapsed().as_secs_f64(),
-        resumed_from,
+        prepared,
+        captured,
+        seconds,
     })
 }
 
@@ -290,8 +307,8 @@ pub fn subsample(history: &[LossRecord], max: usize) -> Vec<LossRecord> {
 
 /// Runs a claimed capture job to its end (or to a stop).
 pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<Step, JobError> {
-    let prepared = prepare(inner, claimed).await?;
-    let job = prepared.job.clone();
+    let fetched = fetch(inner, claimed).await?;
+    let job = fetched.job.clone();
     let shared = Arc::new(Shared::default());
     let (tx, rx) = mpsc::channel(1);
     let task = {
@@ -303,7 +320,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         );
         tokio::task::spawn_blocking(move || {
             let _entered = span.enter();
-            inner.in_pool(|| optimise_blocking(&inner, id, prepared, &shared, tx))
+            inner.in_pool(|| optimise_blocking(&inner, id, fetched, &shared, tx))
         })
     };
     let finished = supervise(inner, claimed.id, &shared, rx, task)
@@ -312,49 +329,51 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
     if let Some(reason) = shared.stopped() {
         return Ok(Step::Stopped(reason));
     }
-    let total = u64::from(job.iterations);
-    if finished.state.iteration() < total {
+    let Finished {
+        prepared,
+        captured,
+        seconds,
+    } = finished;
+    if !captured.complete {
         if inner.shutting_down() {
             return Ok(Step::Release(Some(Checkpoint {
                 job: claimed.id,
-                state: finished.state,
-                history: finished.history,
-                seconds: finished.seconds,
+                state: captured.state,
+                history: captured.history,
+                seconds,
             })));
         }
         return Err(JobError::transient("optimisation stopped early"));
     }
-    let specs = finished.specs.clone();
-    let material = capture::material(
-        finished.arch,
-        job.resolution,
-        &finished.state,
-        specs.clone(),
-    );
+    let material = prepared.material(&captured.state);
     let blob = blob::encode(&material)
         .map_err(|e| JobError::permanent(format!("encoding the material: {e}")))?;
-    let last = finished.history.last().map(|r| r.terms);
+    let last = captured.history.last().map(|r| r.terms);
     let loss = last.map(|t| t.total).filter(|l| l.is_finite());
     let metadata = json!({
         "class": job.class,
-        "patterns": patterns::format_list(&specs),
+        "patterns": patterns::format_list(&prepared.patterns),
         "pattern_images": job.pattern_images,
         "resolution": job.resolution,
         "iterations": job.iterations,
         "seed": job.seed,
         "loss": last,
-        "engine": finished.engine,
-        "seconds": finished.seconds,
-        "resumed_from": finished.resumed_from,
+        "engine": captured.engine,
+        "seconds": seconds,
+        "resumed_from": captured.resumed_from,
         "attempt": claimed.attempt,
-        "history": subsample(&finished.history, MAX_HISTORY_POINTS),
+        "history": subsample(&captured.history, MAX_HISTORY_POINTS),
         "blob_bytes": blob.len(),
     });
-    Ok(Step::Complete(JobResult::Material(MaterialInput {
-        blob,
-        metadata,
-        loss,
-    })))
+    let rate = Some(f64::from(job.iterations) / seconds).filter(|r| r.is_finite() && seconds > 0.0);
+    Ok(Step::Complete {
+        result: JobResult::Material(MaterialInput {
+            blob,
+            metadata,
+            loss,
+        }),
+        iterations_per_second: rate,
+    })
 }
 
 #[cfg(test)]

@@ -1,57 +1,13 @@
 //! What a worker is told at start-up: where the queue and the objects are, who it is, which
 //! jobs it takes, on which device, and how often it renews, checkpoints and polls.
 
-use std::fmt;
 use std::path::PathBuf;
-use std::str::FromStr;
 use std::time::Duration;
 
+use swatch_optim::engine::Device;
 use swatch_store::{JobKind, MAX_LEASE, MAX_WORKER_ID_LEN};
 
 use crate::WorkerError;
-
-/// Where the optimisation runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Device {
-    /// The best engine this build has (the CPU one until the GPU engine lands).
-    #[default]
-    Auto,
-    /// The CPU engine.
-    Cpu,
-    /// The GPU engine; refused while this build has none.
-    Gpu,
-}
-
-impl Device {
-    /// The name used on the command line.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Device::Auto => "auto",
-            Device::Cpu => "cpu",
-            Device::Gpu => "gpu",
-        }
-    }
-}
-
-impl fmt::Display for Device {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for Device {
-    type Err = WorkerError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "auto" => Ok(Device::Auto),
-            "cpu" => Ok(Device::Cpu),
-            "gpu" => Ok(Device::Gpu),
-            _ => Err(WorkerError::Config(format!(
-                "unknown device {s:?}: expected auto, cpu or gpu"
-            ))),
-        }
-    }
-}
 
 /// Where the VGG of the texture loss comes from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -247,14 +203,5 @@ mod tests {
         assert_ne!(a, b);
         assert!(a.len() <= MAX_WORKER_ID_LEN);
         assert!(a.contains(&std::process::id().to_string()));
-    }
-
-    #[test]
-    fn devices_parse_from_their_names() {
-        for d in [Device::Auto, Device::Cpu, Device::Gpu] {
-            assert_eq!(d.as_str().parse::<Device>().unwrap(), d);
-        }
-        assert_eq!(" GPU ".parse::<Device>().unwrap(), Device::Gpu);
-        assert!("tpu".parse::<Device>().is_err());
     }
 }

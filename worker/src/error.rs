@@ -65,8 +65,8 @@ impl JobError {
         }
     }
 
-    /// A user-image error, classified by [`crate::PatternImageError::is_permanent`].
-    pub(crate) fn from_images(e: crate::PatternImageError) -> Self {
+    /// A user-image error, classified by [`swatch_store::PatternImageError::is_permanent`].
+    pub(crate) fn from_images(e: swatch_store::PatternImageError) -> Self {
         if e.is_permanent() {
             JobError::Permanent(e.to_string())
         } else {

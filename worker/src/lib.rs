@@ -4,14 +4,17 @@
 //! [`swatch_store::Store`] under a lease, runs them and stores exactly one result:
 //!
 //! * **capture** jobs ([`swatch_store::CaptureJob`]): the photo and any user pattern images
-//!   are read from object storage, the prior is fitted on the device's engine
-//!   ([`make_engine`]), and the material blob plus metadata is stored with
+//!   are read from object storage, the optimiser's capture recipe
+//!   ([`swatch_optim::capture::run`]) fits the prior on the engine the device choice gives
+//!   ([`swatch_gpu::engines::EngineChoice`]), and the material blob plus metadata is stored with
 //!   [`swatch_store::Store::complete`]. Every [`WorkerConfig::checkpoint_every`] iterations the
 //!   optimisation state goes to `checkpoints/<job id>.json` ([`checkpoint_key`]); a job
 //!   claimed with a checkpoint resumes from it and ends bit-identical to an uninterrupted run
 //!   (same thread count).
-//! * **render** jobs ([`swatch_store::RenderJob`]): one map of a stored material, encoded
-//!   ([`render_map`]), written to the job's object key and indexed with a strong ETag.
+//! * **render** jobs ([`swatch_store::RenderJob`]): one map of a stored material, synthesised
+//!   on the worker's device and encoded ([`swatch_gpu::engines::draw_on`], the same
+//!   [`swatch_core::maps::MapRequest`] the API parses), written to the job's object key and
+//!   indexed with a strong ETag.
 //!
 //! The optimisation is CPU-bound and runs on a blocking thread (inside the worker's rayon
 //! pool when [`WorkerConfig::threads`] is set). A supervisor renews the lease every
@@ -30,30 +33,25 @@
 //! # Ok(()) }
 //! ```
 //!
-//! An embedding server shares its store: [`Worker::with_store`]. Tests drain the queue one
-//! job at a time with [`Worker::try_execute_one`].
+//! An embedding server shares its store: [`Worker::with_store`], and hears of every job's end
+//! through [`Worker::set_observer`] (its metrics). Tests drain the queue one job at a time
+//! with [`Worker::try_execute_one`].
 //!
-//! # API (stable for the server)
+//! # API
 //!
 //! * [`WorkerConfig::new`]`(database_url, storage_url, VggSource)` with public fields
-//!   `worker_id`, `device` ([`Device`]: `Auto | Cpu | Gpu`, `FromStr`), `kinds`, `lease`,
-//!   `heartbeat`, `checkpoint_every`, `poll_interval`, `vgg` ([`VggSource`]:
-//!   `File(PathBuf) | Random { seed, widths }`), `threads: Option<usize>`;
-//!   [`WorkerConfig::validate`]; [`default_worker_id`].
+//!   `worker_id`, `device` ([`Device`]: `Auto | Cpu | Gpu`), `kinds`, `lease`, `heartbeat`,
+//!   `checkpoint_every`, `poll_interval`, `vgg` ([`VggSource`]: `File(PathBuf) | Random {
+//!   seed, widths }`), `threads`, `starts`, `gpu_precision`; [`WorkerConfig::validate`];
+//!   [`default_worker_id`].
 //! * [`Worker::new`]`(config).await`, [`Worker::with_store`]`(config, store, storage).await`,
-//!   [`Worker::run`]`(self, shutdown: impl Future).await`,
+//!   [`Worker::set_observer`], [`Worker::run`]`(self, shutdown: impl Future).await`,
 //!   [`Worker::try_execute_one`]`(&self).await -> Result<`[`ExecutionOutcome`]`, `[`WorkerError`]`>`,
 //!   [`Worker::request_shutdown`], [`Worker::is_shutting_down`], [`Worker::id`],
-//!   [`Worker::store`], [`Worker::storage`], [`Worker::config`],
-//!   [`Worker::simulate_crash_after_checkpoints`] (tests).
-//! * [`make_engine`]`(Device, Problem) -> Result<Box<dyn Engine>, MakeEngineError>`,
-//!   [`device_available`].
-//! * Maps for the request path: [`MapRequest::parse`]`(map, size, format, normal)`,
-//!   [`render_map`]`(&Material, &ImageInputs, &MapRequest) -> Result<`[`EncodedMap`]`, _>`
-//!   (bytes, content type, strong ETag), [`fetch_pattern_images`], [`pattern_image_refs`]
-//!   (capture metadata lists its user images under `pattern_images`), [`strong_etag`],
-//!   [`content_type`].
+//!   [`Worker::store`], [`Worker::storage`], [`Worker::config`].
 //! * Checkpoints: [`checkpoint_key`]`(job) = "checkpoints/<job id>.json"`, [`Checkpoint`].
+//! * With the `test-hooks` feature (this crate's tests only): crash simulation,
+//!   `Worker::simulate_crash_after_checkpoints` and `ExecutionOutcome::Abandoned`.
 //!
 //! Material metadata written by captures: `class`, `patterns` (the `--patterns` syntax),
 //! `pattern_images`, `resolution`, `iterations`, `seed`, `loss` (`{total, td, l1}`), `engine`,
@@ -77,17 +75,15 @@
 mod capture;
 mod checkpoint;
 mod config;
-mod engine;
 mod error;
+mod observer;
 mod render_job;
-mod rendering;
-mod signal;
 mod supervise;
 
 use std::future::Future;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-use std::time::Duration;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
+use std::time::{Duration, Instant};
 
 use swatch_optim::Vgg;
 use swatch_optim::vgg::VggArch;
@@ -101,16 +97,13 @@ use tracing::Instrument;
 pub use capture::{MAX_HISTORY_POINTS, subsample};
 pub use checkpoint::{Checkpoint, CheckpointError, MAX_CHECKPOINT_BYTES, checkpoint_key};
 pub use config::{
-    DEFAULT_CHECKPOINT_EVERY, DEFAULT_HEARTBEAT, DEFAULT_LEASE, DEFAULT_POLL_INTERVAL, Device,
-    MAX_THREADS, VggSource, WorkerConfig, default_worker_id,
+    DEFAULT_CHECKPOINT_EVERY, DEFAULT_HEARTBEAT, DEFAULT_LEASE, DEFAULT_POLL_INTERVAL, MAX_THREADS,
+    VggSource, WorkerConfig, default_worker_id,
 };
-pub use engine::{MakeEngineError, Problem, device_available, make_engine, make_engine_with};
 pub use error::WorkerError;
-pub use rendering::{
-    EncodedMap, MAX_MAP_SIZE, MAX_PATTERN_IMAGE_BYTES, MapChoice, MapRequest, PatternImageError,
-    RenderError, content_type, fetch_pattern_images, pattern_image_refs, render_map, strong_etag,
-};
-pub use signal::shutdown_signal;
+pub use observer::{JobObserver, JobReport};
+/// The device choice of [`WorkerConfig::device`] (the one the optimiser crate defines).
+pub use swatch_optim::engine::Device;
 
 use error::JobError;
 use supervise::StopReason;
@@ -151,18 +144,56 @@ pub enum ExecutionOutcome {
         /// The job.
         job: JobId,
     },
-    /// Crash simulation ([`Worker::simulate_crash_after_checkpoints`]): the worker walked away
+    /// Crash simulation (`Worker::simulate_crash_after_checkpoints`): the worker walked away
     /// after a checkpoint, leaving the job to its lease.
+    #[cfg(feature = "test-hooks")]
     Abandoned {
         /// The job.
         job: JobId,
     },
 }
 
+impl ExecutionOutcome {
+    /// The job it concerns (none when idle).
+    pub fn job(&self) -> Option<JobId> {
+        match self {
+            ExecutionOutcome::Idle => None,
+            ExecutionOutcome::Succeeded { job, .. }
+            | ExecutionOutcome::Failed { job, .. }
+            | ExecutionOutcome::Cancelled { job }
+            | ExecutionOutcome::LeaseLost { job }
+            | ExecutionOutcome::Released { job } => Some(*job),
+            #[cfg(feature = "test-hooks")]
+            ExecutionOutcome::Abandoned { job } => Some(*job),
+        }
+    }
+
+    /// A short name for logs and metrics: `idle`, `succeeded`, `retrying`, `failed`,
+    /// `cancelled`, `lease_lost`, `released`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ExecutionOutcome::Idle => "idle",
+            ExecutionOutcome::Succeeded { .. } => "succeeded",
+            ExecutionOutcome::Failed { retrying: true, .. } => "retrying",
+            ExecutionOutcome::Failed { .. } => "failed",
+            ExecutionOutcome::Cancelled { .. } => "cancelled",
+            ExecutionOutcome::LeaseLost { .. } => "lease_lost",
+            ExecutionOutcome::Released { .. } => "released",
+            #[cfg(feature = "test-hooks")]
+            ExecutionOutcome::Abandoned { .. } => "abandoned",
+        }
+    }
+}
+
 /// How a job module ended, before the queue is told.
 pub(crate) enum Step {
-    /// Store this result.
-    Complete(swatch_store::JobResult),
+    /// Store this result (a capture also says how fast it ran).
+    Complete {
+        /// The result.
+        result: swatch_store::JobResult,
+        /// Optimisation iterations per second, for captures.
+        iterations_per_second: Option<f64>,
+    },
     /// Stopped from outside (cancelled, lease lost, crash simulation).
     Stopped(StopReason),
     /// Shutdown: write this checkpoint (captures) and hand the job back.
@@ -178,8 +209,11 @@ pub(crate) struct Inner {
     pool: Option<rayon::ThreadPool>,
     shutdown: AtomicBool,
     wake: Notify,
+    /// Who hears of every job's end (the embedding server's metrics), once set.
+    observer: OnceLock<Arc<dyn JobObserver>>,
     /// Crash simulation: abandon a capture after this many checkpoints (0 = never).
-    abandon_after: AtomicU32,
+    #[cfg(feature = "test-hooks")]
+    abandon_after: std::sync::atomic::AtomicU32,
 }
 
 impl Inner {
@@ -189,6 +223,7 @@ impl Inner {
     }
 
     /// The crash-simulation threshold, if set.
+    #[cfg(feature = "test-hooks")]
     pub(crate) fn abandon_after(&self) -> Option<u32> {
         Some(self.abandon_after.load(Ordering::SeqCst)).filter(|&n| n > 0)
     }
@@ -243,7 +278,7 @@ impl Worker {
     /// loads the VGG and starts the compute pool.
     pub async fn new(config: WorkerConfig) -> Result<Self, WorkerError> {
         config.validate()?;
-        if !device_available(config.device) {
+        if !swatch_gpu::engines::device_available(config.device) {
             return Err(WorkerError::GpuUnavailable);
         }
         let store = Store::open(&config.database_url).await?;
@@ -259,7 +294,7 @@ impl Worker {
         storage: ObjectStorage,
     ) -> Result<Self, WorkerError> {
         config.validate()?;
-        if !device_available(config.device) {
+        if !swatch_gpu::engines::device_available(config.device) {
             return Err(WorkerError::GpuUnavailable);
         }
         let vgg = load_vgg(&config.vgg).await?;
@@ -289,7 +324,9 @@ impl Worker {
                 pool,
                 shutdown: AtomicBool::new(false),
                 wake: Notify::new(),
-                abandon_after: AtomicU32::new(0),
+                observer: OnceLock::new(),
+                #[cfg(feature = "test-hooks")]
+                abandon_after: std::sync::atomic::AtomicU32::new(0),
             }),
         })
     }
@@ -325,9 +362,16 @@ impl Worker {
         self.inner.shutting_down()
     }
 
+    /// Sets who hears of every job's end, on this worker and its clones; `false` when one was
+    /// set before (it stays).
+    pub fn set_observer(&self, observer: Arc<dyn JobObserver>) -> bool {
+        self.inner.observer.set(observer).is_ok()
+    }
+
     /// Testing aid for crash recovery: after its `n`-th saved checkpoint a capture stops and
     /// the worker walks away (no heartbeat, result, failure or release), as a killed process
     /// would; the job comes back when its lease expires. `0` turns it off.
+    #[cfg(feature = "test-hooks")]
     pub fn simulate_crash_after_checkpoints(&self, n: u32) {
         self.inner.abandon_after.store(n, Ordering::SeqCst);
     }
@@ -418,16 +462,33 @@ impl Worker {
     }
 
     async fn execute(&self, claimed: ClaimedJob) -> Result<ExecutionOutcome, WorkerError> {
-        let started = std::time::Instant::now();
+        let started = Instant::now();
         tracing::info!(resume = claimed.checkpoint_key.is_some(), "job claimed");
         let step = match claimed.kind {
             JobKind::Capture => capture::execute(&self.inner, &claimed).await,
             JobKind::Render => render_job::execute(&self.inner, &claimed).await,
         };
+        let rate = match &step {
+            Ok(Step::Complete {
+                iterations_per_second,
+                ..
+            }) => *iterations_per_second,
+            _ => None,
+        };
         let outcome = self.finish(&claimed, step).await;
+        let seconds = started.elapsed().as_secs_f64();
         match &outcome {
             Ok(o) => {
-                tracing::info!(outcome = ?o, seconds = started.elapsed().as_secs_f64(), "job ended")
+                tracing::info!(outcome = ?o, seconds, "job ended");
+                if let Some(observer) = self.inner.observer.get() {
+                    let succeeded = matches!(o, ExecutionOutcome::Succeeded { .. });
+                    observer.job_finished(&JobReport {
+                        kind: claimed.kind,
+                        outcome: o,
+                        seconds,
+                        iterations_per_second: rate.filter(|_| succeeded),
+                    });
+                }
             }
             Err(e) => tracing::error!(error = %e, "could not record the job's outcome"),
         }
@@ -444,20 +505,22 @@ impl Worker {
         let worker = inner.config.worker_id.as_str();
         let is_capture = claimed.kind == JobKind::Capture;
         match step {
-            Ok(Step::Complete(result)) => match inner.store.complete(job, worker, &result).await {
-                Ok(CompleteOutcome::Stored(output) | CompleteOutcome::AlreadyDone(output)) => {
-                    if is_capture {
-                        self.drop_checkpoint(job).await;
+            Ok(Step::Complete { result, .. }) => {
+                match inner.store.complete(job, worker, &result).await {
+                    Ok(CompleteOutcome::Stored(output) | CompleteOutcome::AlreadyDone(output)) => {
+                        if is_capture {
+                            self.drop_checkpoint(job).await;
+                        }
+                        Ok(ExecutionOutcome::Succeeded { job, output })
                     }
-                    Ok(ExecutionOutcome::Succeeded { job, output })
+                    Ok(CompleteOutcome::Cancelled) => Ok(ExecutionOutcome::Cancelled { job }),
+                    Ok(CompleteOutcome::LeaseLost) => Ok(ExecutionOutcome::LeaseLost { job }),
+                    Err(e) => {
+                        self.record_failure(claimed, JobError::from_store("storing the result", e))
+                            .await
+                    }
                 }
-                Ok(CompleteOutcome::Cancelled) => Ok(ExecutionOutcome::Cancelled { job }),
-                Ok(CompleteOutcome::LeaseLost) => Ok(ExecutionOutcome::LeaseLost { job }),
-                Err(e) => {
-                    self.record_failure(claimed, JobError::from_store("storing the result", e))
-                        .await
-                }
-            },
+            }
             Ok(Step::Stopped(StopReason::Cancelled)) => {
                 if is_capture {
                     self.drop_checkpoint(job).await;
@@ -465,6 +528,7 @@ impl Worker {
                 Ok(ExecutionOutcome::Cancelled { job })
             }
             Ok(Step::Stopped(StopReason::LeaseLost)) => Ok(ExecutionOutcome::LeaseLost { job }),
+            #[cfg(feature = "test-hooks")]
             Ok(Step::Stopped(StopReason::Abandon)) => Ok(ExecutionOutcome::Abandoned { job }),
             Ok(Step::Release(checkpoint)) => {
                 if let Some(c) = checkpoint {

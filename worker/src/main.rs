@@ -8,7 +8,6 @@ use anyhow::{Context, Result, bail};
 use clap::Parser;
 use swatch_store::JobKind;
 use swatch_worker::{Device, VggSource, Worker, WorkerConfig, default_worker_id};
-use tracing_subscriber::EnvFilter;
 
 /// Runs Swatch capture and render jobs from the queue.
 #[derive(Parser)]
@@ -94,14 +93,9 @@ fn config(args: Args) -> Result<WorkerConfig> {
 
 #[tokio::main]
 async fn main() -> Result<()> {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info")),
-        )
-        .with_writer(std::io::stderr)
-        .init();
+    swatch_service::init_logging();
     let config = config(Args::parse())?;
     let worker = Worker::new(config).await.context("starting the worker")?;
-    worker.run(swatch_worker::shutdown_signal()).await?;
+    worker.run(swatch_service::shutdown_signal()).await?;
     Ok(())
 }

@@ -4,19 +4,34 @@
 use std::sync::Arc;
 
 use swatch_core::blob;
-use swatch_store::{ClaimedJob, JobResult, NewRender, RenderJob, StoreError, validate_object_key};
+use swatch_core::maps::{MapRequest, MapRequestError, Target};
+use swatch_store::{
+    ClaimedJob, JobResult, NewRender, RenderJob, StoreError, load_material_images,
+    validate_object_key,
+};
 use tokio::sync::mpsc;
 
 use crate::error::JobError;
-use crate::rendering::{MapRequest, fetch_pattern_images, pattern_image_refs, render_map};
 use crate::supervise::{Shared, supervise};
 use crate::{Inner, Step};
+
+/// The request a render job describes, parsed as the API parses it.
+fn request(job: &RenderJob) -> Result<MapRequest, MapRequestError> {
+    let target =
+        Target::from_name(&job.map).ok_or_else(|| MapRequestError::Target(job.map.clone()))?;
+    MapRequest::parse(
+        target,
+        Some(&job.size.to_string()),
+        Some(&job.format),
+        Some(&job.normal),
+    )
+}
 
 /// Runs a claimed render job to its end.
 pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<Step, JobError> {
     let job: RenderJob = serde_json::from_value(claimed.payload.clone())
         .map_err(|e| JobError::permanent(format!("invalid render job: {e}")))?;
-    let request = MapRequest::from_job(&job).map_err(|e| JobError::permanent(e.to_string()))?;
+    let request = request(&job).map_err(|e| JobError::permanent(e.to_string()))?;
     validate_object_key(&job.object_key)
         .map_err(|e| JobError::permanent(format!("render object key: {e}")))?;
     let record = match inner.store.get_material(job.material, claimed.tenant).await {
@@ -31,8 +46,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
     };
     let material = blob::decode(&record.blob)
         .map_err(|e| JobError::permanent(format!("stored material: {e}")))?;
-    let refs = pattern_image_refs(&record.metadata);
-    let images = fetch_pattern_images(&inner.storage, &material.patterns, &refs)
+    let images = load_material_images(&inner.storage, &record.metadata, &material.patterns)
         .await
         .map_err(JobError::from_images)?;
 
@@ -44,7 +58,9 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         let (inner, span) = (inner.clone(), tracing::Span::current());
         tokio::task::spawn_blocking(move || {
             let _entered = span.enter();
-            inner.in_pool(|| render_map(&material, &images, &request, inner.config.device))
+            inner.in_pool(|| {
+                swatch_gpu::engines::draw_on(inner.config.device, &material, &images, &request)
+            })
         })
     };
     let encoded = supervise(inner, claimed.id, &shared, rx, task)
@@ -73,5 +89,8 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         .await
         .map_err(|e| JobError::from_store("recording the render", e))?;
     tracing::info!(variant = %job.variant, bytes = len, "render stored");
-    Ok(Step::Complete(JobResult::Object(job.object_key)))
+    Ok(Step::Complete {
+        result: JobResult::Object(job.object_key),
+        iterations_per_second: None,
+    })
 }

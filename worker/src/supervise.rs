@@ -21,6 +21,7 @@ pub(crate) enum StopReason {
     /// The lease was lost (expired and taken, or unrenewable for longer than the lease).
     LeaseLost,
     /// The crash-simulation hook fired: walk away without a word.
+    #[cfg(feature = "test-hooks")]
     Abandon,
 }
 
@@ -29,6 +30,7 @@ impl StopReason {
         match self {
             StopReason::Cancelled => 1,
             StopReason::LeaseLost => 2,
+            #[cfg(feature = "test-hooks")]
             StopReason::Abandon => 3,
         }
     }
@@ -37,6 +39,7 @@ impl StopReason {
         match c {
             1 => Some(StopReason::Cancelled),
             2 => Some(StopReason::LeaseLost),
+            #[cfg(feature = "test-hooks")]
             3 => Some(StopReason::Abandon),
             _ => None,
         }
@@ -143,7 +146,8 @@ pub(crate) async fn supervise<T>(
                 let control = match store_checkpoint(inner, &checkpoint).await {
                     Ok(LeaseOutcome::Applied) => {
                         saved += 1;
-                        tracing::debug!(iteration = checkpoint.state.iteration(), "checkpoint saved");
+                        tracing::debug!(iteration = checkpoint.state.iteration(), saved, "checkpoint saved");
+                        #[cfg(feature = "test-hooks")]
                         if inner.abandon_after().is_some_and(|n| saved >= n) {
                             tracing::warn!("crash simulation: abandoning the job after a checkpoint");
                             shared.stop(StopReason::Abandon);
@@ -165,6 +169,7 @@ pub(crate) async fn supervise<T>(
             }
             res = &mut task => return res,
             _ = ticker.tick() => {
+                #[cfg(feature = "test-hooks")]
                 if shared.stopped() == Some(StopReason::Abandon) {
                     continue; // a crashed worker sends no more heartbeats
                 }

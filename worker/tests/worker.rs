@@ -3,6 +3,8 @@
 
 use std::time::Duration;
 
+use swatch_core::limits::MAX_ITERATIONS;
+use swatch_core::maps::strong_etag;
 use swatch_core::patterns::{self, PatternSpec};
 use swatch_core::{Architecture, Tensor, blob, export};
 use swatch_optim::capture;
@@ -13,7 +15,7 @@ use swatch_store::{
 };
 use swatch_worker::{
     Checkpoint, Device, ExecutionOutcome, VggSource, Worker, WorkerConfig, WorkerError,
-    checkpoint_key, strong_etag,
+    checkpoint_key,
 };
 use tempfile::TempDir;
 
@@ -294,7 +296,7 @@ async fn cancelling_a_running_capture_stops_it_and_stores_nothing() {
     let job = enqueue(
         &env,
         JobKind::Capture,
-        capture_job("uploads/photo.png", 100_000),
+        capture_job("uploads/photo.png", MAX_ITERATIONS),
     )
     .await;
     let w = worker(&env).await;
@@ -310,7 +312,7 @@ async fn cancelling_a_running_capture_stops_it_and_stores_nothing() {
         .unwrap()
         .progress
         .unwrap();
-    assert_eq!(p.total, 100_000);
+    assert_eq!(p.total, MAX_ITERATIONS);
     assert!(p.loss.is_some_and(f64::is_finite));
     env.store.cancel(job, env.tenant).await.unwrap();
 
@@ -442,9 +444,11 @@ async fn a_render_job_writes_a_decodable_map_of_the_asked_size_and_indexes_it() 
     let env = env().await;
     let material = material_with_image(&env).await;
     let w = worker(&env).await;
-    for (map, size, format, depth16) in
-        [("normal", 80, "png", false), ("render", 48, "png16", true)]
-    {
+    for (map, size, format, depth16) in [
+        ("normal", 80, "png", false),
+        ("albedo", 48, "png16", true),
+        ("render", 40, "png", false),
+    ] {
         let variant = format!("{map}-{size}-{format}-gl");
         let key = format!("renders/{material}/{variant}");
         let job = enqueue(
@@ -512,7 +516,7 @@ async fn graceful_shutdown_checkpoints_and_hands_the_running_job_back() {
     let job = enqueue(
         &env,
         JobKind::Capture,
-        capture_job("uploads/photo.png", 100_000),
+        capture_job("uploads/photo.png", MAX_ITERATIONS),
     )
     .await;
     let w = worker(&env).await;
@@ -548,7 +552,7 @@ async fn graceful_shutdown_checkpoints_and_hands_the_running_job_back() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_gpu_worker_refuses_to_start_on_a_machine_without_a_real_gpu() {
-    if swatch_worker::device_available(Device::Gpu) {
+    if swatch_gpu::engines::device_available(Device::Gpu) {
         return;
     }
     let env = env().await;

@@ -3,20 +3,17 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use swatch_core::image_io::{PhotoLimits, load_photo_file};
+use swatch_core::blob;
+use swatch_core::limits;
 use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternSpec};
-use swatch_core::{Architecture, blob};
-use swatch_gpu::DevicePreference;
-use swatch_optim::capture::{self, Control};
-use swatch_optim::engine::initial_state;
+use swatch_gpu::engines::EngineChoice;
+use swatch_optim::capture::{self, CaptureSpec, Control, Observer, PhotoSource, Progress};
+use swatch_optim::engine::{Engine, EngineError, LossRecord};
 
 use super::weights::load_vgg;
 use crate::outputs;
-
-/// Largest iteration count accepted.
-const MAX_ITERS: u32 = capture::MAX_ITERATIONS;
 
 /// Arguments of `swatch capture`.
 #[derive(clap::Args)]
@@ -31,10 +28,10 @@ pub struct Args {
     #[arg(long)]
     patterns: Option<String>,
     /// Optimisation resolution R0: a multiple of 32 from 64 to 1024.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = limits::DEFAULT_RESOLUTION)]
     res: u32,
-    /// Adam iterations.
-    #[arg(long, default_value_t = 2000)]
+    /// Adam iterations, 1 to 10000 (the start choice's warm-up included).
+    #[arg(long, default_value_t = limits::DEFAULT_ITERATIONS)]
     iters: u32,
     /// Seeds the prior's initialisation and the default noises.
     #[arg(long, default_value_t = 0)]
@@ -57,22 +54,12 @@ pub struct Args {
     gpu_precision: String,
 }
 
-/// Builds the input pattern list: explicit `--patterns`, or the class defaults.
-pub fn resolve_patterns(
-    list: Option<&str>,
-    class: &str,
-    seed: u64,
-) -> Result<(Vec<PatternSpec>, ImageInputs)> {
+/// The explicit `--patterns`, with the images their `file:PATH` items name; `None` when
+/// none are given (the class defaults, fitted to the photo, are then used).
+pub fn resolve_patterns(list: Option<&str>) -> Result<(Option<Vec<PatternSpec>>, ImageInputs)> {
     let mut images = ImageInputs::new();
     let Some(list) = list else {
-        let class = MaterialClass::from_name(class).with_context(|| {
-            let names: Vec<_> = MaterialClass::ALL.iter().map(|c| c.name()).collect();
-            format!(
-                "unknown class `{class}`: expected one of {}",
-                names.join(", ")
-            )
-        })?;
-        return Ok((patterns::class_defaults(class, seed), images));
+        return Ok((None, images));
     };
     // `file:PATH` items become `image:sha256=…` items whose pixels we load here.
     let mut items = Vec::new();
@@ -92,56 +79,62 @@ pub fn resolve_patterns(
         }
     }
     let specs = patterns::parse_list(&items.join(";")).context("parsing --patterns")?;
-    Ok((specs, images))
+    Ok((Some(specs), images))
 }
 
-/// Checks R0 against SPEC.md's rule.
-pub fn check_res(res: u32) -> Result<()> {
-    if capture::check_resolution(res).is_err() {
-        bail!("--res must be a multiple of 32 between 64 and 1024 (got {res})");
+/// Reports the capture's progress on a terminal bar.
+struct Bar {
+    bar: ProgressBar,
+}
+
+impl Observer for Bar {
+    fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
+        self.bar
+            .set_message(format!("start {} of {count} reached {loss:.5}", k + 1));
+        Control::Continue
     }
-    Ok(())
+
+    fn progress(
+        &mut self,
+        p: &Progress,
+        _: &dyn Engine,
+        _: &[LossRecord],
+    ) -> Result<Control, EngineError> {
+        self.bar.set_position(p.iteration);
+        self.bar.set_message(format!(
+            "{:.5} (TD {:.5}, L1 {:.4})",
+            p.loss.total, p.loss.td, p.loss.l1
+        ));
+        Ok(Control::Continue)
+    }
 }
 
 /// Runs `swatch capture`.
 pub fn run(args: Args) -> Result<()> {
-    check_res(args.res)?;
-    if args.iters == 0 || args.iters > MAX_ITERS {
-        bail!(
-            "--iters must be between 1 and {MAX_ITERS} (got {})",
-            args.iters
+    let class: MaterialClass = args.class.parse()?;
+    let (explicit, images) = resolve_patterns(args.patterns.as_deref())?;
+    let spec = CaptureSpec {
+        class,
+        patterns: explicit,
+        resolution: args.res,
+        iterations: args.iters,
+        seed: args.seed,
+        starts: capture::Starts::default(),
+    };
+    spec.check()?;
+    let prepared = capture::prepare(PhotoSource::File(&args.photo), spec, &images)
+        .with_context(|| format!("preparing the capture of {}", args.photo.display()))?;
+    if !prepared.adapted.is_empty() {
+        println!(
+            "class defaults fitted to the photo: {}",
+            prepared.adapted.join(", ")
         );
     }
-    let photo = load_photo_file(&args.photo, args.res, &PhotoLimits::default())
-        .with_context(|| format!("loading photo {}", args.photo.display()))?;
-    let (mut specs, images) = resolve_patterns(args.patterns.as_deref(), &args.class, args.seed)?;
-    if args.patterns.is_none() {
-        let (_, changes) = patterns::adapt_to_photo(&mut specs, &photo);
-        if !changes.is_empty() {
-            println!("class defaults fitted to the photo: {}", changes.join(", "));
-        }
-    }
-    let r = args.res as usize;
-    let inputs =
-        patterns::generate_inputs(&specs, r, &images).context("generating input patterns")?;
-    let arch = Architecture {
-        inputs: specs.len() as u16,
-        ..Architecture::default()
+    let vgg = std::sync::Arc::new(load_vgg(args.weights.as_deref())?);
+    let maker = EngineChoice {
+        device: args.device.parse()?,
+        precision: args.gpu_precision.parse()?,
     };
-    let vgg = load_vgg(args.weights.as_deref())?;
-    let device: DevicePreference = args.device.parse()?;
-    let precision: swatch_gpu::ops::conv3x3::Precision = args.gpu_precision.parse()?;
-    let mut engine = swatch_gpu::engines::make_engine_with(
-        device,
-        precision,
-        arch,
-        inputs.clone(),
-        &photo,
-        std::sync::Arc::new(vgg),
-        initial_state(&arch, args.seed),
-    )
-    .context("preparing the engine")?;
-
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let bar = ProgressBar::new(args.iters as u64);
@@ -151,45 +144,26 @@ pub fn run(args: Args) -> Result<()> {
         )
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    let starts = prepared.spec.starts;
+    if u64::from(args.iters) >= starts.min_total {
+        bar.set_message(format!(
+            "trying {} starts for {} iterations each",
+            starts.count, starts.warmup
+        ));
+    }
     let started = Instant::now();
-    let mut history = Vec::new();
-    let starts = capture::Starts::default();
-    bar.set_message(format!(
-        "trying {} starts for {} iterations each",
-        starts.count, starts.warmup
-    ));
-    let chosen = capture::choose_start(
-        engine.as_mut(),
-        &arch,
-        args.seed,
-        args.iters as u64,
-        starts,
-        &mut history,
-        |k, loss| {
-            bar.set_message(format!(
-                "start {} of {} reached {loss:.5} after {} iterations",
-                k + 1,
-                starts.count,
-                starts.warmup
-            ));
-            Control::Continue
-        },
-    )?;
-    capture::optimise_into(
-        engine.as_mut(),
-        args.iters as u64,
-        10,
-        &mut history,
-        |p, _, _| {
-            bar.set_position(p.iteration);
-            bar.set_message(format!(
-                "{:.5} (TD {:.5}, L1 {:.4})",
-                p.loss.total, p.loss.td, p.loss.l1
-            ));
-            Control::Continue
-        },
-    )?;
-    if let Some(k) = chosen {
+    let mut observer = Bar { bar };
+    let out = capture::run(
+        &prepared,
+        vgg,
+        &maker,
+        None,
+        capture::REPORT_EVERY,
+        &mut observer,
+    )
+    .context("optimising")?;
+    let bar = observer.bar;
+    if let Some(k) = out.chosen_start {
         bar.println(format!(
             "start {k} of {} chosen after {} iterations each",
             starts.count, starts.warmup
@@ -198,17 +172,28 @@ pub fn run(args: Args) -> Result<()> {
     bar.finish();
     let seconds = started.elapsed().as_secs_f64();
 
-    let state = engine.state();
-    let material = capture::material(arch, args.res, &state, specs);
+    let material = prepared.material(&out.state);
     let bytes = blob::encode(&material).context("encoding the material blob")?;
     write(&args.out.join("material.swatch"), &bytes)?;
     let conv = outputs::normal_convention(&args.normal);
-    outputs::write_capture(&args.out, &material, &inputs, &photo, &history, conv)?;
-    let last = history.last().map(|h| h.terms.total).unwrap_or(f64::NAN);
+    outputs::write_capture(
+        &args.out,
+        &material,
+        &prepared.inputs,
+        &prepared.photo,
+        &out.history,
+        conv,
+    )?;
+    let last = out
+        .history
+        .last()
+        .map(|h| h.terms.total)
+        .unwrap_or(f64::NAN);
     println!(
-        "{} iterations in {seconds:.1} s ({:.3} s/it), final loss {last:.5}; blob {} bytes; wrote {}",
+        "{} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
         args.iters,
         seconds / args.iters as f64,
+        out.engine,
         bytes.len(),
         args.out.display()
     );

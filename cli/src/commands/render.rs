@@ -16,7 +16,7 @@ use crate::outputs::write_maps;
 pub struct Args {
     /// The material blob (`material.swatch`).
     blob: PathBuf,
-    /// Side of the maps in pixels (1 to 8192).
+    /// Side of the maps in pixels (1 to 8192, `swatch_core::limits::MAX_MAP_SIZE`).
     #[arg(long, default_value_t = 2048)]
     size: usize,
     /// Normal map convention: gl (OpenGL, green up) or dx (DirectX).
@@ -47,7 +47,7 @@ pub fn run(args: Args) -> Result<()> {
         images.insert(patterns::sha256(&b), img);
     }
     let started = Instant::now();
-    let device: swatch_gpu::DevicePreference = args.device.parse()?;
+    let device: swatch_gpu::Device = args.device.parse()?;
     let maps = swatch_gpu::engines::maps_at(device, &material, args.size, &images)
         .context("synthesising maps")?;
     let synth = started.elapsed();

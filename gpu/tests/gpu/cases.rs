@@ -11,7 +11,7 @@ pub fn the_context_reports_its_adapter_and_auto_never_takes_a_software_one(
     let info = ctx.adapter_info();
     assert!(!info.name.is_empty());
     println!("adapter {:?}, software: {}", info.name, ctx.is_software());
-    if let Some(auto) = GpuContext::new(DevicePreference::Auto)? {
+    if let Some(auto) = GpuContext::new(Device::Auto)? {
         assert!(
             !auto.is_software(),
             "auto chose {}",
@@ -20,7 +20,7 @@ pub fn the_context_reports_its_adapter_and_auto_never_takes_a_software_one(
     } else {
         assert!(ctx.is_software(), "a real GPU exists but auto found none");
         assert!(matches!(
-            GpuContext::new(DevicePreference::Gpu),
+            GpuContext::new(Device::Gpu),
             Err(GpuError::NoAdapter { .. })
         ));
     }

@@ -69,7 +69,10 @@ pub fn a_twenty_step_capture_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Res
         hc[19].terms.total < hc[0].terms.total,
         "the capture does not descend"
     );
-    let (sc, sg) = (cpu.state(), gpu.state());
+    let (sc, sg) = (
+        cpu.state().expect("cpu state"),
+        gpu.state().expect("gpu state"),
+    );
     assert_eq!(sg.adam.step, 20);
     let dp = sc
         .params
@@ -95,13 +98,48 @@ pub fn state_round_trips_and_a_bad_state_is_refused(ctx: Arc<GpuContext>) -> Res
     gpu.run(3, &mut h).expect("three steps");
     assert_eq!(h.len(), 1, "one record per run");
     assert_eq!(h[0].iteration, 3);
-    let after = gpu.state();
+    let after = gpu.state().expect("read back");
     assert_ne!(after.params, state.params);
     gpu.set_state(state.clone()).expect("same shape");
-    assert_eq!(gpu.state(), state);
-    let mut bad = state;
-    bad.params.pop();
-    assert!(gpu.set_state(bad).is_err());
+    assert_eq!(gpu.state().expect("read back"), state);
+    for cut in 0..3 {
+        let mut bad = state.clone();
+        match cut {
+            0 => drop(bad.params.pop()),
+            1 => drop(bad.adam.m.pop()),
+            _ => drop(bad.adam.v.pop()),
+        }
+        assert!(gpu.set_state(bad).is_err(), "cut {cut}");
+    }
+    assert_eq!(
+        gpu.state().expect("read back"),
+        state,
+        "a refused state changes nothing"
+    );
+    Ok(())
+}
+
+/// A read-back that fails is an error from `state`, never the last state read or set: a
+/// checkpoint taken then must not go backwards.
+pub fn a_failed_read_back_is_an_error_not_a_stale_state(
+    ctx: Arc<GpuContext>,
+) -> Result<(), GpuError> {
+    let arch = Architecture::default();
+    let r = 32;
+    let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 5, [2, 2, 2, 2, 2]);
+    let x = inputs(arch.inputs as usize, r, 1);
+    let photo = target(&arch, r);
+    let state = initial_state(&arch, 4);
+    let mut gpu = GpuEngine::new(ctx.clone(), arch, &x, &photo, &vgg, state.clone())?;
+    gpu.run(2, &mut Vec::new()).expect("two steps");
+    ctx.fail_next_reads(1);
+    let err = gpu.state().expect_err("the injected failure is reported");
+    assert!(err.to_string().contains("injected"), "{err}");
+    assert_eq!(gpu.iteration(), 2);
+    // The next read-back works again and shows the steps taken, not the state set at start.
+    let now = gpu.state().expect("read back");
+    assert_eq!(now.iteration(), 2);
+    assert_ne!(now.params, state.params);
     Ok(())
 }
 

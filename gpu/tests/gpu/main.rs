@@ -1,4 +1,6 @@
-//! Every GPU op against its CPU twin in `swatch_core`, at small sizes.
+//! The GPU side against its CPU twins at small sizes: the prior and renderer ops (against
+//! `swatch_core`), the VGG loss (against `swatch_optim`), the engine (against the CPU engine)
+//! and map synthesis (against `swatch_core::maps`).
 //!
 //! One context serves the whole binary. Without any adapter the tests print why and pass;
 //! where Vulkan is demanded (`swatch_testkit`: `CI=true`, `SWATCH_REQUIRE=vulkan`, or the older
@@ -19,7 +21,7 @@ use swatch_gpu::ops::depthwise::{self, Depthwise};
 use swatch_gpu::ops::pointwise::{self, Pointwise};
 use swatch_gpu::ops::prior::GpuPrior;
 use swatch_gpu::ops::render::{GpuRenderer, ScalarsAt};
-use swatch_gpu::{DevicePreference, GpuContext, GpuError};
+use swatch_gpu::{Device, GpuContext, GpuError};
 
 /// Agreement required of every value: relative to the largest magnitude of the reference.
 const TOL: f64 = 1e-4;
@@ -227,6 +229,19 @@ fn state_round_trips_and_a_bad_state_is_refused() {
         "state_round_trips_and_a_bad_state_is_refused",
         engine_cases::state_round_trips_and_a_bad_state_is_refused,
     );
+}
+
+#[test]
+fn a_failed_read_back_is_an_error_not_a_stale_state() {
+    if context().is_none() {
+        return;
+    }
+    // A context of its own: the failure it injects must not hit another test's read-back.
+    let own = GpuContext::new_for_tests()
+        .expect("device")
+        .expect("an adapter exists");
+    engine_cases::a_failed_read_back_is_an_error_not_a_stale_state(Arc::new(own))
+        .unwrap_or_else(|e| panic!("{e}"));
 }
 
 #[test]

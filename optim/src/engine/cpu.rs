@@ -1,9 +1,11 @@
 //! The CPU engine: the pipeline of [`crate::pipeline`] in `f32`, with gemm and rayon doing
 //! the heavy work inside the VGG.
 
+use std::sync::Arc;
+
 use swatch_core::{Architecture, Tensor};
 
-use super::{Engine, EngineError, LossRecord, OptimState};
+use super::{Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem};
 use crate::loss::GramLoss;
 use crate::pipeline::{self, LossTerms};
 
@@ -29,6 +31,12 @@ impl CpuEngine {
             loss,
             state,
         }
+    }
+
+    /// The engine for `problem`: its loss prepared against the photo.
+    pub fn for_problem(problem: Problem) -> Result<Self, EngineError> {
+        let loss = GramLoss::new(Arc::clone(&problem.vgg), &problem.photo)?;
+        Ok(Self::new(problem.arch, problem.inputs, loss, problem.state))
     }
 }
 
@@ -61,19 +69,60 @@ impl Engine for CpuEngine {
         Ok(last)
     }
 
-    fn state(&self) -> OptimState {
-        self.state.clone()
+    fn iteration(&self) -> u64 {
+        self.state.iteration()
+    }
+
+    fn state(&self) -> Result<OptimState, EngineError> {
+        Ok(self.state.clone())
     }
 
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError> {
-        if state.params.len() != self.state.params.len() || state.adam.m.len() != state.params.len()
-        {
-            return Err(EngineError::StateMismatch {
-                want: self.state.params.len(),
-                got: state.params.len(),
-            });
-        }
+        state.check_len(self.state.params.len())?;
         self.state = state;
         Ok(())
+    }
+}
+
+/// Makes [`CpuEngine`]s.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CpuMaker;
+
+impl EngineMaker for CpuMaker {
+    fn make(&self, problem: Problem) -> Result<Box<dyn Engine>, EngineError> {
+        Ok(Box::new(CpuEngine::for_problem(problem)?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::initial_state;
+    use crate::vgg::{Vgg, VggArch};
+
+    #[test]
+    fn set_state_refuses_a_state_short_in_any_length() {
+        let arch = Architecture {
+            inputs: 1,
+            ..Architecture::default()
+        };
+        let photo = Tensor::from_vec(3, 32, 32, vec![0.5; 3 * 32 * 32]);
+        let problem = Problem {
+            arch,
+            inputs: Tensor::from_vec(1, 32, 32, vec![0.5; 32 * 32]),
+            photo,
+            vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
+            state: initial_state(&arch, 0),
+        };
+        let mut engine = CpuMaker.make(problem).unwrap();
+        let good = engine.state().unwrap();
+        let mut short_v = good.clone();
+        short_v.adam.v.pop();
+        assert!(matches!(
+            engine.set_state(short_v),
+            Err(EngineError::StateMismatch { .. })
+        ));
+        assert_eq!(engine.state().unwrap(), good);
+        assert!(engine.set_state(good).is_ok());
     }
 }

@@ -1,14 +1,21 @@
-//! The engines that run a capture. One interface, [`Engine`]; the CPU implementation is
-//! [`CpuEngine`] (a GPU one comes with the wgpu work).
+//! The engines that run a capture: one interface, [`Engine`]; [`CpuEngine`] here, the GPU
+//! engine in `swatch-gpu`. What an engine is made from is a [`Problem`]; who makes it is an
+//! [`EngineMaker`] ([`CpuMaker`] here, the device choice of `swatch_gpu::engines` there).
 
 mod cpu;
+mod device;
 
-pub use cpu::CpuEngine;
+pub use cpu::{CpuEngine, CpuMaker};
+pub use device::{Device, DeviceParseError};
+
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
+use swatch_core::{Architecture, Tensor};
 
 use crate::adam::{Adam, AdamConfig};
 use crate::pipeline::LossTerms;
+use crate::vgg::Vgg;
 
 /// Everything that changes while optimising: enough to resume a capture exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -23,6 +30,16 @@ impl OptimState {
     /// Iterations done so far.
     pub fn iteration(&self) -> u64 {
         self.adam.step
+    }
+
+    /// Checks that this state fits a problem of `want` parameters: the parameters and both of
+    /// Adam's moments have that length.
+    pub fn check_len(&self, want: usize) -> Result<(), EngineError> {
+        let lens = [self.params.len(), self.adam.m.len(), self.adam.v.len()];
+        match lens.into_iter().find(|&got| got != want) {
+            Some(got) => Err(EngineError::StateMismatch { want, got }),
+            None => Ok(()),
+        }
     }
 }
 
@@ -43,17 +60,39 @@ pub trait Engine: Send {
     /// Runs `n` iterations, appending the losses it observed to `history` (the CPU engine
     /// sees every iteration's; a GPU engine only reads back the last one).
     fn run(&mut self, n: u32, history: &mut Vec<LossRecord>) -> Result<LossTerms, EngineError>;
-    /// The current state.
-    fn state(&self) -> OptimState;
-    /// Replaces the state (to resume from a checkpoint).
+    /// Iterations done so far (no read-back).
+    fn iteration(&self) -> u64;
+    /// The current state; an error when it cannot be read (never an older state instead).
+    fn state(&self) -> Result<OptimState, EngineError>;
+    /// Replaces the state (to resume from a checkpoint); a state of the wrong size is refused.
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError>;
+}
+
+/// Everything an engine needs to optimise one capture.
+pub struct Problem {
+    /// The prior's architecture (its input count is the pattern count).
+    pub arch: Architecture,
+    /// The input patterns, `N × R × R`.
+    pub inputs: Tensor<f32>,
+    /// The target photo, `3 × R × R` in [0, 1].
+    pub photo: Tensor<f32>,
+    /// The texture loss's network (shared by every capture of a process).
+    pub vgg: Arc<Vgg<f32>>,
+    /// The starting state.
+    pub state: OptimState,
+}
+
+/// Makes the engine for a problem (the CPU one, or whichever a device choice picks).
+pub trait EngineMaker {
+    /// The engine for `problem`.
+    fn make(&self, problem: Problem) -> Result<Box<dyn Engine>, EngineError>;
 }
 
 /// Errors of an engine.
 #[derive(Debug, thiserror::Error)]
 pub enum EngineError {
     /// A state whose size does not match the problem.
-    #[error("state has {got} parameters, the problem needs {want}")]
+    #[error("state has {got} values where the problem needs {want}")]
     StateMismatch {
         /// Expected count.
         want: usize,
@@ -63,7 +102,13 @@ pub enum EngineError {
     /// The loss could not be evaluated.
     #[error(transparent)]
     Loss(#[from] crate::loss::LossError),
-    /// The device running the engine failed (a GPU error, a lost device).
+    /// The problem is one this engine cannot take (shapes, sizes).
+    #[error("invalid problem: {0}")]
+    Invalid(String),
+    /// The device asked for is not there (no real GPU adapter).
+    #[error("GPU engine not available: {0}")]
+    Unavailable(String),
+    /// The device running the engine failed (a GPU error, a lost device, a failed read-back).
     #[error("device error: {0}")]
     Device(String),
     /// The loss stopped being a number.
@@ -71,8 +116,19 @@ pub enum EngineError {
     NonFinite(u64),
 }
 
+impl EngineError {
+    /// True when trying again cannot help: the problem itself is wrong or diverges. A device
+    /// that failed or is missing, or a state that did not fit, may do better on another try.
+    pub fn is_permanent(&self) -> bool {
+        matches!(
+            self,
+            EngineError::Loss(_) | EngineError::Invalid(_) | EngineError::NonFinite(_)
+        )
+    }
+}
+
 /// A fresh optimisation state: the seeded initial weights, H = 10, S = 1.
-pub fn initial_state(arch: &swatch_core::Architecture, seed: u64) -> OptimState {
+pub fn initial_state(arch: &Architecture, seed: u64) -> OptimState {
     let mut params = swatch_core::prior::init_weights(arch, seed);
     params.push(INITIAL_HEIGHT_SCALE);
     params.push(INITIAL_LIGHT_SCALE);
@@ -87,3 +143,29 @@ pub fn initial_state(arch: &swatch_core::Architecture, seed: u64) -> OptimState 
 pub const INITIAL_HEIGHT_SCALE: f32 = 10.0;
 /// Light scale S at the start (SPEC.md).
 pub const INITIAL_LIGHT_SCALE: f32 = 1.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_state_is_checked_in_every_length() {
+        let arch = Architecture::default();
+        let s = initial_state(&arch, 0);
+        let n = s.params.len();
+        assert!(s.check_len(n).is_ok());
+        assert!(s.check_len(n + 1).is_err());
+        for cut in 0..3 {
+            let mut bad = s.clone();
+            match cut {
+                0 => drop(bad.params.pop()),
+                1 => drop(bad.adam.m.pop()),
+                _ => drop(bad.adam.v.pop()),
+            }
+            assert!(
+                matches!(bad.check_len(n), Err(EngineError::StateMismatch { got, .. }) if got == n - 1),
+                "cut {cut}"
+            );
+        }
+    }
+}

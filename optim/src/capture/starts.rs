@@ -1,0 +1,209 @@
+//! The choice among initialisations: a few seeded starts run a short warm-up each and the
+//! best goes on, because some starts saturate roughness early and never find the highlight.
+
+use swatch_core::Architecture;
+
+use super::Control;
+use crate::engine::{Engine, EngineError, LossRecord, OptimState};
+
+/// How [`choose_start`] tries several initialisations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Starts {
+    /// Initialisations tried (the seed's own first).
+    pub count: u32,
+    /// Iterations each one runs before they are compared.
+    pub warmup: u32,
+    /// Captures of fewer iterations than this take the seed's own initialisation.
+    pub min_total: u64,
+}
+
+impl Default for Starts {
+    /// Three starts of 50 iterations, for captures of at least 500: 5% more work at 2000
+    /// iterations. Fifty iterations are enough to tell a start that has found the flash
+    /// highlight from one whose roughness has saturated (which never recovers).
+    fn default() -> Self {
+        Self {
+            count: 3,
+            warmup: 50,
+            min_total: 500,
+        }
+    }
+}
+
+/// The initial state of start `k` of a capture seeded `seed` (start 0 is the seed's own).
+pub fn start_state(arch: &Architecture, seed: u64, k: u32) -> OptimState {
+    crate::engine::initial_state(
+        arch,
+        seed ^ u64::from(k).wrapping_mul(0x9e37_79b9_7f4a_7c15),
+    )
+}
+
+/// For a fresh capture of `total` iterations, runs `starts.count` initialisations for
+/// `starts.warmup` iterations each and leaves the engine in the state of the one with the
+/// lowest loss, its records appended to `history`; returns which start won. Nothing happens
+/// (`None`) for short captures or an engine that has already run (a resumed checkpoint).
+/// Deterministic: the same seed picks the same start.
+///
+/// `on_start(k, loss)` hears of each start as it finishes; when it answers [`Control::Stop`]
+/// the engine goes back to the seed's fresh state (so a resumed job makes the same choice)
+/// and `None` is returned.
+pub fn choose_start(
+    engine: &mut dyn Engine,
+    arch: &Architecture,
+    seed: u64,
+    total: u64,
+    starts: Starts,
+    history: &mut Vec<LossRecord>,
+    mut on_start: impl FnMut(u32, f64) -> Control,
+) -> Result<Option<u32>, EngineError> {
+    if engine.iteration() != 0
+        || starts.count < 2
+        || starts.warmup == 0
+        || total < starts.min_total.max(u64::from(starts.warmup))
+    {
+        return Ok(None);
+    }
+    let mut best: Option<(f64, u32, OptimState, Vec<LossRecord>)> = None;
+    for k in 0..starts.count {
+        engine.set_state(start_state(arch, seed, k))?;
+        let mut records = Vec::new();
+        let loss = engine.run(starts.warmup, &mut records)?.total;
+        // A non-finite loss never wins; ties go to the earlier start.
+        let better = loss.is_finite() && best.as_ref().is_none_or(|b| loss < b.0);
+        if better {
+            best = Some((loss, k, engine.state()?, records));
+        }
+        if on_start(k, loss) == Control::Stop {
+            engine.set_state(start_state(arch, seed, 0))?;
+            return Ok(None);
+        }
+    }
+    match best {
+        Some((_, k, state, records)) => {
+            engine.set_state(state)?;
+            history.extend(records);
+            Ok(Some(k))
+        }
+        // Every start diverged: go on from the seed's own, as without the choice.
+        None => {
+            engine.set_state(start_state(arch, seed, 0))?;
+            Ok(None)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::capture::test_engines::Bowl;
+
+    #[test]
+    fn the_start_with_the_lowest_warm_up_loss_goes_on() {
+        let arch = Architecture::default();
+        let starts = Starts {
+            count: 4,
+            warmup: 7,
+            min_total: 100,
+        };
+        for seed in [0u64, 5, 11] {
+            let distance = |k: u32| -> f64 {
+                start_state(&arch, seed, k)
+                    .params
+                    .iter()
+                    .map(|p| ((p - 1.0) as f64).powi(2))
+                    .sum()
+            };
+            let want = (0..starts.count)
+                .min_by(|a, b| distance(*a).total_cmp(&distance(*b)))
+                .unwrap();
+            let mut engine = Bowl(start_state(&arch, seed, 0));
+            let mut history = Vec::new();
+            let mut heard = Vec::new();
+            let won = choose_start(
+                &mut engine,
+                &arch,
+                seed,
+                1000,
+                starts,
+                &mut history,
+                |k, l| {
+                    heard.push((k, l));
+                    Control::Continue
+                },
+            )
+            .unwrap();
+            assert_eq!(heard.iter().map(|h| h.0).collect::<Vec<_>>(), [0, 1, 2, 3]);
+            assert_eq!(won, Some(want), "seed {seed}");
+            // The winner's state after its warm-up, and only its records.
+            let mut alone = Bowl(start_state(&arch, seed, want));
+            let mut expected = Vec::new();
+            alone.run(starts.warmup, &mut expected).unwrap();
+            assert_eq!(engine.state().unwrap(), alone.state().unwrap());
+            assert_eq!(history, expected);
+            assert_eq!(engine.iteration(), 7);
+        }
+        // Distinct starts: the choice is not between copies.
+        assert_ne!(
+            start_state(&arch, 0, 0).params,
+            start_state(&arch, 0, 1).params
+        );
+    }
+
+    #[test]
+    fn short_or_resumed_captures_keep_their_own_start() {
+        let arch = Architecture::default();
+        let starts = Starts::default();
+        let fresh = start_state(&arch, 3, 0);
+        let mut engine = Bowl(fresh.clone());
+        let mut history = Vec::new();
+        assert_eq!(
+            choose_start(&mut engine, &arch, 3, 100, starts, &mut history, |_, _| {
+                Control::Continue
+            })
+            .unwrap(),
+            None
+        );
+        assert_eq!(engine.state().unwrap(), fresh);
+        engine.run(3, &mut history).unwrap();
+        let resumed = engine.state().unwrap();
+        history.clear();
+        assert_eq!(
+            choose_start(&mut engine, &arch, 3, 2000, starts, &mut history, |_, _| {
+                Control::Continue
+            })
+            .unwrap(),
+            None
+        );
+        assert_eq!(engine.state().unwrap(), resumed);
+        assert!(history.is_empty());
+    }
+
+    #[test]
+    fn a_stop_during_the_choice_leaves_the_fresh_state() {
+        let arch = Architecture::default();
+        let fresh = start_state(&arch, 9, 0);
+        let mut engine = Bowl(fresh.clone());
+        let mut history = Vec::new();
+        let mut seen = 0;
+        let won = choose_start(
+            &mut engine,
+            &arch,
+            9,
+            2000,
+            Starts::default(),
+            &mut history,
+            |_, _| {
+                seen += 1;
+                if seen == 2 {
+                    Control::Stop
+                } else {
+                    Control::Continue
+                }
+            },
+        )
+        .unwrap();
+        assert_eq!((won, seen), (None, 2));
+        assert_eq!(engine.state().unwrap(), fresh);
+        assert!(history.is_empty());
+    }
+}
