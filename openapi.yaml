@@ -770,6 +770,7 @@ components:
           default: 256
         iterations:
           type: integer
+          description: Adam iterations, the start choice's warm-up included; at most 10000 (the same bound for the CLI and the workers).
           minimum: 1
           maximum: 10000
           default: 2000

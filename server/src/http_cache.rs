@@ -5,17 +5,12 @@
 use axum::body::Body;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use swatch_core::patterns;
+pub use swatch_core::maps::strong_etag;
 
 /// `Cache-Control` of maps, renders and previews: the bytes at a URL never change.
 pub const IMMUTABLE: &str = "public, max-age=31536000, immutable";
 /// `Cache-Control` of a material's own blob: as immutable, but for the tenant only.
 pub const PRIVATE_IMMUTABLE: &str = "private, max-age=31536000, immutable";
-
-/// The ETag value (unquoted) of `bytes`: their hex SHA-256.
-pub fn etag_of(bytes: &[u8]) -> String {
-    patterns::hex(&patterns::sha256(bytes))
-}
 
 /// True when `If-None-Match` lists `etag` (or is `*`): the client has these bytes. The
 /// comparison is the weak one RFC 9110 prescribes for this header.
@@ -110,7 +105,7 @@ mod tests {
 
     #[test]
     fn etags_are_hex_sha256() {
-        assert_eq!(etag_of(b"").len(), 64);
-        assert_ne!(etag_of(b"a"), etag_of(b"b"));
+        assert_eq!(strong_etag(b"").len(), 64);
+        assert_ne!(strong_etag(b"a"), strong_etag(b"b"));
     }
 }

@@ -9,6 +9,10 @@
 //! in tests), [`Application::run_until_stopped`] serves until its shutdown token fires. The
 //! route table in [`routes::table`] feeds both the router and the OpenAPI agreement test.
 //!
+//! The server links no optimiser and no GPU code: maps drawn in the request use
+//! [`swatch_core::maps`], large ones are queued as render jobs. Only the `embedded-worker`
+//! feature (on by default, for `scripts/serve.sh`) adds an in-process worker ([`embedded`]).
+//!
 //! ```no_run
 //! # async fn run() -> Result<(), Box<dyn std::error::Error>> {
 //! use clap::Parser;
@@ -23,16 +27,15 @@
 pub mod auth;
 pub mod config;
 pub mod domain;
+#[cfg(feature = "embedded-worker")]
 pub mod embedded;
 pub mod http_cache;
 pub mod metrics;
 pub mod middleware;
 pub mod problem;
-pub mod rendering;
 pub mod routes;
 pub mod startup;
 pub mod state;
-pub mod telemetry;
 
 pub use config::{Limits, Settings};
 pub use problem::{Problem, ProblemBody};

@@ -2,13 +2,13 @@
 
 use anyhow::Context;
 use clap::Parser;
+use swatch_server::Application;
 use swatch_server::config::{Cli, Command, KeysCommand};
-use swatch_server::{Application, telemetry};
 use swatch_store::Store;
 
 #[tokio::main]
 async fn main() -> anyhow::Result<()> {
-    telemetry::init();
+    swatch_service::init_logging();
     let cli = Cli::parse();
     if let Some(Command::Keys {
         action: KeysCommand::Create { tenant },
@@ -32,7 +32,7 @@ async fn main() -> anyhow::Result<()> {
     }
     let token = app.shutdown_token();
     tokio::spawn(async move {
-        swatch_worker::shutdown_signal().await;
+        swatch_service::shutdown_signal().await;
         tracing::info!("shutdown requested; finishing in-flight requests");
         token.cancel();
     });

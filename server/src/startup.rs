@@ -1,7 +1,8 @@
 //! Building and running the server: [`Application::build`] opens the store and storage, makes
 //! the development key on a first start, and binds the listener (so tests pass port 0 and read
 //! the port back); [`Application::run_until_stopped`] serves until the shutdown token fires,
-//! lets in-flight requests finish, and stops the in-process worker.
+//! lets in-flight requests finish, and stops the in-process worker (built only with the
+//! `embedded-worker` feature, on by default).
 
 use std::net::SocketAddr;
 
@@ -46,6 +47,7 @@ pub struct Application {
     router: Router,
     state: AppState,
     dev_key: Option<String>,
+    #[cfg(feature = "embedded-worker")]
     worker: Option<swatch_worker::Worker>,
 }
 
@@ -88,6 +90,7 @@ impl Application {
             addr: settings.listen,
             source,
         })?;
+        #[cfg(feature = "embedded-worker")]
         let worker = if settings.worker {
             match crate::embedded::build(&settings, &store, &objects).await {
                 Ok(w) => Some(w),
@@ -102,6 +105,12 @@ impl Application {
         } else {
             None
         };
+        #[cfg(not(feature = "embedded-worker"))]
+        if settings.worker {
+            tracing::warn!(
+                "this build has no in-process worker (feature `embedded-worker`); captures wait for a swatch-worker"
+            );
+        }
         let state = AppState::new(
             store,
             objects,
@@ -115,6 +124,7 @@ impl Application {
             router: app(state.clone()),
             state,
             dev_key,
+            #[cfg(feature = "embedded-worker")]
             worker,
         })
     }
@@ -148,9 +158,12 @@ impl Application {
     /// streams end on the same signal) and for the in-process worker to hand back its job.
     pub async fn run_until_stopped(self) -> std::io::Result<()> {
         let token = self.state.shutdown.clone();
+        #[cfg(feature = "embedded-worker")]
         let worker = self
             .worker
-            .map(|w| crate::embedded::spawn(w, self.state.metrics.clone(), token.child_token()));
+            .map(|w| crate::embedded::spawn(w, &self.state.metrics, token.child_token()));
+        #[cfg(not(feature = "embedded-worker"))]
+        let worker: Option<tokio::task::JoinHandle<()>> = None;
         tracing::info!(addr = %self.addr, worker = worker.is_some(), "serving");
         let served = axum::serve(self.listener, self.router)
             .with_graceful_shutdown(token.clone().cancelled_owned())

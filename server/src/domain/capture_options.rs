@@ -2,24 +2,19 @@
 //! [`PatternView`] objects or a `--patterns` string), resolution, iterations and seed.
 
 use serde::Deserialize;
-use swatch_core::patterns::{self, MAX_PATTERNS, MaterialClass, PatternSpec};
+use swatch_core::limits::{self, LimitError, MAX_PATTERNS};
+use swatch_core::patterns::{self, MaterialClass, PatternSpec};
 
 use super::PatternView;
 
-/// Smallest optimisation resolution.
-pub const MIN_RESOLUTION: u32 = 64;
-/// Largest optimisation resolution.
-pub const MAX_RESOLUTION: u32 = 1024;
-/// Largest iteration count.
-pub const MAX_ITERATIONS: u32 = 10_000;
 /// Largest `options` part, in bytes.
 pub const MAX_OPTIONS_BYTES: usize = 64 * 1024;
 /// Default class when none is given (as the CLI).
 pub const DEFAULT_CLASS: MaterialClass = MaterialClass::Wood;
 /// Default optimisation resolution (as the CLI).
-pub const DEFAULT_RESOLUTION: u32 = 256;
+pub const DEFAULT_RESOLUTION: u32 = limits::DEFAULT_RESOLUTION;
 /// Default iterations (SPEC: 2000 for a capture).
-pub const DEFAULT_ITERATIONS: u32 = 2000;
+pub const DEFAULT_ITERATIONS: u32 = limits::DEFAULT_ITERATIONS;
 
 /// Validated capture options.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,14 +41,11 @@ pub enum OptionsError {
     #[error("the options part exceeds {MAX_OPTIONS_BYTES} bytes")]
     TooLarge,
     /// Unknown class.
-    #[error("unknown class `{0}` (known: wood, leather, stone, metal, tiles, fabric)")]
-    Class(String),
-    /// Resolution out of bounds.
-    #[error("resolution {0} must be a multiple of 32 in {MIN_RESOLUTION}..={MAX_RESOLUTION}")]
-    Resolution(u32),
-    /// Iterations out of bounds.
-    #[error("iterations {0} must be in 1..={MAX_ITERATIONS}")]
-    Iterations(u32),
+    #[error(transparent)]
+    Class(#[from] patterns::UnknownClass),
+    /// Resolution or iterations outside [`swatch_core::limits`].
+    #[error(transparent)]
+    Limit(#[from] LimitError),
     /// The pattern list is not valid.
     #[error("patterns: {0}")]
     Patterns(String),
@@ -88,18 +80,12 @@ impl CaptureOptions {
         };
         let class = match raw.class {
             None => DEFAULT_CLASS,
-            Some(c) => MaterialClass::from_name(&c).ok_or(OptionsError::Class(c))?,
+            Some(c) => c.parse()?,
         };
         let resolution = raw.resolution.unwrap_or(DEFAULT_RESOLUTION);
-        if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution)
-            || !resolution.is_multiple_of(32)
-        {
-            return Err(OptionsError::Resolution(resolution));
-        }
+        limits::check_resolution(resolution)?;
         let iterations = raw.iterations.unwrap_or(DEFAULT_ITERATIONS);
-        if !(1..=MAX_ITERATIONS).contains(&iterations) {
-            return Err(OptionsError::Iterations(iterations));
-        }
+        limits::check_iterations(iterations)?;
         let patterns = match raw.patterns {
             None | Some(serde_json::Value::Null) => None,
             Some(v) => Some(parse_patterns(v)?),
@@ -120,15 +106,7 @@ impl CaptureOptions {
 
     /// The SHA-256 digests of the user images the patterns refer to, in order, deduplicated.
     pub fn image_digests(&self) -> Vec<[u8; 32]> {
-        let mut out: Vec<[u8; 32]> = Vec::new();
-        for spec in self.patterns.iter().flatten() {
-            if let PatternSpec::Image { sha256 } = spec
-                && !out.contains(sha256)
-            {
-                out.push(*sha256);
-            }
-        }
-        out
+        patterns::image_digests(self.patterns.as_deref().unwrap_or_default())
     }
 }
 

@@ -1,6 +1,8 @@
 use reqwest::StatusCode;
 
-use crate::helpers::{SMALL_OPTIONS, capture_form, expect_problem, jpeg, spawn_app, test_material};
+use crate::helpers::{
+    SMALL_OPTIONS, capture_form, expect_problem, flash_jpeg, spawn_app, test_material,
+};
 
 #[tokio::test]
 async fn requests_without_a_key_are_401_with_a_bearer_challenge() {
@@ -99,7 +101,7 @@ async fn another_tenants_captures_and_materials_are_404() {
         .client
         .post(format!("{}/v1/captures", app.base))
         .bearer_auth(&app.other_key)
-        .multipart(capture_form(&jpeg(64, 64), SMALL_OPTIONS))
+        .multipart(capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS))
         .send()
         .await
         .unwrap();

@@ -1,18 +1,19 @@
 use reqwest::StatusCode;
 use reqwest::multipart::{Form, Part};
-use swatch_server::embedded::execute_one;
 use swatch_store::{CaptureJob, JobId, JobKind, JobResult, MaterialInput};
 use swatch_worker::ExecutionOutcome;
 
 use crate::helpers::{
-    SMALL_OPTIONS, capture_form, expect_problem, gray_png, jpeg, png_claiming, spawn_app,
+    SMALL_OPTIONS, capture_form, expect_problem, flash_jpeg, gray_png, png_claiming, spawn_app,
     spawn_app_with, test_material,
 };
 
 #[tokio::test]
 async fn a_small_capture_is_accepted_with_its_url_and_location() {
     let app = spawn_app().await;
-    let r = app.submit(capture_form(&jpeg(64, 48), SMALL_OPTIONS)).await;
+    let r = app
+        .submit(capture_form(&flash_jpeg(64, 48), SMALL_OPTIONS))
+        .await;
     assert_eq!(r.status(), StatusCode::ACCEPTED);
     let location = r.headers()["location"].to_str().unwrap().to_owned();
     let body: serde_json::Value = r.json().await.unwrap();
@@ -64,7 +65,7 @@ async fn a_non_image_photo_is_415() {
 #[tokio::test]
 async fn a_truncated_jpeg_is_422() {
     let app = spawn_app().await;
-    let full = jpeg(64, 64);
+    let full = flash_jpeg(64, 64);
     let cut = &full[..full.len() / 2];
     let r = app.submit(capture_form(cut, SMALL_OPTIONS)).await;
     let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
@@ -97,7 +98,7 @@ async fn a_body_that_is_not_multipart_is_415() {
     expect_problem(r, StatusCode::UNSUPPORTED_MEDIA_TYPE).await;
     let r = app
         .request(reqwest::Method::POST, "/v1/captures")
-        .body(jpeg(16, 16))
+        .body(flash_jpeg(16, 16))
         .send()
         .await
         .unwrap();
@@ -140,7 +141,7 @@ async fn absurd_options_are_422_with_a_reason() {
         (r#"{"unknown":1}"#, "unknown"),
         ("{not json", "JSON"),
     ] {
-        let r = app.submit(capture_form(&jpeg(64, 64), options)).await;
+        let r = app.submit(capture_form(&flash_jpeg(64, 64), options)).await;
         let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
         assert!(p.detail.contains(needle), "{options}: {}", p.detail);
     }
@@ -155,9 +156,10 @@ async fn missing_duplicate_and_unknown_parts_are_422() {
         StatusCode::UNPROCESSABLE_ENTITY,
     )
     .await;
-    let twice = capture_form(&jpeg(64, 64), SMALL_OPTIONS).part("photo", Part::bytes(jpeg(8, 8)));
+    let twice = capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS)
+        .part("photo", Part::bytes(flash_jpeg(8, 8)));
     expect_problem(app.submit(twice).await, StatusCode::UNPROCESSABLE_ENTITY).await;
-    let extra = capture_form(&jpeg(64, 64), SMALL_OPTIONS).text("colour", "red");
+    let extra = capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS).text("colour", "red");
     expect_problem(app.submit(extra).await, StatusCode::UNPROCESSABLE_ENTITY).await;
 }
 
@@ -170,15 +172,17 @@ async fn pattern_images_must_be_uploaded_decodable_and_are_stored_by_hash() {
         r#"{{"resolution":64,"iterations":20,"patterns":[{{"kind":"fbm"}},{{"kind":"image","sha256":"{sha}"}}]}}"#
     );
     // Named but not uploaded.
-    let r = app.submit(capture_form(&jpeg(64, 64), &options)).await;
+    let r = app
+        .submit(capture_form(&flash_jpeg(64, 64), &options))
+        .await;
     let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
     assert!(p.detail.contains(&sha));
     // Uploaded but not an image.
-    let bad =
-        capture_form(&jpeg(64, 64), &options).part("pattern_image", Part::bytes(b"junk".to_vec()));
+    let bad = capture_form(&flash_jpeg(64, 64), &options)
+        .part("pattern_image", Part::bytes(b"junk".to_vec()));
     expect_problem(app.submit(bad).await, StatusCode::UNPROCESSABLE_ENTITY).await;
     // Uploaded.
-    let ok = capture_form(&jpeg(64, 64), &options).part(
+    let ok = capture_form(&flash_jpeg(64, 64), &options).part(
         "pattern_image",
         Part::bytes(img.clone()).file_name("grain.png"),
     );
@@ -272,7 +276,7 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     let app = spawn_app().await;
     let id = app.submit_small().await;
     let worker = app.worker().await;
-    let outcome = execute_one(&worker, &app.state.metrics).await.unwrap();
+    let outcome = worker.try_execute_one().await.unwrap();
     assert!(
         matches!(outcome, ExecutionOutcome::Succeeded { .. }),
         "{outcome:?}"
@@ -300,18 +304,22 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (32, 32));
     // The in-process worker's job fed the metrics.
-    let metrics = app.metrics().await;
-    assert!(
-        metrics
-            .contains(r#"swatch_job_duration_seconds_count{kind="capture",outcome="succeeded"} 1"#),
-        "{metrics}"
-    );
-    let rate = metrics
-        .lines()
-        .find_map(|l| l.strip_prefix("swatch_capture_iterations_per_second "))
-        .and_then(|v| v.parse::<f64>().ok())
-        .unwrap();
-    assert!(rate > 0.0);
+    #[cfg(feature = "embedded-worker")]
+    {
+        let metrics = app.metrics().await;
+        assert!(
+            metrics.contains(
+                r#"swatch_job_duration_seconds_count{kind="capture",outcome="succeeded"} 1"#
+            ),
+            "{metrics}"
+        );
+        let rate = metrics
+            .lines()
+            .find_map(|l| l.strip_prefix("swatch_capture_iterations_per_second "))
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap();
+        assert!(rate > 0.0);
+    }
 }
 
 #[tokio::test]
@@ -322,18 +330,19 @@ async fn a_photo_over_the_photo_limit_is_413_even_inside_the_body_limit() {
     };
     let app = spawn_app_with(Default::default(), limits).await;
     let r = app
-        .submit(capture_form(&jpeg(256, 256), SMALL_OPTIONS))
+        .submit(capture_form(&flash_jpeg(256, 256), SMALL_OPTIONS))
         .await;
     expect_problem(r, StatusCode::PAYLOAD_TOO_LARGE).await;
 }
 
+#[cfg(feature = "embedded-worker")]
 #[tokio::test]
 async fn the_embedded_worker_loop_runs_queued_captures_and_stops_on_shutdown() {
     let app = spawn_app().await;
     let id = app.submit_small().await;
     let token = tokio_util::sync::CancellationToken::new();
     let worker = app.worker().await;
-    let handle = swatch_server::embedded::spawn(worker, app.state.metrics.clone(), token.clone());
+    let handle = swatch_server::embedded::spawn(worker, &app.state.metrics, token.clone());
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
     loop {
         let shown: serde_json::Value = app

@@ -3,7 +3,7 @@
 use std::io::Cursor;
 use std::time::Duration;
 
-use reqwest::multipart::{Form, Part};
+use reqwest::multipart::Form;
 use reqwest::{Client, RequestBuilder, Response, StatusCode};
 use swatch_core::patterns::{MaterialClass, class_defaults};
 use swatch_core::{Architecture, Material, blob};
@@ -44,7 +44,7 @@ pub async fn spawn_app() -> TestApp {
 
 /// A server with the given queue configuration and limits.
 pub async fn spawn_app_with(store: StoreConfig, limits: Limits) -> TestApp {
-    swatch_server::telemetry::init();
+    swatch_service::init_logging();
     let dir = tempfile::tempdir().expect("temp dir");
     let settings = Settings {
         listen: "127.0.0.1:0".parse().unwrap(),
@@ -114,7 +114,7 @@ impl TestApp {
     /// Submits a small capture of a valid photo and returns its id.
     pub async fn submit_small(&self) -> String {
         let r = self
-            .submit(capture_form(&jpeg(64, 64), SMALL_OPTIONS))
+            .submit(capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS))
             .await;
         assert_eq!(
             r.status(),
@@ -140,7 +140,8 @@ impl TestApp {
             .unwrap()
     }
 
-    /// A worker over the server's store and storage with a tiny random VGG (fast, no weights).
+    /// A worker over the server's store and storage with a tiny random VGG (fast, no weights),
+    /// feeding the server's metrics as the in-process worker does (when this build has one).
     pub async fn worker(&self) -> Worker {
         let mut config = WorkerConfig::new(
             "test",
@@ -151,9 +152,13 @@ impl TestApp {
             },
         );
         config.checkpoint_every = 10;
-        Worker::with_store(config, self.state.store.clone(), self.state.objects.clone())
-            .await
-            .expect("worker starts")
+        let worker =
+            Worker::with_store(config, self.state.store.clone(), self.state.objects.clone())
+                .await
+                .expect("worker starts");
+        #[cfg(feature = "embedded-worker")]
+        swatch_server::embedded::attach_metrics(&worker, &self.state.metrics);
+        worker
     }
 
     /// The text of `GET /metrics`.
@@ -183,33 +188,9 @@ impl TestApp {
 /// Options of a job that runs in a second: resolution 64, 20 iterations.
 pub const SMALL_OPTIONS: &str = r#"{"class":"stone","resolution":64,"iterations":20,"seed":3}"#;
 
-/// A multipart form with a photo and options.
+/// A multipart form with a JPEG photo and options (the end-to-end harness's form).
 pub fn capture_form(photo: &[u8], options: &str) -> Form {
-    Form::new()
-        .part(
-            "photo",
-            Part::bytes(photo.to_vec())
-                .file_name("photo.jpg")
-                .mime_str("image/jpeg")
-                .unwrap(),
-        )
-        .part(
-            "options",
-            Part::text(options.to_owned())
-                .mime_str("application/json")
-                .unwrap(),
-        )
-}
-
-/// A `w × h` JPEG with some texture.
-pub fn jpeg(w: u32, h: u32) -> Vec<u8> {
-    let img = image::RgbImage::from_fn(w, h, |x, y| {
-        let v = ((x * 7 + y * 13) % 255) as u8;
-        image::Rgb([v, 255 - v, (x ^ y) as u8])
-    });
-    let mut out = Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Jpeg).unwrap();
-    out.into_inner()
+    swatch_e2e::capture_form(photo, "image/jpeg", options)
 }
 
 /// A `w × h` 8-bit grayscale PNG.
@@ -220,8 +201,9 @@ pub fn gray_png(w: u32, h: u32, seed: u8) -> Vec<u8> {
     out.into_inner()
 }
 
-/// A PNG whose header claims `w × h` RGB pixels (shared with the end-to-end harness).
-pub use swatch_e2e::png_claiming;
+/// Test photos made as the end-to-end harness makes them: a flash-lit JPEG, and a PNG whose
+/// header claims `w × h` RGB pixels.
+pub use swatch_e2e::{flash_jpeg, png_claiming};
 
 /// A valid material: the optimiser's seeded initial weights with the stone class defaults.
 pub fn test_material() -> Material {

@@ -1,11 +1,11 @@
 use reqwest::StatusCode;
 
-use crate::helpers::{SMALL_OPTIONS, capture_form, expect_problem, jpeg, spawn_app};
+use crate::helpers::{SMALL_OPTIONS, capture_form, expect_problem, flash_jpeg, spawn_app};
 
 #[tokio::test]
 async fn a_repeated_submission_with_the_same_key_returns_the_same_capture() {
     let app = spawn_app().await;
-    let photo = jpeg(64, 64);
+    let photo = flash_jpeg(64, 64);
     let send = || async {
         app.request(reqwest::Method::POST, "/v1/captures")
             .header("idempotency-key", "order-42")
@@ -37,12 +37,12 @@ async fn the_same_key_with_a_different_request_is_422_and_queues_nothing() {
         async move { req.send().await.unwrap() }
     };
     assert_eq!(
-        send(jpeg(64, 64), SMALL_OPTIONS).await.status(),
+        send(flash_jpeg(64, 64), SMALL_OPTIONS).await.status(),
         StatusCode::ACCEPTED
     );
-    let other_photo = send(jpeg(64, 65), SMALL_OPTIONS).await;
+    let other_photo = send(flash_jpeg(64, 65), SMALL_OPTIONS).await;
     expect_problem(other_photo, StatusCode::UNPROCESSABLE_ENTITY).await;
-    let other_options = send(jpeg(64, 64), r#"{"resolution":64,"iterations":21}"#).await;
+    let other_options = send(flash_jpeg(64, 64), r#"{"resolution":64,"iterations":21}"#).await;
     let p = expect_problem(other_options, StatusCode::UNPROCESSABLE_ENTITY).await;
     assert!(p.detail.contains("Idempotency-Key"), "{}", p.detail);
     assert_eq!(app.state.store.queue_depth().await.unwrap().queued, 1);
@@ -51,7 +51,7 @@ async fn the_same_key_with_a_different_request_is_422_and_queues_nothing() {
 #[tokio::test]
 async fn keys_are_per_tenant_and_malformed_keys_are_400() {
     let app = spawn_app().await;
-    let photo = jpeg(64, 64);
+    let photo = flash_jpeg(64, 64);
     let mine = app
         .request(reqwest::Method::POST, "/v1/captures")
         .header("idempotency-key", "shared")

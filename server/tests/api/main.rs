@@ -1,6 +1,7 @@
 //! API tests: each starts a server on port 0 with a fresh SQLite file and storage folder, the
-//! in-process worker off; work is drained by calling a worker's `try_execute_one` (through
-//! `swatch_server::embedded::execute_one`) or by writing to the store directly.
+//! in-process worker off; work is drained by a test worker's `try_execute_one` (built in
+//! `helpers.rs`, feeding the server's metrics as the in-process worker does) or by writing to
+//! the store directly.
 
 mod helpers;
 

@@ -1,7 +1,6 @@
 use std::io::Cursor;
 
 use reqwest::StatusCode;
-use swatch_server::embedded::execute_one;
 use swatch_worker::ExecutionOutcome;
 
 use crate::helpers::{expect_problem, spawn_app, spawn_app_with, test_material};
@@ -227,7 +226,7 @@ async fn sizes_above_the_inline_limit_are_queued_once_and_served_once_rendered()
     assert_eq!(app.state.store.queue_depth().await.unwrap().queued, 1);
 
     let worker = app.worker().await;
-    let outcome = execute_one(&worker, &app.state.metrics).await.unwrap();
+    let outcome = worker.try_execute_one().await.unwrap();
     assert!(
         matches!(outcome, ExecutionOutcome::Succeeded { .. }),
         "{outcome:?}"
@@ -245,6 +244,8 @@ async fn sizes_above_the_inline_limit_are_queued_once_and_served_once_rendered()
         .await
         .unwrap();
     assert_eq!(again.status(), StatusCode::NOT_MODIFIED);
+    // The worker's job fed the server's metrics (through the in-process worker's hook).
+    #[cfg(feature = "embedded-worker")]
     assert!(
         app.metrics()
             .await

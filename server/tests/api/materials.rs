@@ -133,14 +133,12 @@ async fn a_material_using_an_uploaded_image_renders_and_its_blob_reimports() {
     let options = format!(
         r#"{{"resolution":64,"iterations":10,"patterns":"fbm;clouds;image:sha256={sha}"}}"#
     );
-    let form = crate::helpers::capture_form(&crate::helpers::jpeg(64, 64), &options)
+    let form = crate::helpers::capture_form(&crate::helpers::flash_jpeg(64, 64), &options)
         .part("pattern_image", Part::bytes(img));
     let r = app.submit(form).await;
     assert_eq!(r.status(), StatusCode::ACCEPTED);
     let worker = app.worker().await;
-    let outcome = swatch_server::embedded::execute_one(&worker, &app.state.metrics)
-        .await
-        .unwrap();
+    let outcome = worker.try_execute_one().await.unwrap();
     let swatch_worker::ExecutionOutcome::Succeeded {
         output: swatch_store::JobOutput::Material(id),
         ..

@@ -186,3 +186,31 @@ fn response_links_name_real_operations_and_their_path_parameters() {
     // Submitting a capture and importing a material lead to the operations on their ids.
     assert!(links >= 7, "only {links} links");
 }
+
+#[test]
+fn the_documented_bounds_are_the_ones_the_code_enforces() {
+    use swatch_core::limits;
+    let doc = document();
+    let n = |v: &Value| v.as_u64().expect("a whole number");
+    let options = &doc["components"]["schemas"]["CaptureOptions"]["properties"];
+    let res = &options["resolution"];
+    assert_eq!(n(&res["minimum"]), u64::from(limits::MIN_RESOLUTION));
+    assert_eq!(n(&res["maximum"]), u64::from(limits::MAX_RESOLUTION));
+    assert_eq!(n(&res["multipleOf"]), u64::from(limits::RESOLUTION_STEP));
+    assert_eq!(n(&res["default"]), u64::from(limits::DEFAULT_RESOLUTION));
+    let iters = &options["iterations"];
+    assert_eq!(n(&iters["minimum"]), 1);
+    assert_eq!(n(&iters["maximum"]), u64::from(limits::MAX_ITERATIONS));
+    assert_eq!(n(&iters["default"]), u64::from(limits::DEFAULT_ITERATIONS));
+    let list = options["patterns"]["oneOf"]
+        .as_sequence()
+        .and_then(|alts| alts.iter().find(|a| a["type"].as_str() == Some("array")))
+        .expect("a list form of patterns");
+    assert_eq!(n(&list["maxItems"]), limits::MAX_PATTERNS as u64);
+    let size = &doc["components"]["parameters"]["Size"]["schema"];
+    assert_eq!(n(&size["maximum"]), u64::from(limits::MAX_MAP_SIZE));
+    assert_eq!(
+        n(&size["default"]),
+        u64::from(swatch_core::maps::DEFAULT_SIZE)
+    );
+}

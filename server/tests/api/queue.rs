@@ -1,7 +1,7 @@
 use reqwest::StatusCode;
 use swatch_store::StoreConfig;
 
-use crate::helpers::{SMALL_OPTIONS, capture_form, expect_problem, jpeg, spawn_app_with};
+use crate::helpers::{SMALL_OPTIONS, capture_form, expect_problem, flash_jpeg, spawn_app_with};
 
 #[tokio::test]
 async fn a_tenant_over_its_queue_limit_gets_429_with_retry_after() {
@@ -12,7 +12,9 @@ async fn a_tenant_over_its_queue_limit_gets_429_with_retry_after() {
     let app = spawn_app_with(config, Default::default()).await;
     app.submit_small().await;
     app.submit_small().await;
-    let r = app.submit(capture_form(&jpeg(64, 64), SMALL_OPTIONS)).await;
+    let r = app
+        .submit(capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS))
+        .await;
     assert!(
         r.headers()["retry-after"]
             .to_str()
@@ -27,7 +29,7 @@ async fn a_tenant_over_its_queue_limit_gets_429_with_retry_after() {
         .client
         .post(format!("{}/v1/captures", app.base))
         .bearer_auth(&app.other_key)
-        .multipart(capture_form(&jpeg(64, 64), SMALL_OPTIONS))
+        .multipart(capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS))
         .send()
         .await
         .unwrap();
@@ -51,7 +53,7 @@ async fn a_full_global_queue_is_503_with_retry_after() {
         .client
         .post(format!("{}/v1/captures", app.base))
         .bearer_auth(&app.other_key)
-        .multipart(capture_form(&jpeg(64, 64), SMALL_OPTIONS))
+        .multipart(capture_form(&flash_jpeg(64, 64), SMALL_OPTIONS))
         .send()
         .await
         .unwrap();

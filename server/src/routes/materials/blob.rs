@@ -6,7 +6,7 @@ use axum::response::Response;
 
 use super::{LookupError, find};
 use crate::auth::Tenant;
-use crate::http_cache::{PRIVATE_IMMUTABLE, cached_bytes, etag_of};
+use crate::http_cache::{PRIVATE_IMMUTABLE, cached_bytes, strong_etag};
 use crate::state::AppState;
 
 /// The media type of material blobs.
@@ -21,7 +21,7 @@ pub async fn download(
     headers: HeaderMap,
 ) -> Result<Response, LookupError> {
     let (record, _) = find(&state.store, tenant.0, &id).await?;
-    let etag = etag_of(&record.blob);
+    let etag = strong_etag(&record.blob);
     Ok(cached_bytes(
         &headers,
         record.blob,

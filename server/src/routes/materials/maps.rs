@@ -18,18 +18,16 @@ use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use swatch_core::Material;
+use swatch_core::maps::{DrawError, MapRequest, MapRequestError, Target, draw};
 use swatch_store::{
-    JobKind, MaterialId, MaterialRecord, NewJob, NewRender, ObjectError, RenderJob, StoreError,
-    TenantId, render_key,
+    JobKind, MaterialId, MaterialRecord, NewJob, NewRender, ObjectError, PatternImageError,
+    RenderJob, StoreError, TenantId, load_material_images, render_key,
 };
-use swatch_worker::{PatternImageError, RenderError};
 
 use super::{LookupError, find};
 use crate::auth::Tenant;
-use crate::domain::{MapRequest, MapRequestError, Target};
-use crate::http_cache::{IMMUTABLE, cached_bytes, etag_of, not_modified, not_modified_response};
+use crate::http_cache::{IMMUTABLE, cached_bytes, not_modified, not_modified_response};
 use crate::problem::Problem;
-use crate::rendering::{draw, load_images};
 use crate::state::AppState;
 
 /// Why a map could not be served.
@@ -52,7 +50,7 @@ pub enum MapError {
     Images(#[from] PatternImageError),
     /// Drawing failed.
     #[error(transparent)]
-    Draw(#[from] RenderError),
+    Draw(#[from] DrawError),
     /// Object storage failed.
     #[error(transparent)]
     Storage(#[from] ObjectError),
@@ -112,7 +110,7 @@ pub async fn map(
     let (record, material) = find(&state.store, tenant.0, &id).await?;
     let target = Target::map(&map).ok_or_else(|| MapError::UnknownMap(map.clone()))?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
-    let req = MapRequest::parse(target, &query)?;
+    let req = parse(target, &query)?;
     serve(&state, tenant.0, record, material, req, &headers).await
 }
 
@@ -127,8 +125,14 @@ pub async fn render(
 ) -> Result<Response, MapError> {
     let (record, material) = find(&state.store, tenant.0, &id).await?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
-    let req = MapRequest::parse(Target::Render, &query)?;
+    let req = parse(Target::Render, &query)?;
     serve(&state, tenant.0, record, material, req, &headers).await
+}
+
+/// The request's `size`, `format` and `normal` (other query keys are ignored).
+fn parse(target: Target, query: &HashMap<String, String>) -> Result<MapRequest, MapRequestError> {
+    let get = |k: &str| query.get(k).map(String::as_str);
+    MapRequest::parse(target, get("size"), get("format"), get("normal"))
 }
 
 /// The cached bytes of `variant`, if the index and the object both have them.
@@ -197,9 +201,8 @@ async fn serve(
             draw_and_cache(&state, tenant, &record, material, req).await
         })
     };
-    let bytes = task.await.map_err(|e| MapError::Task(e.to_string()))??;
+    let (bytes, etag) = task.await.map_err(|e| MapError::Task(e.to_string()))??;
     state.metrics.count_render("miss");
-    let etag = etag_of(&bytes);
     Ok(cached_bytes(
         headers,
         bytes,
@@ -210,16 +213,16 @@ async fn serve(
 }
 
 /// Draws `req`, stores the bytes and records them in the index (caching is best effort: the
-/// bytes are answered even if storing them failed).
+/// bytes are answered even if storing them failed); returns the bytes and their ETag.
 async fn draw_and_cache(
     state: &AppState,
     tenant: TenantId,
     record: &MaterialRecord,
     material: Material,
     req: MapRequest,
-) -> Result<Vec<u8>, MapError> {
+) -> Result<(Vec<u8>, String), MapError> {
     let id = record.id;
-    let images = load_images(&state.objects, &record.metadata, &material).await?;
+    let images = load_material_images(&state.objects, &record.metadata, &material.patterns).await?;
     let permit = state
         .cpu
         .clone()
@@ -245,7 +248,7 @@ async fn draw_and_cache(
     let entry = NewRender {
         variant,
         object_key: key.clone(),
-        etag: encoded.etag,
+        etag: encoded.etag.clone(),
         content_type: encoded.content_type.to_owned(),
         bytes: encoded.bytes.len() as u64,
     };
@@ -258,7 +261,7 @@ async fn draw_and_cache(
         }
         Err(e) => tracing::warn!(error = %e, "render not stored"),
     }
-    Ok(bytes)
+    Ok((bytes, encoded.etag))
 }
 
 /// Queues a render job for a large size (one per material and variant) and answers 202.

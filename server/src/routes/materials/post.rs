@@ -15,7 +15,6 @@ use swatch_store::{MaterialInput, ObjectError, PatternImageRef, StoreError, patt
 use super::{MaterialView, blob::BLOB_CONTENT_TYPE, material_url};
 use crate::auth::Tenant;
 use crate::problem::Problem;
-use crate::rendering::image_digests;
 use crate::state::AppState;
 
 /// Why an import was refused.
@@ -118,7 +117,7 @@ pub async fn import(
     }
     let material = blob::decode(&body)?;
     let mut refs = Vec::new();
-    for digest in image_digests(&material) {
+    for digest in patterns::image_digests(&material.patterns) {
         let hex = patterns::hex(&digest);
         let key = pattern_image_key(tenant.0, &hex);
         if !state.objects.exists(&key).await? {

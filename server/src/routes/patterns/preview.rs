@@ -10,15 +10,14 @@ use axum::response::Response;
 use swatch_core::patterns::{self, PatternKind, PatternSpec};
 
 use crate::auth::Tenant;
-use crate::domain::map_request::parse_size;
-use crate::http_cache::{IMMUTABLE, cached_bytes, etag_of};
+use crate::http_cache::{IMMUTABLE, cached_bytes, strong_etag};
 use crate::problem::Problem;
 use crate::state::AppState;
 
 /// Largest preview side (previews are drawn in the request).
 pub const MAX_PREVIEW_SIZE: usize = 1024;
 /// Default preview side.
-pub const DEFAULT_PREVIEW_SIZE: &str = "256";
+pub const DEFAULT_PREVIEW_SIZE: usize = 256;
 
 /// Why a preview could not be drawn.
 #[derive(Debug, thiserror::Error)]
@@ -63,12 +62,18 @@ pub async fn preview(
 ) -> Result<Response, PreviewError> {
     let k = PatternKind::from_name(&kind)
         .ok_or_else(|| PreviewError::UnknownKind(kind.chars().take(64).collect()))?;
-    let Query(mut query) = query.map_err(|e| PreviewError::Query(e.body_text()))?;
-    query
-        .entry("size".into())
-        .or_insert_with(|| DEFAULT_PREVIEW_SIZE.into());
-    let size = parse_size(&query, MAX_PREVIEW_SIZE)
-        .map_err(|_| PreviewError::Parameters(format!("size must be in 1..={MAX_PREVIEW_SIZE}")))?;
+    let Query(query) = query.map_err(|e| PreviewError::Query(e.body_text()))?;
+    let size = match query.get("size") {
+        None => DEFAULT_PREVIEW_SIZE,
+        Some(s) => s
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (1..=MAX_PREVIEW_SIZE).contains(n))
+            .ok_or_else(|| {
+                PreviewError::Parameters(format!("size must be in 1..={MAX_PREVIEW_SIZE}"))
+            })?,
+    };
     let seed = match query.get("seed") {
         None => 0,
         Some(s) => s.trim().parse::<u64>().map_err(|_| {
@@ -88,11 +93,11 @@ pub async fn preview(
         .map_err(|e| PreviewError::Draw(e.to_string()))?;
     let png = tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        patterns::preview_png(&spec, size as usize)
+        patterns::preview_png(&spec, size)
     })
     .await
     .map_err(|e| PreviewError::Draw(e.to_string()))?
     .map_err(|e| PreviewError::Draw(e.to_string()))?;
-    let etag = etag_of(&png);
+    let etag = strong_etag(&png);
     Ok(cached_bytes(&headers, png, "image/png", &etag, IMMUTABLE))
 }
