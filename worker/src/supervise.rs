@@ -143,7 +143,13 @@ pub(crate) async fn supervise<T>(
                     channel_open = false;
                     continue;
                 };
-                let control = match store_checkpoint(inner, &checkpoint).await {
+                // The progress goes out before the checkpoint, so the job never shows an
+                // iteration behind the state it would resume from.
+                beat(inner, job, shared, &mut renewed).await;
+                let control = if shared.stopped().is_some() {
+                    Control::Stop
+                } else {
+                    match store_checkpoint(inner, &checkpoint).await {
                     Ok(LeaseOutcome::Applied) => {
                         saved += 1;
                         tracing::debug!(iteration = checkpoint.state.iteration(), saved, "checkpoint saved");
@@ -163,6 +169,7 @@ pub(crate) async fn supervise<T>(
                         tracing::warn!(error = %e, "checkpoint failed");
                         Control::Continue
                     }
+                    }
                 };
                 let control = if shared.stopped().is_some() { Control::Stop } else { control };
                 let _ = reply.send(control);
@@ -173,25 +180,36 @@ pub(crate) async fn supervise<T>(
                 if shared.stopped() == Some(StopReason::Abandon) {
                     continue; // a crashed worker sends no more heartbeats
                 }
-                let progress = shared.progress();
-                match inner.store.heartbeat(job, &cfg.worker_id, progress.as_ref()).await {
-                    Ok(HeartbeatOutcome::Renewed { .. }) => renewed = Instant::now(),
-                    Ok(HeartbeatOutcome::Cancelled) => {
-                        tracing::info!("job cancelled by its tenant; stopping");
-                        shared.stop(StopReason::Cancelled);
-                    }
-                    Ok(HeartbeatOutcome::LeaseLost) => {
-                        tracing::warn!("lease lost; stopping");
-                        shared.stop(StopReason::LeaseLost);
-                    }
-                    Err(e) => {
-                        tracing::warn!(error = %e, "heartbeat failed");
-                        // Past the lease another worker may have taken the job over.
-                        if renewed.elapsed() > cfg.lease {
-                            shared.stop(StopReason::LeaseLost);
-                        }
-                    }
-                }
+                beat(inner, job, shared, &mut renewed).await;
+            }
+        }
+    }
+}
+
+/// One heartbeat with the latest progress: renews the lease, or tells the compute task to
+/// stop when the job was cancelled or lost.
+async fn beat(inner: &Inner, job: JobId, shared: &Shared, renewed: &mut Instant) {
+    let cfg = &inner.config;
+    let progress = shared.progress();
+    match inner
+        .store
+        .heartbeat(job, &cfg.worker_id, progress.as_ref())
+        .await
+    {
+        Ok(HeartbeatOutcome::Renewed { .. }) => *renewed = Instant::now(),
+        Ok(HeartbeatOutcome::Cancelled) => {
+            tracing::info!("job cancelled by its tenant; stopping");
+            shared.stop(StopReason::Cancelled);
+        }
+        Ok(HeartbeatOutcome::LeaseLost) => {
+            tracing::warn!("lease lost; stopping");
+            shared.stop(StopReason::LeaseLost);
+        }
+        Err(e) => {
+            tracing::warn!(error = %e, "heartbeat failed");
+            // Past the lease another worker may have taken the job over.
+            if renewed.elapsed() > cfg.lease {
+                shared.stop(StopReason::LeaseLost);
             }
         }
     }

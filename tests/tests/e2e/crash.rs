@@ -70,6 +70,12 @@ async fn worker_killed_mid_capture(kind: DbKind) {
         "the capture ran too fast to interrupt: {seen}"
     );
     first.kill9();
+    // The worker may have gone on between that read and the kill; the job's progress, read
+    // now that it is dead, is never behind its last checkpoint (progress is sent first).
+    let (_, after) = get_json(&c, &server.base, &key, &format!("/v1/captures/{id}"))
+        .await
+        .unwrap();
+    let at_kill = after["iteration"].as_u64().unwrap_or(0).max(at_kill);
     println!(
         "{kind:?}: killed worker-1 at iteration {at_kill} after {:.1} s",
         t0.elapsed().as_secs_f64()
