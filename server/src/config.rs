@@ -26,18 +26,21 @@ pub struct Limits {
     pub events_poll: Duration,
     /// The `Retry-After` of a queued render (202).
     pub render_retry_after_secs: u64,
+    /// Origins whose pages may call the API from a browser (`*` for any); none by default.
+    pub cors_origins: Vec<String>,
 }
 
 impl Default for Limits {
     fn default() -> Self {
         Self {
-            max_upload_bytes: 20 * 1024 * 1024,
+            max_upload_bytes: swatch_core::limits::MAX_PHOTO_BYTES,
             max_blob_bytes: swatch_store::MAX_MATERIAL_BLOB_BYTES,
             request_timeout: Duration::from_secs(30),
             inline_render_max: 2048,
             cpu_concurrency: 2,
             events_poll: Duration::from_millis(500),
             render_retry_after_secs: 5,
+            cors_origins: Vec::new(),
         }
     }
 }
@@ -143,6 +146,16 @@ pub struct ServeArgs {
     /// Request timeout in seconds (event streams excepted).
     #[arg(long, env = "SWATCH_REQUEST_TIMEOUT", default_value_t = 30)]
     pub request_timeout: u64,
+    /// An origin whose pages may call the API from a browser, `scheme://host[:port]`, or `*`
+    /// for any; repeat it or give a comma-separated list. None by default (no CORS headers).
+    #[arg(long = "cors-origin", env = "SWATCH_CORS_ORIGINS", value_delimiter = ',', value_parser = cors_origin)]
+    pub cors_origins: Vec<String>,
+}
+
+/// One `--cors-origin` value, checked.
+fn cors_origin(s: &str) -> Result<String, crate::cors::BadOrigin> {
+    let mut list = crate::cors::parse_origins(&[s.to_owned()])?;
+    Ok(list.pop().unwrap_or_default())
 }
 
 impl ServeArgs {
@@ -176,6 +189,12 @@ impl ServeArgs {
             },
             limits: Limits {
                 request_timeout: Duration::from_secs(self.request_timeout.clamp(1, 3600)),
+                cors_origins: self
+                    .cors_origins
+                    .iter()
+                    .filter(|o| !o.is_empty())
+                    .cloned()
+                    .collect(),
                 ..Limits::default()
             },
         }

@@ -26,6 +26,7 @@
 
 pub mod auth;
 pub mod config;
+pub mod cors;
 pub mod domain;
 #[cfg(feature = "embedded-worker")]
 pub mod embedded;

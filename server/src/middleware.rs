@@ -1,6 +1,7 @@
 //! Layers around every route: request ids (`x-request-id`, made if absent, echoed back) on the
-//! request's tracing span, panics caught as 500s, request metrics by matched route, and the
-//! problem+json rewrite of bare error answers (axum's rejections, 405s, timeouts).
+//! request's tracing span, panics caught as 500s, request metrics by matched route, the
+//! problem+json rewrite of bare error answers (axum's rejections, 405s, timeouts), and, outside
+//! everything, CORS for the configured origins (so error answers carry it too).
 
 use std::time::Instant;
 
@@ -29,7 +30,8 @@ const MAX_REWRITTEN_BODY: usize = 4096;
 /// Wraps `router` in the common layers.
 pub fn wrap(router: Router, state: AppState) -> Router {
     let header_name = header::HeaderName::from_static(REQUEST_ID);
-    router
+    let cors = crate::cors::layer(&state.limits.cors_origins);
+    let router = router
         .layer(middleware::from_fn(problem_fallback))
         .layer(middleware::from_fn_with_state(state, track))
         .layer(
@@ -52,7 +54,11 @@ pub fn wrap(router: Router, state: AppState) -> Router {
                 .layer(CatchPanicLayer::custom(|_| {
                     Problem::internal(&"a handler panicked").into_response()
                 })),
-        )
+        );
+    match cors {
+        Some(cors) => router.layer(cors),
+        None => router,
+    }
 }
 
 /// Counts the request under its route template (not the raw path, which would explode the

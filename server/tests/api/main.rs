@@ -7,6 +7,7 @@ mod helpers;
 
 mod auth;
 mod captures;
+mod cors;
 mod events;
 mod idempotency;
 mod maps;
