@@ -132,7 +132,7 @@ fn job_error(e: CaptureError) -> JobError {
 
 /// The worker's side of a running capture: progress for the heartbeats, checkpoints handed
 /// to the supervisor (which answers once they are durable), and stops from outside.
-struct JobObserver<'a> {
+struct CaptureObserver<'a> {
     inner: &'a Inner,
     id: swatch_store::JobId,
     shared: &'a Shared,
@@ -145,13 +145,13 @@ struct JobObserver<'a> {
     started: Instant,
 }
 
-impl JobObserver<'_> {
+impl CaptureObserver<'_> {
     fn stop_asked(&self) -> bool {
         self.shared.stopped().is_some() || self.inner.shutting_down()
     }
 }
 
-impl Observer for JobObserver<'_> {
+impl Observer for CaptureObserver<'_> {
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         tracing::debug!(start = k, of = count, loss, "start tried");
         self.shared.set_progress(Progress {
@@ -242,7 +242,7 @@ fn optimise_blocking(
         state: c.state,
         history: c.history,
     });
-    let mut observer = JobObserver {
+    let mut observer = CaptureObserver {
         inner,
         id,
         shared,
