@@ -16,6 +16,9 @@ pub const MAX_ITERATIONS: u32 = 10_000;
 pub const MAX_PATTERNS: usize = 16;
 /// Largest side of a synthesised map.
 pub const MAX_MAP_SIZE: u32 = 8192;
+/// Largest side of an exported material package (glTF, GLB, MaterialX, zip): it holds
+/// several maps, 16-bit ones among them, and is built in one request.
+pub const MAX_EXPORT_SIZE: u32 = 2048;
 /// Largest photo or pattern-image file, in bytes.
 pub const MAX_PHOTO_BYTES: usize = 20 * 1024 * 1024;
 /// Largest width or height of a decoded photo.
@@ -25,6 +28,8 @@ pub const MAX_DECODED_PHOTO_BYTES: u64 = 512 * 1024 * 1024;
 
 /// Optimisation resolution of a capture that names none (every entry point's default).
 pub const DEFAULT_RESOLUTION: u32 = 256;
+/// Side of an exported material package that names none.
+pub const DEFAULT_EXPORT_SIZE: u32 = 1024;
 /// Iterations of a capture that names none: the paper's budget (SPEC.md).
 pub const DEFAULT_ITERATIONS: u32 = 2000;
 
@@ -45,6 +50,9 @@ pub enum LimitError {
     /// A map side of 0 or above [`MAX_MAP_SIZE`].
     #[error("map size must be between 1 and {MAX_MAP_SIZE} (got {0})")]
     MapSize(u32),
+    /// An export side of 0 or above [`MAX_EXPORT_SIZE`].
+    #[error("export size must be between 1 and {MAX_EXPORT_SIZE} (got {0})")]
+    ExportSize(u32),
 }
 
 /// Checks R0 against SPEC.md's rule: a multiple of 32 from 64 to 1024.
@@ -75,6 +83,14 @@ pub fn check_pattern_count(count: usize) -> Result<(), LimitError> {
 pub fn check_map_size(size: u32) -> Result<(), LimitError> {
     if !(1..=MAX_MAP_SIZE).contains(&size) {
         return Err(LimitError::MapSize(size));
+    }
+    Ok(())
+}
+
+/// Checks the side of an exported package: 1 to [`MAX_EXPORT_SIZE`].
+pub fn check_export_size(size: u32) -> Result<(), LimitError> {
+    if !(1..=MAX_EXPORT_SIZE).contains(&size) {
+        return Err(LimitError::ExportSize(size));
     }
     Ok(())
 }
@@ -115,6 +131,13 @@ mod tests {
         assert!(check_map_size(MAX_MAP_SIZE).is_ok());
         assert!(check_map_size(0).is_err());
         assert!(check_map_size(MAX_MAP_SIZE + 1).is_err());
+        assert!(check_export_size(1).is_ok());
+        assert!(check_export_size(DEFAULT_EXPORT_SIZE).is_ok());
+        assert!(check_export_size(MAX_EXPORT_SIZE).is_ok());
+        assert!(check_export_size(0).is_err());
+        assert!(check_export_size(MAX_EXPORT_SIZE + 1).is_err());
+        // An export is a map set: it can never be larger than one map may be.
+        const { assert!(MAX_EXPORT_SIZE <= MAX_MAP_SIZE) };
     }
 
     #[test]
