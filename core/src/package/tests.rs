@@ -81,22 +81,25 @@ fn every_field_is_in_the_variant_and_formats_have_their_types_and_names() {
 
 #[test]
 fn bad_formats_sizes_and_presets_are_typed_errors() {
-    use ExportRequestError as E;
-    let cases: [(&str, Option<&str>, Option<&str>, fn(&E) -> bool); 10] = [
-        ("fbx", None, None, |e| matches!(e, E::Format(_))),
-        ("GLB", None, None, |e| matches!(e, E::Format(_))),
-        ("", None, None, |e| matches!(e, E::Format(_))),
-        ("glb", Some("0"), None, |e| matches!(e, E::Size(_))),
-        ("glb", Some("2049"), None, |e| matches!(e, E::Size(_))),
-        ("glb", Some("-1"), None, |e| matches!(e, E::Size(_))),
-        ("glb", Some("1e3"), None, |e| matches!(e, E::Size(_))),
-        ("glb", Some(""), None, |e| matches!(e, E::Size(_))),
-        ("glb", None, Some("unity"), |e| matches!(e, E::Preset(_))),
-        ("glb", None, Some(""), |e| matches!(e, E::Preset(_))),
-    ];
-    for (f, s, p, ok) in cases {
+    let kind = |e: &ExportRequestError| match e {
+        ExportRequestError::Format(_) => "format",
+        ExportRequestError::Size(_) => "size",
+        ExportRequestError::Preset(_) => "preset",
+    };
+    for (f, s, p, want) in [
+        ("fbx", None, None, "format"),
+        ("GLB", None, None, "format"),
+        ("", None, None, "format"),
+        ("glb", Some("0"), None, "size"),
+        ("glb", Some("2049"), None, "size"),
+        ("glb", Some("-1"), None, "size"),
+        ("glb", Some("1e3"), None, "size"),
+        ("glb", Some(""), None, "size"),
+        ("glb", None, Some("unity"), "preset"),
+        ("glb", None, Some(""), "preset"),
+    ] {
         let e = ExportRequest::parse(f, s, p).unwrap_err();
-        assert!(ok(&e), "{f:?} {s:?} {p:?}: {e:?}");
+        assert_eq!(kind(&e), want, "{f:?} {s:?} {p:?}: {e:?}");
     }
     assert!(ExportRequest::parse("glb", Some("2048"), None).is_ok());
     assert!(ExportRequest::parse("glb", Some("1"), None).is_ok());
