@@ -1,4 +1,5 @@
-//! `swatch`: capture a tileable PBR material from one flash photo, and render its maps.
+//! `swatch`: capture a tileable PBR material from one flash photo, render its maps, and
+//! export it for other tools.
 
 mod commands;
 mod data_dir;
@@ -21,6 +22,8 @@ enum Command {
     Capture(commands::capture::Args),
     /// Render a material blob's maps at any resolution.
     Render(commands::render::Args),
+    /// Package a material blob for other tools: glTF, GLB, MaterialX or a zip of every map.
+    Export(commands::export::Args),
     /// List pattern kinds and their parameters, or write a preview PNG.
     Patterns(commands::patterns::Args),
     /// Manage the VGG weights the loss uses.
@@ -32,6 +35,7 @@ fn main() -> Result<()> {
     match cli.command {
         Command::Capture(a) => commands::capture::run(a),
         Command::Render(a) => commands::render::run(a),
+        Command::Export(a) => commands::export::run(a),
         Command::Patterns(a) => commands::patterns::run(a),
         Command::Weights(a) => commands::weights::run(a),
     }

@@ -282,3 +282,110 @@ fn patterns_lists_kinds_and_writes_previews() {
     ]);
     assert!(!o.status.success());
 }
+
+/// A blob of a real (unfitted) material: the prior's seeded initial weights on wood patterns.
+fn write_blob(dir: &Path) -> PathBuf {
+    use swatch_core::patterns::{MaterialClass, class_defaults};
+    let arch = swatch_core::Architecture::default();
+    let m = swatch_core::Material {
+        arch,
+        r0: 64,
+        weights: swatch_core::prior::init_weights(&arch, 4),
+        height_scale: 20.0,
+        light_scale: 1.0,
+        patterns: class_defaults(MaterialClass::Wood, 4),
+    };
+    let path = dir.join("oak.swatch");
+    std::fs::write(&path, swatch_core::blob::encode(&m).expect("encode")).expect("write blob");
+    path
+}
+
+#[test]
+fn export_writes_each_format_and_refuses_what_it_cannot_make() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let blob = write_blob(tmp.path());
+    let blob = blob.to_str().unwrap();
+    for (format, preset, file) in [
+        ("glb", "orm", "out/oak.glb"),
+        ("gltf", "gltf", "oak.gltf"),
+        ("mtlx", "gltf", "oak-materialx.zip"),
+        ("zip", "unreal", "oak.zip"),
+    ] {
+        let out = tmp.path().join(file);
+        let o = swatch(&[
+            "export",
+            blob,
+            "--format",
+            format,
+            "--size",
+            "64",
+            "--preset",
+            preset,
+            "--device",
+            "cpu",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "export {format}: {}", stderr(&o));
+        let bytes = std::fs::read(&out).expect("the export is written");
+        match format {
+            "glb" => {
+                assert_eq!(&bytes[..4], b"glTF");
+                let len = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
+                assert_eq!(len as usize, bytes.len());
+            }
+            "gltf" => {
+                let j: serde_json::Value = serde_json::from_slice(&bytes).expect("JSON");
+                assert_eq!(j["asset"]["generator"], "Swatch");
+                assert_eq!(j["materials"][0]["name"], "oak", "named after the blob");
+                assert_eq!(j["images"].as_array().map(Vec::len), Some(3));
+            }
+            _ => {
+                assert_eq!(&bytes[..4], b"PK\x03\x04", "{format} is a zip");
+                let names = String::from_utf8_lossy(&bytes);
+                assert!(names.contains("material.mtlx"), "{format}");
+                if format == "zip" {
+                    for n in [
+                        "manifest.json",
+                        "material.gltf",
+                        "normal_dx.png",
+                        "height.exr",
+                    ] {
+                        assert!(names.contains(n), "{n} missing from the zip");
+                    }
+                }
+            }
+        }
+    }
+
+    let out = tmp.path().join("big.glb");
+    let too_big = (swatch_core::limits::MAX_EXPORT_SIZE + 1).to_string();
+    let o = swatch(&[
+        "export",
+        blob,
+        "--format",
+        "glb",
+        "--size",
+        &too_big,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let bound = swatch_core::limits::MAX_EXPORT_SIZE.to_string();
+    assert!(
+        !o.status.success() && stderr(&o).contains(&bound),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!out.exists());
+    let o = swatch(&[
+        "export",
+        blob,
+        "--format",
+        "fbx",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success() && stderr(&o).contains("fbx"));
+    let help = String::from_utf8_lossy(&swatch(&["export", "--help"]).stdout).to_string();
+    assert!(help.contains(&format!("1 to {bound}")), "{help}");
+}
