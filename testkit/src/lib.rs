@@ -7,7 +7,7 @@
 //!
 //! - `CI` is `true` or `1` (any case): every requirement, or
 //! - `SWATCH_REQUIRE` lists it: comma-separated names from [`Need::name`]
-//!   (`postgres,s3,vulkan,weights,photos`), or `all`, or
+//!   (`postgres,s3,vulkan,weights,photos,gltf-validator,materialx,browser`), or `all`, or
 //! - for [`Need::Vulkan`], `SWATCH_REQUIRE_GPU=1` (the older switch of the GPU tests).
 //!
 //! An unknown name in `SWATCH_REQUIRE` is itself a failure, so a typo cannot turn a
@@ -39,16 +39,25 @@ pub enum Need {
     Weights,
     /// The shared photos (`../shared/photos`).
     Photos,
+    /// The glTF validator (npm `gltf-validator`, installed under `tools/validators`).
+    GltfValidator,
+    /// The MaterialX Python package (`materialx` from PyPI).
+    Materialx,
+    /// Headless Chromium (`/usr/bin/chromium`) and `playwright-core` for the browser test.
+    Browser,
 }
 
 impl Need {
     /// Every requirement, in the order `SWATCH_REQUIRE` documents them.
-    pub const ALL: [Need; 5] = [
+    pub const ALL: [Need; 8] = [
         Need::Postgres,
         Need::S3,
         Need::Vulkan,
         Need::Weights,
         Need::Photos,
+        Need::GltfValidator,
+        Need::Materialx,
+        Need::Browser,
     ];
 
     /// Its name in `SWATCH_REQUIRE`.
@@ -59,6 +68,9 @@ impl Need {
             Need::Vulkan => "vulkan",
             Need::Weights => "weights",
             Need::Photos => "photos",
+            Need::GltfValidator => "gltf-validator",
+            Need::Materialx => "materialx",
+            Need::Browser => "browser",
         }
     }
 
