@@ -3,7 +3,10 @@
 //!
 //! Values are returned as stored (8-bit values / 255, 16-bit values / 65535, no
 //! linearisation), because the renderer's output is compared in that space (see SPEC).
-//! The EXIF orientation is honoured, the image is centre-cropped to a square and resampled.
+//! The EXIF orientation is honoured, an embedded ICC profile (Display P3 from phones) is
+//! converted to sRGB ([`crate::icc`]), the image is centre-cropped to a square and resampled.
+//! HEIC/HEIF files are recognised and refused by name: no maintained pure-Rust decoder exists,
+//! and phones can send JPEG instead.
 //!
 //! Resampling uses a Catmull-Rom cubic whose support is widened by the shrink factor when
 //! shrinking. At a factor of 1 it is exactly the identity, it keeps edges sharper than area
@@ -101,6 +104,13 @@ pub fn load_photo(
             max: limits.max_bytes,
         });
     }
+    if is_heif(bytes) {
+        return Err(ImageIoError::Unsupported(
+            "HEIC/HEIF photos are not accepted: send a JPEG or PNG (an iPhone shoots JPEG with \
+             Settings > Camera > Formats > Most Compatible)"
+                .into(),
+        ));
+    }
     let format = match image::guess_format(bytes) {
         Ok(f @ (ImageFormat::Png | ImageFormat::Jpeg)) => f,
         Ok(other) => {
@@ -149,7 +159,13 @@ fn decode(
         )));
     }
     let orientation = decoder.orientation().map_err(from_image_error)?;
+    // A profile that cannot be read is treated as absent (the pixels are still good).
+    let profile = decoder.icc_profile().ok().flatten();
     let img = DynamicImage::from_decoder(decoder).map_err(from_image_error)?;
+    let img = match profile {
+        Some(icc) => crate::icc::to_srgb(img, &icc).0,
+        None => img,
+    };
     Ok((img, orientation))
 }
 
@@ -173,6 +189,32 @@ pub fn load_photo_file(
     file.take(limits.max_bytes as u64 + 1)
         .read_to_end(&mut bytes)?;
     load_photo(&bytes, res, limits)
+}
+
+/// Whether `bytes` start as an ISO-BMFF file of the HEIF family (HEIC, HEIF, HEIF sequences):
+/// an `ftyp` box whose major or compatible brands name one.
+fn is_heif(bytes: &[u8]) -> bool {
+    const BRANDS: [&[u8; 4]; 8] = [
+        b"heic", b"heix", b"heim", b"heis", b"hevc", b"hevx", b"mif1", b"msf1",
+    ];
+    let Some(size) = bytes.get(0..4) else {
+        return false;
+    };
+    if bytes.get(4..8) != Some(b"ftyp") {
+        return false;
+    }
+    let size = (u32::from_be_bytes([size[0], size[1], size[2], size[3]]) as usize)
+        .clamp(16, 256)
+        .min(bytes.len());
+    // Major brand at 8..12, minor version at 12..16, compatible brands after.
+    let major = bytes.get(8..12);
+    let compatible = bytes.get(16..size).unwrap_or(&[]).chunks_exact(4);
+    // AVIF shares `mif1`; it is not HEIF for our purpose and `image` names it itself.
+    let avif = major == Some(b"avif");
+    !avif
+        && std::iter::once(major.unwrap_or(&[]))
+            .chain(compatible)
+            .any(|b| BRANDS.iter().any(|h| b == &h[..]))
 }
 
 fn check_res(res: u32) -> Result<(), ImageIoError> {
@@ -806,5 +848,98 @@ mod tests {
             load_photo_file(missing, 32, &limits()),
             Err(ImageIoError::Io(_))
         ));
+    }
+
+    fn tagged(img: &RgbImage, icc: Vec<u8>, jpeg: bool) -> Vec<u8> {
+        use image::ImageEncoder;
+        let mut out = Vec::new();
+        if jpeg {
+            let mut e = JpegEncoder::new_with_quality(&mut out, 95);
+            e.set_icc_profile(icc).unwrap();
+            e.encode_image(img).unwrap();
+        } else {
+            let mut e = image::codecs::png::PngEncoder::new(&mut out);
+            e.set_icc_profile(icc).unwrap();
+            e.write_image(
+                img.as_raw(),
+                img.width(),
+                img.height(),
+                image::ExtendedColorType::Rgb8,
+            )
+            .unwrap();
+        }
+        out
+    }
+
+    #[test]
+    fn display_p3_photos_are_converted_to_srgb_in_png_and_jpeg() {
+        let p3 = moxcms::ColorProfile::new_display_p3().encode().unwrap();
+        let orange = RgbImage::from_pixel(32, 32, Rgb([200, 120, 60]));
+        for jpeg in [false, true] {
+            let plain = if jpeg {
+                jpeg_bytes(&orange)
+            } else {
+                png_bytes(&DynamicImage::ImageRgb8(orange.clone()))
+            };
+            let plain = load_photo(&plain, 16, &limits()).unwrap();
+            let p3_photo = load_photo(&tagged(&orange, p3.clone(), jpeg), 16, &limits()).unwrap();
+            let (r0, g0) = (plain.at(0, 8, 8), plain.at(1, 8, 8));
+            let (r1, g1) = (p3_photo.at(0, 8, 8), p3_photo.at(1, 8, 8));
+            // P3 values mean a more saturated colour than the same numbers in sRGB.
+            assert!(
+                r1 > r0 + 0.03 && g1 < g0 - 0.01,
+                "jpeg={jpeg}: {r0},{g0} -> {r1},{g1}"
+            );
+        }
+        let srgb = moxcms::ColorProfile::new_srgb().encode().unwrap();
+        let same = load_photo(&tagged(&orange, srgb, false), 16, &limits()).unwrap();
+        assert_eq!(
+            same.at(0, 8, 8),
+            200.0 / 255.0,
+            "an sRGB profile changes nothing"
+        );
+    }
+
+    #[test]
+    fn heic_files_are_refused_by_name() {
+        let mut heic = Vec::new();
+        heic.extend_from_slice(&24u32.to_be_bytes());
+        heic.extend_from_slice(b"ftypheic\0\0\0\0mif1heic");
+        heic.extend_from_slice(&[0u8; 64]);
+        let mut heif = heic.clone();
+        heif[8..12].copy_from_slice(b"mif1");
+        for bytes in [heic, heif] {
+            match load_photo(&bytes, 64, &limits()) {
+                Err(ImageIoError::Unsupported(why)) => {
+                    assert!(why.contains("HEIC") && why.contains("JPEG"), "{why}");
+                }
+                other => panic!("expected Unsupported, got {other:?}"),
+            }
+        }
+        assert!(!is_heif(b"\0\0\0\x1cftypavif\0\0\0\0avifmif1miaf"));
+    }
+
+    #[test]
+    fn phone_sized_jpegs_of_12_and_50_megapixels_load_within_the_limits() {
+        for (w, h) in [(4032u32, 3024u32), (8160, 6120)] {
+            // A smooth gradient compresses like a real photo of a surface (well under 20 MiB).
+            let img = RgbImage::from_fn(w, h, |x, y| {
+                Rgb([
+                    (x * 255 / w) as u8,
+                    (y * 255 / h) as u8,
+                    ((x + y) % 256) as u8,
+                ])
+            });
+            let bytes = jpeg_bytes(&img);
+            assert!(
+                bytes.len() < limits().max_bytes,
+                "{w}x{h}: {} bytes",
+                bytes.len()
+            );
+            let t = load_photo(&bytes, 256, &limits()).unwrap();
+            assert_eq!((t.c, t.h, t.w), (3, 256, 256));
+            // The centre crop of a horizontal ramp: left dark, right bright.
+            assert!(t.at(0, 128, 250) > t.at(0, 128, 5) + 0.3, "{w}x{h}");
+        }
     }
 }
