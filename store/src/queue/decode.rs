@@ -10,7 +10,7 @@ pub(super) fn count_u32(v: i64, what: &str) -> Result<u32, StoreError> {
 }
 
 /// The stored progress JSON, if any.
-fn decode_progress(text: Option<String>) -> Result<Option<Progress>, StoreError> {
+pub(super) fn decode_progress(text: Option<String>) -> Result<Option<Progress>, StoreError> {
     text.map(|t| {
         serde_json::from_str(&t).map_err(|e| StoreError::Corrupt(format!("job progress: {e}")))
     })

@@ -2,11 +2,11 @@
 
 use std::time::Duration;
 
-use super::decode::{count_u32, decode_output};
+use super::decode::{count_u32, decode_output, decode_progress};
 use super::limits::{MAX_KEY_LEN, truncate_reason, validate_key};
 use super::outcomes::{CancelOutcome, CompleteOutcome, FailOutcome, LeaseOutcome};
 use super::sql::{CANCEL, GIVE_UP, LOCK_FOR_FINISH, RELEASE, RETRY, SUCCEED, TENANT_STATE_OF};
-use super::types::{JobOutput, JobResult, JobState};
+use super::types::{JobOutput, JobResult, JobState, Progress};
 use crate::db::{BEGIN_WRITE, Col, ms, on_pool};
 use crate::materials::{INSERT_MATERIAL, MaterialInput};
 use crate::{JobId, MaterialId, Store, StoreError, TenantId};
@@ -68,6 +68,23 @@ fn holder(r: &impl Col, worker: &str) -> Result<Holder, StoreError> {
     })
 }
 
+/// The progress of a job that just produced a material whose final loss is `loss`: every
+/// planned iteration done and the material's own loss, so that the job and its material agree
+/// (the last report was taken a few iterations earlier). `None` when nothing was reported.
+fn final_progress(r: &impl Col, loss: Option<f64>) -> Result<Option<String>, StoreError> {
+    let Some(last) = decode_progress(r.text_opt("progress")?)? else {
+        return Ok(None);
+    };
+    Progress {
+        iteration: last.total,
+        total: last.total,
+        loss,
+        eta_seconds: None,
+    }
+    .to_json()
+    .map(Some)
+}
+
 impl Store {
     /// Stores the result of `job` and marks it succeeded, in one transaction, if `worker`
     /// holds it. A job that already succeeded is left alone ([`CompleteOutcome::AlreadyDone`]).
@@ -116,10 +133,15 @@ impl Store {
                 JobOutput::Material(id) => (Some(id.to_string()), None),
                 JobOutput::Object(key) => (None, Some(key.clone())),
             };
+            let progress = match &prepared {
+                PreparedResult::Material(m, _) => final_progress(&row, m.loss)?,
+                PreparedResult::Object(_) => None,
+            };
             sqlx::query(SUCCEED.get(b))
                 .bind(job.to_string())
                 .bind(material)
                 .bind(object)
+                .bind(progress)
                 .execute(&mut *tx)
                 .await?;
             tx.commit().await?;

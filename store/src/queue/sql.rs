@@ -97,12 +97,12 @@ pub(super) static HEARTBEAT: Sql = Sql::both(
 pub(super) static STATE_OF: Sql = Sql::both("SELECT state FROM jobs WHERE id = $1");
 pub(super) static LOCK_FOR_FINISH: Sql = Sql::both(
     "SELECT tenant_id, state, lease_owner, attempts, max_attempts, result_material, \
-     result_object FROM jobs WHERE id = $1 FOR_UPDATE",
+     result_object, progress FROM jobs WHERE id = $1 FOR_UPDATE",
 );
 pub(super) static SUCCEED: Sql = Sql::both(
     "UPDATE jobs SET state = 'succeeded', result_material = $2, result_object = $3, \
-     error = NULL, lease_expires_at = NULL, finished_at = NOW_MS, updated_at = NOW_MS \
-     WHERE id = $1",
+     progress = COALESCE($4, progress), error = NULL, lease_expires_at = NULL, \
+     finished_at = NOW_MS, updated_at = NOW_MS WHERE id = $1",
 );
 pub(super) static RETRY: Sql = Sql::both(
     "UPDATE jobs SET state = 'queued', run_after = NOW_MS + $2, error = $3, \
