@@ -12,6 +12,14 @@ info:
     the key's tenant; another tenant's ids answer 404. Errors are RFC 9457
     `application/problem+json`. Any request but the event stream is answered within 30 s
     (else 503).
+
+    **Signed URLs.** Where a client cannot send the header (`<img src>`, a texture loader,
+    `EventSource`, a download link), every `GET` route also takes a signed URL: the path plus
+    `expires` (Unix seconds), `tenant` and `signature` (HMAC-SHA256 under the server's key of
+    the path, the expiry and the tenant). Capture and material responses carry them under
+    `signed` (15 minutes by default). The signature covers the path only, so other query
+    parameters (`size`, `format`, `preset`...) may be added; a changed path, expiry or tenant,
+    an expired URL, or another server's key answers 401.
   license:
     name: MIT OR Apache-2.0
     identifier: MIT OR Apache-2.0
@@ -119,6 +127,9 @@ paths:
       tags: [captures]
       operationId: getCapture
       summary: A capture's state, progress, result and error.
+      security:
+        - bearer: []
+        - signed: []
       responses:
         '200':
           description: The capture.
@@ -164,6 +175,9 @@ paths:
       tags: [captures]
       operationId: captureEvents
       summary: Server-sent events with a capture's progress.
+      security:
+        - bearer: []
+        - signed: []
       description: |
         A `progress` event (a `Capture` as JSON) whenever the capture changes, then one `done`
         event in its terminal state, after which the stream ends. An `error` event (a
@@ -251,6 +265,9 @@ paths:
       tags: [materials]
       operationId: getMaterial
       summary: A material's metadata, blob size, patterns, loss and links.
+      security:
+        - bearer: []
+        - signed: []
       responses:
         '200':
           description: The material.
@@ -274,6 +291,9 @@ paths:
       tags: [materials]
       operationId: getMaterialBlob
       summary: The material blob.
+      security:
+        - bearer: []
+        - signed: []
       parameters:
         - $ref: '#/components/parameters/IfNoneMatch'
       responses:
@@ -300,6 +320,113 @@ paths:
         '503':
           $ref: '#/components/responses/Unavailable'
 
+  /v1/materials/{id}/history:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: getMaterialHistory
+      summary: The loss history of the capture that made the material.
+      security:
+        - bearer: []
+        - signed: []
+      responses:
+        '200':
+          description: The history (empty for imported materials).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/History'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/export:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: exportMaterial
+      summary: 'The material for a 3D tool: glTF, GLB, MaterialX or a zip of every map.'
+      description: |
+        `gltf`: a glTF 2.0 file with its textures embedded as data URIs; `glb`: the same as
+        binary glTF; `mtlx`: a zip of a MaterialX document (`standard_surface`) and the textures
+        it names; `zip`: every map (normal and height at 16 bits, height also as EXR), a JSON
+        manifest, and glTF and MaterialX documents that use them. The material sits on a quad of
+        side 8 tiled 2×2 (one tile is the capture's plane of side 4), recorded in the manifest
+        and the glTF's `extras`.
+      security:
+        - bearer: []
+        - signed: []
+      parameters:
+        - name: format
+          in: query
+          required: true
+          description: The file format.
+          schema:
+            type: string
+            enum: [gltf, glb, mtlx, zip]
+        - name: size
+          in: query
+          description: Texture side in pixels.
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 2048
+            default: 1024
+        - name: preset
+          in: query
+          description: |
+            `gltf`: glTF, three.js, Blender, Unity (OpenGL normals); `unreal`: Unreal Engine
+            (DirectX normals in the zip); `orm`: a packed texture with ambient occlusion (from
+            height) in R, roughness in G and metallic 0 in B.
+          schema:
+            type: string
+            enum: [gltf, unreal, orm]
+            default: gltf
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The export, as an attachment.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/CacheControl'
+          content:
+            model/gltf+json:
+              schema:
+                type: string
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
+            application/zip:
+              schema:
+                type: string
+                format: binary
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
   /v1/materials/{id}/maps/{map}:
     parameters:
       - $ref: '#/components/parameters/MaterialId'
@@ -314,6 +441,9 @@ paths:
       tags: [materials]
       operationId: getMaterialMap
       summary: One map of the material at any size.
+      security:
+        - bearer: []
+        - signed: []
       description: |
         Sizes up to 2048 are rendered in the request; larger ones are queued and answer 202
         with `Retry-After` until ready. Results are cached and immutable.
@@ -365,6 +495,9 @@ paths:
       tags: [materials]
       operationId: getMaterialRender
       summary: The material under the flash (as the photo was taken), as an 8-bit PNG.
+      security:
+        - bearer: []
+        - signed: []
       parameters:
         - $ref: '#/components/parameters/Size'
         - $ref: '#/components/parameters/IfNoneMatch'
@@ -407,6 +540,9 @@ paths:
       tags: [patterns]
       operationId: listPatterns
       summary: The pattern catalogue with parameter schemas and per-class defaults.
+      security:
+        - bearer: []
+        - signed: []
       responses:
         '200':
           description: The catalogue.
@@ -433,6 +569,9 @@ paths:
       tags: [patterns]
       operationId: previewPattern
       summary: A grayscale PNG of a pattern kind at its default parameters.
+      security:
+        - bearer: []
+        - signed: []
       parameters:
         - name: seed
           in: query
@@ -534,6 +673,13 @@ components:
       type: http
       scheme: bearer
       description: An API key `swk_` followed by 32 letters and digits (`swatch-server keys create`).
+    signed:
+      type: apiKey
+      in: query
+      name: signature
+      description: |
+        A signed URL (`expires`, `tenant` and `signature` query parameters) as found under
+        `signed` in capture and material responses; GET and HEAD only.
 
   parameters:
     CaptureId:
@@ -782,7 +928,7 @@ components:
 
     Accepted:
       type: object
-      required: [id, url, state]
+      required: [id, url, state, signed]
       properties:
         id:
           type: string
@@ -791,11 +937,26 @@ components:
           type: string
         state:
           $ref: '#/components/schemas/JobState'
+        signed:
+          $ref: '#/components/schemas/SignedCaptureLinks'
+
+    SignedCaptureLinks:
+      type: object
+      description: The capture's URLs, signed (usable without a key until `expires_at`).
+      required: [expires_at, self, events]
+      properties:
+        expires_at:
+          type: string
+          format: date-time
+        self:
+          type: string
+        events:
+          type: string
 
     Capture:
       type: object
       required: [id, url, state, iteration, total, loss, eta_seconds, attempts, result, error,
-        created_at, updated_at, finished_at]
+        created_at, updated_at, finished_at, signed]
       properties:
         id:
           type: string
@@ -839,11 +1000,13 @@ components:
         finished_at:
           type: [string, 'null']
           format: date-time
+        signed:
+          $ref: '#/components/schemas/SignedCaptureLinks'
 
     Material:
       type: object
       required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
-        patterns, pattern_spec, loss, capture, metadata, created_at, links]
+        patterns, pattern_spec, loss, capture, metadata, created_at, links, signed]
       properties:
         id:
           type: string
@@ -882,26 +1045,59 @@ components:
           description: The capture that made it; null for imports.
         metadata:
           type: object
+          description: What was recorded with it (class, options...); the loss history is at `links.history`.
         created_at:
           type: string
           format: date-time
         links:
+          $ref: '#/components/schemas/MaterialLinks'
+        signed:
+          description: The same links signed (usable without a key until `expires_at`).
+          allOf:
+            - $ref: '#/components/schemas/MaterialLinks'
+            - type: object
+              required: [expires_at]
+              properties:
+                expires_at:
+                  type: string
+                  format: date-time
+
+    MaterialLinks:
+      type: object
+      required: [self, blob, render, history, maps, exports]
+      properties:
+        self:
+          type: string
+        blob:
+          type: string
+        render:
+          type: string
+        history:
+          type: string
+        capture:
+          type: string
+        maps:
           type: object
-          required: [self, blob, render, maps]
-          properties:
-            self:
-              type: string
-            blob:
-              type: string
-            render:
-              type: string
-            capture:
-              type: string
-            maps:
-              type: object
-              required: [albedo, height, roughness, normal]
-              additionalProperties:
-                type: string
+          required: [albedo, height, roughness, normal]
+          additionalProperties:
+            type: string
+        exports:
+          type: object
+          required: [gltf, glb, mtlx, zip]
+          additionalProperties:
+            type: string
+
+    History:
+      type: object
+      required: [material, points]
+      properties:
+        material:
+          type: string
+        points:
+          type: array
+          description: Loss records, oldest first (at most 200, evenly spread, the last kept).
+          items:
+            type: object
 
     RenderQueued:
       type: object

@@ -1,13 +1,16 @@
-//! `Authorization: Bearer swk_…`: the [`Tenant`] extractor. Everything under `/v1` belongs to
-//! the key's tenant; other tenants' ids answer 404 in the handlers.
+//! `Authorization: Bearer swk_…`, or a signed URL (see [`crate::signing`]): the [`Tenant`]
+//! extractor. Everything under `/v1` belongs to the key's (or signature's) tenant; other
+//! tenants' ids answer 404 in the handlers.
 
 use axum::extract::FromRequestParts;
-use axum::http::StatusCode;
 use axum::http::header::AUTHORIZATION;
 use axum::http::request::Parts;
+use axum::http::{Method, StatusCode};
+use chrono::Utc;
 use swatch_store::{StoreError, TenantId};
 
 use crate::problem::Problem;
+use crate::signing::{Presented, SignatureError};
 use crate::state::AppState;
 
 /// The authenticated tenant of a request.
@@ -26,6 +29,9 @@ pub enum AuthError {
     /// Unknown, revoked or malformed key.
     #[error("invalid or revoked API key")]
     Invalid,
+    /// A signed URL that does not hold.
+    #[error(transparent)]
+    Signature(#[from] SignatureError),
     /// The key could not be checked.
     #[error("cannot check the API key: {0}")]
     Store(#[from] StoreError),
@@ -48,7 +54,9 @@ impl AuthError {
             AuthError::Malformed => {
                 unauthorized("Bearer realm=\"swatch\", error=\"invalid_request\"")
             }
-            AuthError::Invalid => unauthorized("Bearer realm=\"swatch\", error=\"invalid_token\""),
+            AuthError::Invalid | AuthError::Signature(_) => {
+                unauthorized("Bearer realm=\"swatch\", error=\"invalid_token\"")
+            }
             AuthError::Store(e) => Problem::store(e),
         }
     }
@@ -67,7 +75,17 @@ impl FromRequestParts<AppState> for Tenant {
     type Rejection = AuthError;
 
     async fn from_request_parts(parts: &mut Parts, state: &AppState) -> Result<Self, AuthError> {
-        let value = parts.headers.get(AUTHORIZATION).ok_or(AuthError::Missing)?;
+        let Some(value) = parts.headers.get(AUTHORIZATION) else {
+            // No key: a signed URL, or nothing.
+            let presented = Presented::from_query(parts.uri.query()).ok_or(AuthError::Missing)?;
+            if parts.method != Method::GET && parts.method != Method::HEAD {
+                return Err(SignatureError::Method.into());
+            }
+            let tenant = state
+                .signer
+                .verify(parts.uri.path(), &presented, Utc::now())?;
+            return Ok(Tenant(tenant));
+        };
         let token = value
             .to_str()
             .ok()

@@ -78,6 +78,37 @@ pub struct Settings {
     pub store: StoreConfig,
     /// API bounds.
     pub limits: Limits,
+    /// How signed URLs are made.
+    pub signing: SigningSettings,
+}
+
+/// The signing key and lifetime of signed URLs (see [`crate::signing`]).
+#[derive(Clone, Default)]
+pub struct SigningSettings {
+    /// The shared key; `None` makes a random one per process (fine for one embedded server).
+    pub key: Option<String>,
+    /// How long a signed URL lives.
+    pub ttl: Option<Duration>,
+}
+
+impl std::fmt::Debug for SigningSettings {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SigningSettings")
+            .field("key", &self.key.as_ref().map(|_| "<redacted>"))
+            .field("ttl", &self.ttl)
+            .finish()
+    }
+}
+
+impl SigningSettings {
+    /// The signer these settings describe.
+    pub fn signer(&self) -> Result<crate::signing::Signer, crate::signing::WeakKey> {
+        let ttl = self.ttl.unwrap_or(crate::signing::DEFAULT_TTL);
+        match &self.key {
+            Some(key) => crate::signing::Signer::new(key.as_bytes(), ttl),
+            None => Ok(crate::signing::Signer::ephemeral(ttl)),
+        }
+    }
 }
 
 /// The data directory shared with the CLI and the workers (see [`swatch_core::paths`]).
@@ -150,6 +181,14 @@ pub struct ServeArgs {
     /// for any; repeat it or give a comma-separated list. None by default (no CORS headers).
     #[arg(long = "cors-origin", env = "SWATCH_CORS_ORIGINS", value_delimiter = ',', value_parser = cors_origin)]
     pub cors_origins: Vec<String>,
+    /// The key of signed URLs (at least 32 bytes), shared by every server of a deployment.
+    /// Without it each process makes a random one, so its URLs fail on other servers and
+    /// after a restart.
+    #[arg(long, env = "SWATCH_SIGNING_KEY", hide_env_values = true)]
+    pub signing_key: Option<String>,
+    /// Lifetime of signed URLs in seconds (at most a day).
+    #[arg(long, env = "SWATCH_SIGNED_URL_TTL", default_value_t = 900, value_parser = clap::value_parser!(u64).range(1..=86400))]
+    pub signed_url_ttl: u64,
 }
 
 /// One `--cors-origin` value, checked.
@@ -196,6 +235,10 @@ impl ServeArgs {
                     .cloned()
                     .collect(),
                 ..Limits::default()
+            },
+            signing: SigningSettings {
+                key: self.signing_key.clone().filter(|k| !k.is_empty()),
+                ttl: Some(Duration::from_secs(self.signed_url_ttl)),
             },
         }
     }

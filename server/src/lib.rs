@@ -35,6 +35,7 @@ pub mod metrics;
 pub mod middleware;
 pub mod problem;
 pub mod routes;
+pub mod signing;
 pub mod startup;
 pub mod state;
 

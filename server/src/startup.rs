@@ -35,6 +35,9 @@ pub enum StartupError {
         /// Why.
         source: std::io::Error,
     },
+    /// The signing key is unusable.
+    #[error("signing key: {0}")]
+    SigningKey(#[from] crate::signing::WeakKey),
     /// The metrics registry refused a family.
     #[error("metrics: {0}")]
     Metrics(#[from] prometheus::Error),
@@ -74,6 +77,12 @@ impl Application {
         store: Store,
         objects: ObjectStorage,
     ) -> Result<Self, StartupError> {
+        let signer = settings.signing.signer()?;
+        if settings.signing.key.is_none() {
+            tracing::warn!(
+                "no --signing-key (SWATCH_SIGNING_KEY): signed URLs use a random key of this process and stop working on a restart or on another server"
+            );
+        }
         let dev_key = if store.has_any_key().await? {
             None
         } else {
@@ -116,6 +125,7 @@ impl Application {
             objects,
             Metrics::new()?,
             settings.limits.clone(),
+            signer,
             CancellationToken::new(),
         );
         Ok(Self {

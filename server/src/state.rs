@@ -12,6 +12,7 @@ use tokio_util::sync::CancellationToken;
 
 use crate::config::Limits;
 use crate::metrics::Metrics;
+use crate::signing::Signer;
 
 /// Shared state of one server; cheap to clone.
 #[derive(Clone)]
@@ -35,6 +36,8 @@ pub struct Inner {
     /// One in-request render per (material, variant) at a time; later requests wait and then
     /// find the cached result.
     pub render_locks: KeyedLocks,
+    /// Signs and checks the URLs that work without a key.
+    pub signer: Signer,
     /// Cancelled when the server shuts down.
     pub shutdown: CancellationToken,
 }
@@ -46,6 +49,7 @@ impl AppState {
         objects: ObjectStorage,
         metrics: Metrics,
         limits: Limits,
+        signer: Signer,
         shutdown: CancellationToken,
     ) -> Self {
         let photo_limits = PhotoLimits {
@@ -61,6 +65,7 @@ impl AppState {
             photo_limits,
             cpu,
             render_locks: KeyedLocks::default(),
+            signer,
             shutdown,
         }))
     }

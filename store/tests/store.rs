@@ -415,6 +415,10 @@ mod queue {
             let m = store.get_material(mid, t).await.unwrap();
             assert_eq!((m.blob, m.loss, m.source_job), (vec![3; 1000], Some(0.125), Some(id)));
             assert_eq!(m.metadata["tag"], 3);
+            // The job's progress now tells the material's final loss at the planned end, not
+            // the last report (iteration 7, loss 0.5).
+            let end = Progress { iteration: 20, total: 20, loss: Some(0.125), eta_seconds: None };
+            assert_eq!(job.progress, Some(end));
             assert!(store.claim("w1", &[JobKind::Capture], LEASE).await.unwrap().is_none());
             assert_eq!(store.queue_depth().await.unwrap(), QueueDepth::default());
             assert!(matches!(

@@ -6,6 +6,7 @@ pub mod health;
 pub mod materials;
 pub mod metrics;
 pub mod patterns;
+pub mod web;
 
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -116,6 +117,8 @@ pub fn table() -> Vec<Route> {
         ),
         route(Get, "/v1/materials/{id}", materials::get::show),
         route(Get, "/v1/materials/{id}/blob", materials::blob::download),
+        route(Get, "/v1/materials/{id}/history", materials::history::show),
+        route(Get, "/v1/materials/{id}/export", materials::export::export),
         route(Get, "/v1/materials/{id}/maps/{map}", materials::maps::map),
         route(Get, "/v1/materials/{id}/render", materials::maps::render),
         route(Get, "/v1/patterns", patterns::list::catalogue),
@@ -136,7 +139,8 @@ pub fn endpoints() -> Vec<(Verb, &'static str)> {
 }
 
 /// The router of every endpoint, each but the streaming ones under the request timeout
-/// (answered 503 when it runs out), with a problem+json 404 for unknown paths.
+/// (answered 503 when it runs out), the static pages ([`web`]), and a problem+json 404 for
+/// unknown paths.
 pub fn router(state: AppState) -> Router {
     let timeout = state.limits.request_timeout;
     let mut router = Router::new();
@@ -160,7 +164,10 @@ pub fn router(state: AppState) -> Router {
         };
         router = router.route(r.path, handler);
     }
-    router.fallback(not_found).with_state(state)
+    router
+        .merge(web::router())
+        .fallback(not_found)
+        .with_state(state)
 }
 
 async fn not_found() -> Problem {

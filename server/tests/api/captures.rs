@@ -63,6 +63,23 @@ async fn a_non_image_photo_is_415() {
 }
 
 #[tokio::test]
+async fn a_heic_photo_is_415_naming_the_accepted_formats() {
+    let app = spawn_app().await;
+    // The start of an iPhone HEIC: an ISO-BMFF `ftyp` box with the `heic` brand.
+    let mut heic = Vec::new();
+    heic.extend_from_slice(&24u32.to_be_bytes());
+    heic.extend_from_slice(b"ftypheic\0\0\0\0mif1heic");
+    heic.extend_from_slice(&[0u8; 256]);
+    let r = app.submit(capture_form(&heic, SMALL_OPTIONS)).await;
+    let p = expect_problem(r, StatusCode::UNSUPPORTED_MEDIA_TYPE).await;
+    assert!(
+        p.detail.contains("HEIC") && p.detail.contains("JPEG") && p.detail.contains("PNG"),
+        "{}",
+        p.detail
+    );
+}
+
+#[tokio::test]
 async fn a_truncated_jpeg_is_422() {
     let app = spawn_app().await;
     let full = flash_jpeg(64, 64);
@@ -295,6 +312,24 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     assert_eq!(material["resolution"], 64);
     assert_eq!(material["capture"], id.as_str());
     assert!(material["loss"].as_f64().unwrap().is_finite());
+    // The finished capture and its material tell the same final loss and iteration count
+    // (the last progress report came a few iterations before the end).
+    assert_eq!(shown["loss"], material["loss"], "{shown}\n{material}");
+    assert_eq!(shown["iteration"], shown["total"]);
+    assert_eq!(material["metadata"]["loss"]["total"], material["loss"]);
+    // The resource stays small: its history is behind a link.
+    assert!(material["metadata"].get("history").is_none(), "{material}");
+    let history: serde_json::Value = app
+        .get(material["links"]["history"].as_str().unwrap())
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let points = history["points"].as_array().unwrap();
+    assert!(!points.is_empty(), "{history}");
+    assert_eq!(points.last().unwrap()["total"], material["loss"]);
     let r = app
         .get(&format!("{url}/maps/albedo?size=32"))
         .send()

@@ -54,6 +54,7 @@ pub async fn spawn_app_with(store: StoreConfig, limits: Limits) -> TestApp {
         weights: None,
         store,
         limits,
+        signing: Default::default(),
     };
     let app = Application::build(settings).await.expect("server starts");
     let key = app

@@ -70,14 +70,13 @@ fn holder(r: &impl Col, worker: &str) -> Result<Holder, StoreError> {
 
 /// The progress of a job that just produced a material whose final loss is `loss`: every
 /// planned iteration done and the material's own loss, so that the job and its material agree
-/// (the last report was taken a few iterations earlier). `None` when nothing was reported.
+/// (the last report was taken a few iterations earlier, or none was: a short capture can end
+/// before its first report, and readers take the plan from the job's payload then).
 fn final_progress(r: &impl Col, loss: Option<f64>) -> Result<Option<String>, StoreError> {
-    let Some(last) = decode_progress(r.text_opt("progress")?)? else {
-        return Ok(None);
-    };
+    let total = decode_progress(r.text_opt("progress")?)?.map_or(0, |p| p.total);
     Progress {
-        iteration: last.total,
-        total: last.total,
+        iteration: total,
+        total,
         loss,
         eta_seconds: None,
     }

@@ -64,5 +64,5 @@ pub async fn cancel(
     }
     let job = state.store.get(job.id, tenant.0).await.map_err(lookup)?;
     tracing::info!("capture cancelled");
-    Ok(Json(CaptureView::of(&job)))
+    Ok(Json(CaptureView::of(&job, &state.signer)))
 }

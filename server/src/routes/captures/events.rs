@@ -84,7 +84,7 @@ async fn next(mut p: Poller) -> Option<(Result<Event, Infallible>, Poller)> {
             continue;
         }
         p.last = Some(key);
-        let view = CaptureView::of(&job);
+        let view = CaptureView::of(&job, &p.state.signer);
         p.done = view.state.is_terminal();
         return Some((Ok(event_of(&view)), p));
     }

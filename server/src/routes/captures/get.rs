@@ -50,5 +50,5 @@ pub async fn show(
     let job = find(&state.store, tenant.0, &id)
         .await
         .map_err(|e| ShowCaptureError::from_store(e, &id))?;
-    Ok(Json(CaptureView::of(&job)))
+    Ok(Json(CaptureView::of(&job, &state.signer)))
 }

@@ -9,6 +9,8 @@ use chrono::{DateTime, Utc};
 use serde::Serialize;
 use swatch_store::{Job, JobId, JobKind, JobOutput, JobState, Store, StoreError, TenantId};
 
+use crate::signing::{Expiring, Signer};
+
 /// The URL of a capture.
 pub fn capture_url(id: JobId) -> String {
     format!("/v1/captures/{id}")
@@ -52,11 +54,39 @@ pub struct CaptureView {
     pub updated_at: DateTime<Utc>,
     /// When it ended.
     pub finished_at: Option<DateTime<Utc>>,
+    /// Its URL and its event stream's, signed, for clients that cannot send a key
+    /// (`EventSource`).
+    pub signed: Expiring<SignedCaptureLinks>,
+}
+
+/// The signed links of a capture.
+#[derive(Debug, Clone, Serialize)]
+pub struct SignedCaptureLinks {
+    /// The capture.
+    #[serde(rename = "self")]
+    pub this: String,
+    /// Its server-sent events.
+    pub events: String,
+}
+
+impl SignedCaptureLinks {
+    /// The links of capture `id` of `tenant`, signed now.
+    pub fn of(signer: &Signer, id: JobId, tenant: TenantId) -> Expiring<Self> {
+        let expires_at = signer.expiry(Utc::now());
+        let url = capture_url(id);
+        Expiring {
+            expires_at,
+            links: Self {
+                this: signer.sign(&url, tenant, expires_at),
+                events: signer.sign(&format!("{url}/events"), tenant, expires_at),
+            },
+        }
+    }
 }
 
 impl CaptureView {
-    /// The view of a capture job.
-    pub fn of(job: &Job) -> Self {
+    /// The view of a capture job, its links signed by `signer`.
+    pub fn of(job: &Job, signer: &Signer) -> Self {
         let planned = job
             .payload
             .get("iterations")
@@ -81,7 +111,10 @@ impl CaptureView {
                 (false, Some(p)) => p.iteration,
                 (false, None) => 0,
             },
-            total: progress.map_or(planned, |p| p.total),
+            total: match (done, progress) {
+                (false, Some(p)) => p.total,
+                _ => planned,
+            },
             loss: progress.and_then(|p| p.loss),
             eta_seconds: match (job.state.is_terminal(), progress) {
                 (true, _) => None,
@@ -93,6 +126,7 @@ impl CaptureView {
             created_at: job.created_at,
             updated_at: job.updated_at,
             finished_at: job.finished_at,
+            signed: SignedCaptureLinks::of(signer, job.id, job.tenant),
         }
     }
 }

@@ -17,10 +17,11 @@ use swatch_store::{
     QueueScope, StoreError, TenantId, pattern_image_key, photo_key, request_hash,
 };
 
-use super::capture_url;
+use super::{SignedCaptureLinks, capture_url};
 use crate::auth::Tenant;
 use crate::domain::{CaptureOptions, OptionsError};
 use crate::problem::Problem;
+use crate::signing::Expiring;
 use crate::state::AppState;
 
 /// Most `pattern_image` parts in one submission (a list has at most 16 patterns).
@@ -178,6 +179,8 @@ pub struct Accepted {
     pub url: String,
     /// Its state now (`queued` unless this is a replay).
     pub state: JobState,
+    /// Its URL and event stream, signed (for `EventSource`, which cannot send a key).
+    pub signed: Expiring<SignedCaptureLinks>,
 }
 
 /// The parts of a submission, read and bounded.
@@ -421,6 +424,7 @@ async fn submit_inner(
             id: id.to_string(),
             url: capture_url(id),
             state: state_now,
+            signed: SignedCaptureLinks::of(&state.signer, id, tenant),
         },
         replayed,
     ))

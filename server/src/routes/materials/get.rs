@@ -15,5 +15,5 @@ pub async fn show(
     Path(id): Path<String>,
 ) -> Result<Json<MaterialView>, LookupError> {
     let (record, material) = find(&state.store, tenant.0, &id).await?;
-    Ok(Json(MaterialView::of(&record, &material)))
+    Ok(Json(MaterialView::of(&record, &material, &state.signer)))
 }

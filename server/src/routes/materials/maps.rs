@@ -136,7 +136,7 @@ fn parse(target: Target, query: &HashMap<String, String>) -> Result<MapRequest, 
 }
 
 /// The cached bytes of `variant`, if the index and the object both have them.
-async fn cached(
+pub(super) async fn cached(
     state: &AppState,
     tenant: TenantId,
     material: MaterialId,
@@ -243,17 +243,39 @@ async fn draw_and_cache(
     state
         .metrics
         .observe_render(target, started.elapsed().as_secs_f64());
-    let variant = req.variant();
+    store_cached(
+        state,
+        tenant,
+        id,
+        req.variant(),
+        encoded.content_type,
+        &encoded.bytes,
+        &encoded.etag,
+    )
+    .await;
+    Ok((encoded.bytes, encoded.etag))
+}
+
+/// Stores drawn bytes of `variant` and records them in the render index, best effort: a
+/// failure is logged and the bytes are still answered.
+pub(super) async fn store_cached(
+    state: &AppState,
+    tenant: TenantId,
+    id: MaterialId,
+    variant: String,
+    content_type: &str,
+    bytes: &[u8],
+    etag: &str,
+) {
     let key = render_key(id, &variant);
     let entry = NewRender {
         variant,
         object_key: key.clone(),
-        etag: encoded.etag.clone(),
-        content_type: encoded.content_type.to_owned(),
-        bytes: encoded.bytes.len() as u64,
+        etag: etag.to_owned(),
+        content_type: content_type.to_owned(),
+        bytes: bytes.len() as u64,
     };
-    let bytes = encoded.bytes;
-    match state.objects.put(&key, bytes.clone()).await {
+    match state.objects.put(&key, bytes.to_vec()).await {
         Ok(()) => {
             if let Err(e) = state.store.put_render(tenant, id, &entry).await {
                 tracing::warn!(error = %e, "render not indexed");
@@ -261,7 +283,6 @@ async fn draw_and_cache(
         }
         Err(e) => tracing::warn!(error = %e, "render not stored"),
     }
-    Ok((bytes, encoded.etag))
 }
 
 /// Queues a render job for a large size (one per material and variant) and answers 202.

@@ -2,7 +2,9 @@
 //! request (`maps`).
 
 pub mod blob;
+pub mod export;
 pub mod get;
+pub mod history;
 pub mod maps;
 pub mod post;
 
@@ -10,11 +12,17 @@ use std::collections::BTreeMap;
 
 use chrono::{DateTime, Utc};
 use serde::Serialize;
+use swatch_core::package::PackageFormat;
 use swatch_core::{Material, blob as blob_format, patterns};
 use swatch_store::{MaterialId, MaterialRecord, Store, StoreError, TenantId};
 
 use crate::domain::PatternView;
 use crate::problem::Problem;
+use crate::signing::{Expiring, Signer};
+
+/// The metadata key of the loss history, served at `/v1/materials/{id}/history` rather than
+/// inline.
+pub const HISTORY_KEY: &str = "history";
 
 /// The URL of a material.
 pub fn material_url(id: MaterialId) -> String {
@@ -32,6 +40,9 @@ pub struct ArchitectureView {
     pub kernel: u16,
 }
 
+/// The maps a material serves, by name.
+pub const MAP_NAMES: [&str; 4] = ["albedo", "height", "roughness", "normal"];
+
 /// Links of a material.
 #[derive(Debug, Clone, Serialize)]
 pub struct Links {
@@ -42,11 +53,60 @@ pub struct Links {
     pub blob: String,
     /// Its flash render.
     pub render: String,
+    /// Its loss history.
+    pub history: String,
     /// Its maps by name.
     pub maps: BTreeMap<&'static str, String>,
+    /// Its exports by format.
+    pub exports: BTreeMap<&'static str, String>,
     /// The capture that made it, if any.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub capture: Option<String>,
+}
+
+impl Links {
+    /// The links of material `id`.
+    fn of(id: MaterialId, capture: Option<String>) -> Self {
+        let url = material_url(id);
+        Self {
+            blob: format!("{url}/blob"),
+            render: format!("{url}/render"),
+            history: format!("{url}/history"),
+            maps: MAP_NAMES
+                .iter()
+                .map(|&m| (m, format!("{url}/maps/{m}")))
+                .collect(),
+            exports: PackageFormat::ALL
+                .iter()
+                .map(|f| (f.name(), format!("{url}/export?format={}", f.name())))
+                .collect(),
+            capture,
+            this: url,
+        }
+    }
+
+    /// The same links signed for `tenant` until `expires` (the capture's left out: captures
+    /// have their own signed links).
+    fn signed(&self, signer: &Signer, tenant: TenantId, expires: DateTime<Utc>) -> Self {
+        let sign = |link: &str| {
+            // The signature covers the path; a link's own query (`?format=glb`) follows it.
+            match link.split_once('?') {
+                Some((path, query)) => format!("{}&{query}", signer.sign(path, tenant, expires)),
+                None => signer.sign(link, tenant, expires),
+            }
+        };
+        let all =
+            |m: &BTreeMap<&'static str, String>| m.iter().map(|(&k, v)| (k, sign(v))).collect();
+        Self {
+            this: sign(&self.this),
+            blob: sign(&self.blob),
+            render: sign(&self.render),
+            history: sign(&self.history),
+            maps: all(&self.maps),
+            exports: all(&self.exports),
+            capture: None,
+        }
+    }
 }
 
 /// A material as the API shows it.
@@ -74,23 +134,27 @@ pub struct MaterialView {
     pub loss: Option<f64>,
     /// The capture that produced it (`null` for imports).
     pub capture: Option<String>,
-    /// What was recorded with it (class, options...).
+    /// What was recorded with it (class, options...), its loss history aside (see
+    /// `links.history`).
     pub metadata: serde_json::Value,
     /// When it was stored.
     pub created_at: DateTime<Utc>,
     /// Related URLs.
     pub links: Links,
+    /// The same URLs signed, for clients that cannot send a key (`<img>`, texture loaders).
+    pub signed: Expiring<Links>,
 }
 
 impl MaterialView {
-    /// The view of a record whose blob decoded to `material`.
-    pub fn of(record: &MaterialRecord, material: &Material) -> Self {
-        let url = material_url(record.id);
-        let maps = ["albedo", "height", "roughness", "normal"]
-            .into_iter()
-            .map(|m| (m, format!("{url}/maps/{m}")))
-            .collect();
+    /// The view of a record whose blob decoded to `material`, its links signed by `signer`.
+    pub fn of(record: &MaterialRecord, material: &Material, signer: &Signer) -> Self {
         let capture = record.source_job.map(crate::routes::captures::capture_url);
+        let links = Links::of(record.id, capture);
+        let expires_at = signer.expiry(Utc::now());
+        let mut metadata = record.metadata.clone();
+        if let Some(m) = metadata.as_object_mut() {
+            m.remove(HISTORY_KEY);
+        }
         Self {
             id: record.id.to_string(),
             blob_bytes: record.blob.len(),
@@ -106,16 +170,14 @@ impl MaterialView {
             pattern_spec: patterns::format_list(&material.patterns),
             loss: record.loss,
             capture: record.source_job.map(|j| j.to_string()),
-            metadata: record.metadata.clone(),
+            metadata,
             created_at: record.created_at,
-            links: Links {
-                this: url.clone(),
-                blob: format!("{url}/blob"),
-                render: format!("{url}/render"),
-                maps,
-                capture,
+            signed: Expiring {
+                expires_at,
+                links: links.signed(signer, record.tenant, expires_at),
             },
-            url,
+            url: links.this.clone(),
+            links,
         }
     }
 }

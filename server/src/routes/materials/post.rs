@@ -139,7 +139,7 @@ pub async fn import(
     tracing::info!(material = %id, "material imported");
     let mut response = (
         StatusCode::CREATED,
-        Json(MaterialView::of(&record, &material)),
+        Json(MaterialView::of(&record, &material, &state.signer)),
     )
         .into_response();
     if let Ok(v) = HeaderValue::from_str(&material_url(id)) {
