@@ -13,6 +13,19 @@ if command -v apt-get >/dev/null && ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&
     || echo "warning: mesa-vulkan-drivers did not install; GPU tests without an adapter will skip (fail where vulkan is required)"
 fi
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+
+# Debian's Chromium for the web client's browser test (playwright-core drives it).
+if command -v apt-get >/dev/null && [ ! -x /usr/bin/chromium ]; then
+  echo "installing chromium (headless browser for the web client's test)"
+  (apt-get install -y -qq chromium || { apt-get update -qq && apt-get install -y -qq chromium; }) >/dev/null \
+    || echo "warning: chromium did not install; the browser test will skip (fail where browser is required)"
+fi
+# The web client: npm ci from its lock file, the TypeScript client regenerated from
+# openapi.yaml, and the bundle the server embeds rebuilt (it is committed, so a plain cargo
+# build needs no Node).
+if command -v npm >/dev/null; then
+  scripts/build_web.sh || echo "warning: the web client did not build; the browser test will fail or skip"
+fi
 bash scripts/setup_validators.sh  # glTF validator (npm) and MaterialX (PyPI) for the export tests
 
 # The real-weights tests read this file; `swatch weights import` makes it from the

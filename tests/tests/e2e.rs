@@ -6,6 +6,8 @@
 
 #[path = "e2e/bad_input.rs"]
 mod bad_input;
+#[path = "e2e/browser.rs"]
+mod browser;
 #[path = "e2e/crash.rs"]
 mod crash;
 #[path = "e2e/docker.rs"]
