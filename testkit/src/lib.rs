@@ -242,7 +242,7 @@ mod tests {
             assert_eq!(demands(n, None, Some(list)), want, "{n}");
         }
         assert!(demands(Need::Vulkan, None, Some("VULKAN,")));
-        let every = "postgres,s3,vulkan,weights,photos";
+        let every = "postgres,s3,vulkan,weights,photos,gltf-validator,materialx,browser";
         for n in Need::ALL {
             assert!(demands(n, None, Some(every)), "{n}");
             assert!(demands(n, None, Some("all")), "{n}");
