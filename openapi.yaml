@@ -243,6 +243,14 @@ paths:
               operationId: getMaterialRender
               parameters:
                 id: '$response.body#/id'
+            GetMaterialHistory:
+              operationId: getMaterialHistory
+              parameters:
+                id: '$response.body#/id'
+            ExportMaterial:
+              operationId: exportMaterial
+              parameters:
+                id: '$response.body#/id'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
