@@ -3,6 +3,7 @@
 
 mod commands;
 mod data_dir;
+mod material_file;
 mod outputs;
 
 use anyhow::Result;

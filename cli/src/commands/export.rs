@@ -6,11 +6,9 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use swatch_core::blob;
 use swatch_core::limits::DEFAULT_EXPORT_SIZE;
 use swatch_core::maps::MapSet;
 use swatch_core::package::{self, ExportRequest};
-use swatch_core::patterns::{self, ImageInputs};
 
 /// Arguments of `swatch export`.
 #[derive(clap::Args)]
@@ -43,17 +41,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let size = args.size.to_string();
     let req = ExportRequest::parse(&args.format, Some(&size), Some(&args.preset))?;
-    let bytes =
-        std::fs::read(&args.blob).with_context(|| format!("reading {}", args.blob.display()))?;
-    let material =
-        blob::decode(&bytes).with_context(|| format!("decoding {}", args.blob.display()))?;
-    let mut images = ImageInputs::new();
-    for path in &args.pattern_images {
-        let b = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-        let img =
-            patterns::decode_gray(&b).with_context(|| format!("decoding {}", path.display()))?;
-        images.insert(patterns::sha256(&b), img);
-    }
+    let (material, images) = crate::material_file::load(&args.blob, &args.pattern_images)?;
     let started = Instant::now();
     let device: swatch_gpu::Device = args.device.parse()?;
     let maps = swatch_gpu::engines::maps_at(device, &material, req.size as usize, &images)

@@ -4,10 +4,9 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use swatch_core::export;
 use swatch_core::maps::MapSet;
-use swatch_core::patterns::{self, ImageInputs};
 use swatch_core::render::render;
-use swatch_core::{blob, export};
 
 use crate::outputs::write_maps;
 
@@ -35,17 +34,7 @@ pub struct Args {
 
 /// Runs `swatch render`.
 pub fn run(args: Args) -> Result<()> {
-    let bytes =
-        std::fs::read(&args.blob).with_context(|| format!("reading {}", args.blob.display()))?;
-    let material =
-        blob::decode(&bytes).with_context(|| format!("decoding {}", args.blob.display()))?;
-    let mut images = ImageInputs::new();
-    for path in &args.pattern_images {
-        let b = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-        let img =
-            patterns::decode_gray(&b).with_context(|| format!("decoding {}", path.display()))?;
-        images.insert(patterns::sha256(&b), img);
-    }
+    let (material, images) = crate::material_file::load(&args.blob, &args.pattern_images)?;
     let started = Instant::now();
     let device: swatch_gpu::Device = args.device.parse()?;
     let maps = swatch_gpu::engines::maps_at(device, &material, args.size, &images)
