@@ -44,6 +44,7 @@ mod bricks;
 mod catalogue;
 mod cellular;
 mod classes;
+mod edit;
 mod error;
 mod generate;
 mod hash;
@@ -58,6 +59,7 @@ mod wood;
 pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
 pub use classes::{MaterialClass, UnknownClass, class_defaults};
+pub use edit::{EditError, PatternEdit, apply_edits};
 pub use error::PatternError;
 pub use generate::{
     MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, preview_png, preview_png_with,

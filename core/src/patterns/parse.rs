@@ -45,6 +45,15 @@ pub fn parse_list(s: &str) -> Result<Vec<PatternSpec>, PatternError> {
 
 /// Parses one item; `position` (0-based) is the default seed.
 fn parse_item(item: &str, position: u64) -> Result<PatternSpec, String> {
+    let (name, pairs) = split_item(item)?;
+    build_spec(name, &pairs, None, position)
+}
+
+/// The `key=value` pairs of an item, in order.
+pub(super) type Pairs<'a> = Vec<(&'a str, &'a str)>;
+
+/// An item's kind name and its `key=value` pairs, syntax checked (no key twice).
+pub(super) fn split_item(item: &str) -> Result<(&str, Pairs<'_>), String> {
     if item.is_empty() {
         return Err("empty item".into());
     }
@@ -52,7 +61,7 @@ fn parse_item(item: &str, position: u64) -> Result<PatternSpec, String> {
         Some((n, r)) => (n.trim(), Some(r)),
         None => (item, None),
     };
-    let mut pairs: Vec<(&str, &str)> = Vec::new();
+    let mut pairs: Pairs = Vec::new();
     if let Some(rest) = rest {
         for pair in rest.split(',') {
             let pair = pair.trim();
@@ -69,16 +78,33 @@ fn parse_item(item: &str, position: u64) -> Result<PatternSpec, String> {
             pairs.push((k, v));
         }
     }
+    Ok((name, pairs))
+}
+
+/// The spec `name` with `pairs` applied over `base` (its parameters and seed, when it is of
+/// the same kind) or over the kind's defaults with seed `default_seed`; ranges checked.
+pub(super) fn build_spec(
+    name: &str,
+    pairs: &[(&str, &str)],
+    base: Option<&PatternSpec>,
+    default_seed: u64,
+) -> Result<PatternSpec, String> {
     if name == "image" {
-        return parse_image(&pairs);
+        return parse_image(pairs);
     }
     let kind = PatternKind::from_name(name).ok_or_else(|| {
         let names: Vec<&str> = PatternKind::ALL.iter().map(|k| k.name()).collect();
         format!("unknown kind `{name}` (known: {}, image)", names.join(", "))
     })?;
-    let mut params = kind.default_params();
-    let mut seed = position;
-    for (k, v) in pairs {
+    let (mut params, mut seed) = match base {
+        Some(PatternSpec::Procedural {
+            kind: k,
+            params,
+            seed,
+        }) if *k == kind => (params.clone(), *seed),
+        _ => (kind.default_params(), default_seed),
+    };
+    for &(k, v) in pairs {
         if k == "seed" {
             seed = v
                 .parse::<u64>()
