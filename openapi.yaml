@@ -456,6 +456,7 @@ paths:
         Sizes up to 2048 are rendered in the request; larger ones are queued and answer 202
         with `Retry-After` until ready. Results are cached and immutable.
       parameters:
+        - $ref: '#/components/parameters/Edits'
         - $ref: '#/components/parameters/Size'
         - name: format
           in: query
@@ -507,6 +508,7 @@ paths:
         - bearer: []
         - signed: []
       parameters:
+        - $ref: '#/components/parameters/Edits'
         - $ref: '#/components/parameters/Size'
         - $ref: '#/components/parameters/IfNoneMatch'
       responses:
@@ -690,6 +692,17 @@ components:
         `signed` in capture and material responses; GET and HEAD only.
 
   parameters:
+    Edits:
+      name: edits
+      in: query
+      description: |
+        An instant preview of pattern edits, without fine-tuning: `;`-separated `N=KIND[:key=value,...]`
+        (N from 1), e.g. `2=bricks:rows=8;1=fbm:seed=3`. A parameter change keeps the input's
+        other parameters and seed; another kind starts from its defaults with the input's seed.
+        Drawn in the request (up to 2048) and not cached on the server.
+      schema:
+        type: string
+        maxLength: 16384
     CaptureId:
       name: id
       in: path

@@ -270,3 +270,70 @@ async fn concurrent_requests_for_one_variant_render_it_once() {
         "{metrics}"
     );
 }
+
+#[tokio::test]
+async fn pattern_edits_preview_instantly_and_bad_ones_are_named() {
+    let app = spawn_app().await;
+    let id = app.insert_material(&test_material()).await;
+    let m: serde_json::Value = app
+        .get(&format!("/v1/materials/{id}"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let kind = m["patterns"][0]["kind"].as_str().unwrap().to_owned();
+    let url = |q: &str| format!("/v1/materials/{id}/maps/albedo?size=32{q}");
+    let plain = app
+        .get(&url(""))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap();
+    // Re-seeding input 1 changes the map; the same edit gives the same bytes.
+    let edit = format!("&edits=1%3D{kind}%3Aseed%3D99");
+    let a = app.get(&url(&edit)).send().await.unwrap();
+    assert_eq!(a.status(), StatusCode::OK);
+    assert!(
+        a.headers()["cache-control"]
+            .to_str()
+            .unwrap()
+            .starts_with("private")
+    );
+    let a = a.bytes().await.unwrap();
+    let b = app
+        .get(&url(&edit))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap();
+    assert_ne!(a, plain);
+    assert_eq!(a, b);
+    let render = app
+        .get(&format!("/v1/materials/{id}/render?size=32{edit}"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(render.status(), StatusCode::OK);
+    for (q, needle) in [
+        ("&edits=9%3Dfbm", "inputs"),
+        ("&edits=1%3Dteapot", "unknown kind"),
+        ("&edits=nonsense", "N="),
+        ("&edits=1%3Dfbm;1%3Dvalue", "twice"),
+    ] {
+        let r = app.get(&url(q)).send().await.unwrap();
+        let p = expect_problem(r, StatusCode::UNPROCESSABLE_ENTITY).await;
+        assert!(p.detail.contains(needle), "{q}: {}", p.detail);
+    }
+    let big = app
+        .get(&format!("/v1/materials/{id}/maps/albedo?size=4096{edit}"))
+        .send()
+        .await
+        .unwrap();
+    expect_problem(big, StatusCode::UNPROCESSABLE_ENTITY).await;
+}

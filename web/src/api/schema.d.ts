@@ -618,6 +618,13 @@ export interface components {
         };
     };
     parameters: {
+        /**
+         * @description An instant preview of pattern edits, without fine-tuning: `;`-separated `N=KIND[:key=value,...]`
+         *     (N from 1), e.g. `2=bricks:rows=8;1=fbm:seed=3`. A parameter change keeps the input's
+         *     other parameters and seed; another kind starts from its defaults with the input's seed.
+         *     Drawn in the request (up to 2048) and not cached on the server.
+         */
+        Edits: string;
         /** @description A capture id. */
         CaptureId: string;
         /** @description A material id. */
@@ -944,6 +951,13 @@ export interface operations {
     getMaterialMap: {
         parameters: {
             query?: {
+                /**
+                 * @description An instant preview of pattern edits, without fine-tuning: `;`-separated `N=KIND[:key=value,...]`
+                 *     (N from 1), e.g. `2=bricks:rows=8;1=fbm:seed=3`. A parameter change keeps the input's
+                 *     other parameters and seed; another kind starts from its defaults with the input's seed.
+                 *     Drawn in the request (up to 2048) and not cached on the server.
+                 */
+                edits?: components["parameters"]["Edits"];
                 /** @description Side in pixels; up to 2048 rendered in the request, larger ones queued. */
                 size?: components["parameters"]["Size"];
                 /** @description `png` (8-bit; albedo sRGB), `png16` (16-bit) or `exr` (32-bit float; albedo linear). */
@@ -981,6 +995,13 @@ export interface operations {
     getMaterialRender: {
         parameters: {
             query?: {
+                /**
+                 * @description An instant preview of pattern edits, without fine-tuning: `;`-separated `N=KIND[:key=value,...]`
+                 *     (N from 1), e.g. `2=bricks:rows=8;1=fbm:seed=3`. A parameter change keeps the input's
+                 *     other parameters and seed; another kind starts from its defaults with the input's seed.
+                 *     Drawn in the request (up to 2048) and not cached on the server.
+                 */
+                edits?: components["parameters"]["Edits"];
                 /** @description Side in pixels; up to 2048 rendered in the request, larger ones queued. */
                 size?: components["parameters"]["Size"];
             };

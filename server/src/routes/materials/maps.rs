@@ -19,6 +19,7 @@ use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use swatch_core::Material;
 use swatch_core::maps::{DrawError, MapRequest, MapRequestError, Target, draw};
+use swatch_core::patterns::{EditError, PatternEdit, PatternSpec, apply_edits};
 use swatch_store::{
     JobKind, MaterialId, MaterialRecord, NewJob, NewRender, ObjectError, PatternImageError,
     RenderJob, StoreError, TenantId, load_material_images, render_key,
@@ -26,7 +27,9 @@ use swatch_store::{
 
 use super::{LookupError, find};
 use crate::auth::Tenant;
-use crate::http_cache::{IMMUTABLE, cached_bytes, not_modified, not_modified_response};
+use crate::http_cache::{
+    IMMUTABLE, PRIVATE_IMMUTABLE, cached_bytes, not_modified, not_modified_response,
+};
 use crate::problem::Problem;
 use crate::state::AppState;
 
@@ -60,6 +63,12 @@ pub enum MapError {
     /// The drawing task failed.
     #[error("render task failed: {0}")]
     Task(String),
+    /// A pattern edit that does not parse or apply.
+    #[error(transparent)]
+    Edit(#[from] EditError),
+    /// A preview that cannot be drawn as asked.
+    #[error("{0}")]
+    Preview(String),
 }
 
 impl MapError {
@@ -69,7 +78,9 @@ impl MapError {
         match self {
             Self::Lookup(e) => e.problem(),
             Self::UnknownMap(_) => Problem::not_found(detail),
-            Self::Request(_) => Problem::invalid_parameters(detail),
+            Self::Request(_) | Self::Edit(_) | Self::Preview(_) => {
+                Problem::invalid_parameters(detail)
+            }
             Self::Query(_) => Problem::malformed(detail),
             Self::Images(e) if e.is_permanent() => Problem::new(
                 StatusCode::CONFLICT,
@@ -111,7 +122,10 @@ pub async fn map(
     let target = Target::map(&map).ok_or_else(|| MapError::UnknownMap(map.clone()))?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = parse(target, &query)?;
-    serve(&state, tenant.0, record, material, req, &headers).await
+    match edits(&query)? {
+        Some(edits) => preview(&state, record, material, &edits, req, &headers).await,
+        None => serve(&state, tenant.0, record, material, req, &headers).await,
+    }
 }
 
 /// The flash render of the material.
@@ -126,7 +140,83 @@ pub async fn render(
     let (record, material) = find(&state.store, tenant.0, &id).await?;
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = parse(Target::Render, &query)?;
-    serve(&state, tenant.0, record, material, req, &headers).await
+    match edits(&query)? {
+        Some(edits) => preview(&state, record, material, &edits, req, &headers).await,
+        None => serve(&state, tenant.0, record, material, req, &headers).await,
+    }
+}
+
+/// The `edits` of the query (`2=bricks:rows=8;1=fbm:seed=3`), if any.
+fn edits(query: &HashMap<String, String>) -> Result<Option<Vec<PatternEdit>>, MapError> {
+    let Some(text) = query.get("edits") else {
+        return Ok(None);
+    };
+    let list: Vec<PatternEdit> = text.split(';').map(str::parse).collect::<Result<_, _>>()?;
+    if list.len() > swatch_core::limits::MAX_PATTERNS {
+        return Err(MapError::Preview(format!(
+            "at most {} edits",
+            swatch_core::limits::MAX_PATTERNS
+        )));
+    }
+    Ok(Some(list))
+}
+
+/// An instant preview: the material with its inputs edited and its weights unchanged (no
+/// fine-tune), drawn in the request. Not cached on the server (a slider makes a new URL at
+/// every step), but deterministic, so browsers may keep it.
+async fn preview(
+    state: &AppState,
+    record: MaterialRecord,
+    material: Material,
+    edits: &[PatternEdit],
+    req: MapRequest,
+    headers: &HeaderMap,
+) -> Result<Response, MapError> {
+    if req.size > state.limits.inline_render_max {
+        return Err(MapError::Preview(format!(
+            "previews are drawn up to {} pixels",
+            state.limits.inline_render_max
+        )));
+    }
+    let patterns = apply_edits(&material.patterns, edits)?;
+    // The user images are the material's own: an edit cannot name a new one.
+    if let Some(img) = patterns
+        .iter()
+        .find(|p| matches!(p, PatternSpec::Image { .. }) && !material.patterns.contains(p))
+    {
+        return Err(MapError::Preview(format!(
+            "an edit cannot bring in an image the material does not use ({})",
+            swatch_core::patterns::format_spec(img)
+        )));
+    }
+    let images = load_material_images(&state.objects, &record.metadata, &material.patterns).await?;
+    let edited = Material {
+        patterns,
+        ..material
+    };
+    let permit = state
+        .cpu
+        .clone()
+        .acquire_owned()
+        .await
+        .map_err(|e| MapError::Task(e.to_string()))?;
+    let started = Instant::now();
+    let encoded = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        draw(&edited, &images, &req)
+    })
+    .await
+    .map_err(|e| MapError::Task(e.to_string()))??;
+    state
+        .metrics
+        .observe_render("preview", started.elapsed().as_secs_f64());
+    Ok(cached_bytes(
+        headers,
+        encoded.bytes,
+        encoded.content_type,
+        &encoded.etag,
+        PRIVATE_IMMUTABLE,
+    ))
 }
 
 /// The request's `size`, `format` and `normal` (other query keys are ignored).
