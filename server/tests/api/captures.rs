@@ -24,14 +24,7 @@ async fn a_small_capture_is_accepted_with_its_url_and_location() {
         format!("/v1/captures/{}", body["id"].as_str().unwrap())
     );
 
-    let shown: serde_json::Value = app
-        .get(&location)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown: serde_json::Value = app.get_json(&location).await;
     assert_eq!(shown["state"], "queued");
     assert_eq!(
         (shown["iteration"].as_u64(), shown["total"].as_u64()),
@@ -274,14 +267,7 @@ async fn a_finished_capture_cannot_be_cancelled() {
         .unwrap();
     let p = expect_problem(r, StatusCode::CONFLICT).await;
     assert!(p.detail.contains("succeeded"), "{}", p.detail);
-    let shown: serde_json::Value = app
-        .get(&format!("/v1/captures/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown: serde_json::Value = app.get_json(&format!("/v1/captures/{id}")).await;
     assert_eq!(shown["state"], "succeeded");
     assert_eq!(shown["iteration"], 20);
     let material = shown["result"]["material"].as_str().unwrap();
@@ -298,17 +284,10 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
         matches!(outcome, ExecutionOutcome::Succeeded { .. }),
         "{outcome:?}"
     );
-    let shown: serde_json::Value = app
-        .get(&format!("/v1/captures/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown: serde_json::Value = app.get_json(&format!("/v1/captures/{id}")).await;
     assert_eq!(shown["state"], "succeeded", "{shown}");
     let url = shown["result"]["url"].as_str().unwrap().to_owned();
-    let material: serde_json::Value = app.get(&url).send().await.unwrap().json().await.unwrap();
+    let material: serde_json::Value = app.get_json(&url).await;
     assert_eq!(material["resolution"], 64);
     assert_eq!(material["capture"], id.as_str());
     assert!(material["loss"].as_f64().unwrap().is_finite());
@@ -320,13 +299,8 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
     // The resource stays small: its history is behind a link.
     assert!(material["metadata"].get("history").is_none(), "{material}");
     let history: serde_json::Value = app
-        .get(material["links"]["history"].as_str().unwrap())
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+        .get_json(material["links"]["history"].as_str().unwrap())
+        .await;
     let points = history["points"].as_array().unwrap();
     assert!(!points.is_empty(), "{history}");
     assert_eq!(points.last().unwrap()["total"], material["loss"]);
@@ -380,14 +354,7 @@ async fn the_embedded_worker_loop_runs_queued_captures_and_stops_on_shutdown() {
     let handle = swatch_server::embedded::spawn(worker, &app.state.metrics, token.clone());
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
     loop {
-        let shown: serde_json::Value = app
-            .get(&format!("/v1/captures/{id}"))
-            .send()
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+        let shown: serde_json::Value = app.get_json(&format!("/v1/captures/{id}")).await;
         if shown["state"] == "succeeded" {
             break;
         }

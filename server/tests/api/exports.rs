@@ -70,14 +70,7 @@ async fn bad_export_parameters_are_named() {
 async fn the_signed_export_link_downloads_without_a_key() {
     let app = spawn_app().await;
     let id = app.insert_material(&test_material()).await;
-    let m: serde_json::Value = app
-        .get(&format!("/v1/materials/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let m: serde_json::Value = app.get_json(&format!("/v1/materials/{id}")).await;
     let glb = m["signed"]["exports"]["glb"].as_str().unwrap();
     assert!(
         glb.contains("signature=") && glb.ends_with("&format=glb"),

@@ -91,6 +91,12 @@ impl TestApp {
             .bearer_auth(&self.key)
     }
 
+    /// The JSON body of `GET path` with the development key (whatever the status).
+    pub async fn get_json(&self, path: &str) -> serde_json::Value {
+        let r = self.get(path).send().await.expect("request sent");
+        r.json().await.expect("a JSON body")
+    }
+
     /// `GET path` without a key.
     pub fn get_anonymous(&self, path: &str) -> RequestBuilder {
         self.client.get(format!("{}{path}", self.base))

@@ -275,14 +275,7 @@ async fn concurrent_requests_for_one_variant_render_it_once() {
 async fn pattern_edits_preview_instantly_and_bad_ones_are_named() {
     let app = spawn_app().await;
     let id = app.insert_material(&test_material()).await;
-    let m: serde_json::Value = app
-        .get(&format!("/v1/materials/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let m: serde_json::Value = app.get_json(&format!("/v1/materials/{id}")).await;
     let kind = m["patterns"][0]["kind"].as_str().unwrap().to_owned();
     let url = |q: &str| format!("/v1/materials/{id}/maps/albedo?size=32{q}");
     let plain = app

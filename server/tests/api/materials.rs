@@ -24,14 +24,7 @@ async fn an_imported_blob_is_shown_and_downloaded_byte_for_byte() {
     let created: serde_json::Value = r.json().await.unwrap();
     assert_eq!(created["url"], location.as_str());
 
-    let shown: serde_json::Value = app
-        .get(&location)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown: serde_json::Value = app.get_json(&location).await;
     assert_eq!(shown["blob_bytes"], bytes.len());
     assert_eq!(shown["resolution"], 64);
     assert_eq!(shown["architecture"]["inputs"], 5);

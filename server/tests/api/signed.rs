@@ -177,14 +177,7 @@ async fn a_captures_signed_event_stream_opens_without_a_key() {
     let id = accepted["id"].as_str().unwrap();
     assert!(events.starts_with(&format!("/v1/captures/{id}/events?expires=")));
     // The capture itself shows the same kind of links.
-    let shown: serde_json::Value = app
-        .get(&format!("/v1/captures/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown: serde_json::Value = app.get_json(&format!("/v1/captures/{id}")).await;
     assert!(
         shown["signed"]["events"]
             .as_str()

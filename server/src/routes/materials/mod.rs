@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 
 use chrono::{DateTime, Utc};
 use serde::Serialize;
+use swatch_core::maps::Target;
 use swatch_core::package::PackageFormat;
 use swatch_core::{Material, blob as blob_format, patterns};
 use swatch_store::{MaterialId, MaterialRecord, Store, StoreError, TenantId};
@@ -39,9 +40,6 @@ pub struct ArchitectureView {
     /// Depth-wise kernel size.
     pub kernel: u16,
 }
-
-/// The maps a material serves, by name.
-pub const MAP_NAMES: [&str; 4] = ["albedo", "height", "roughness", "normal"];
 
 /// Links of a material.
 #[derive(Debug, Clone, Serialize)]
@@ -72,9 +70,10 @@ impl Links {
             blob: format!("{url}/blob"),
             render: format!("{url}/render"),
             history: format!("{url}/history"),
-            maps: MAP_NAMES
+            maps: Target::ALL
                 .iter()
-                .map(|&m| (m, format!("{url}/maps/{m}")))
+                .filter(|t| matches!(t, Target::Map(_)))
+                .map(|t| (t.name(), format!("{url}/maps/{}", t.name())))
                 .collect(),
             exports: PackageFormat::ALL
                 .iter()
