@@ -208,16 +208,30 @@ pub(crate) fn ms(d: Duration) -> i64 {
 
 /// The embedded migrations of each dialect: (version, description, SQL). The files under
 /// `migrations/` are the source; `migration_files_are_all_embedded` keeps this list complete.
-const SQLITE_MIGRATIONS: &[(i64, &str, &str)] = &[(
-    1,
-    "init",
-    include_str!("../../migrations/sqlite/0001_init.sql"),
-)];
-const POSTGRES_MIGRATIONS: &[(i64, &str, &str)] = &[(
-    1,
-    "init",
-    include_str!("../../migrations/postgres/0001_init.sql"),
-)];
+const SQLITE_MIGRATIONS: &[(i64, &str, &str)] = &[
+    (
+        1,
+        "init",
+        include_str!("../../migrations/sqlite/0001_init.sql"),
+    ),
+    (
+        2,
+        "edits",
+        include_str!("../../migrations/sqlite/0002_edits.sql"),
+    ),
+];
+const POSTGRES_MIGRATIONS: &[(i64, &str, &str)] = &[
+    (
+        1,
+        "init",
+        include_str!("../../migrations/postgres/0001_init.sql"),
+    ),
+    (
+        2,
+        "edits",
+        include_str!("../../migrations/postgres/0002_edits.sql"),
+    ),
+];
 
 /// A migrator over one dialect's embedded files (built in, so binaries need no files at run time).
 fn migrator(list: &'static [(i64, &'static str, &'static str)]) -> Migrator {

@@ -8,6 +8,11 @@ pub fn photo_key(tenant: TenantId, sha256_hex: &str) -> String {
     format!("photos/{tenant}/{sha256_hex}")
 }
 
+/// Where an edit's uploaded guide image is kept: by tenant and the hex SHA-256 of its bytes.
+pub fn guide_key(tenant: TenantId, sha256_hex: &str) -> String {
+    format!("guides/{tenant}/{sha256_hex}")
+}
+
 /// Where a user pattern image is kept: by tenant and the hex SHA-256 the material blob records.
 pub fn pattern_image_key(tenant: TenantId, sha256_hex: &str) -> String {
     format!("pattern-images/{tenant}/{sha256_hex}")
@@ -29,6 +34,7 @@ mod tests {
         let sha = "ab".repeat(32);
         for key in [
             photo_key(a, &sha),
+            guide_key(a, &sha),
             pattern_image_key(a, &sha),
             render_key(MaterialId::new(), "albedo-512-png"),
         ] {
@@ -36,5 +42,7 @@ mod tests {
         }
         assert_ne!(pattern_image_key(a, &sha), pattern_image_key(b, &sha));
         assert_ne!(photo_key(a, &sha), pattern_image_key(a, &sha));
+        assert_ne!(guide_key(a, &sha), photo_key(a, &sha));
+        assert_ne!(guide_key(a, &sha), guide_key(b, &sha));
     }
 }

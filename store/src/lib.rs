@@ -23,14 +23,16 @@ pub use db::{Backend, Store, StoreConfig};
 pub use error::{ObjectError, QueueScope, StoreError};
 pub use idempotency::{Enqueued, MAX_IDEMPOTENCY_KEY_LEN, request_hash};
 pub use ids::{JobId, KeyId, MaterialId, TenantId};
-pub use keys::{pattern_image_key, photo_key, render_key};
-pub use materials::{MAX_MATERIAL_BLOB_BYTES, MAX_METADATA_BYTES, MaterialInput, MaterialRecord};
+pub use keys::{guide_key, pattern_image_key, photo_key, render_key};
+pub use materials::{
+    MAX_LIST_LIMIT, MAX_MATERIAL_BLOB_BYTES, MAX_METADATA_BYTES, MaterialInput, MaterialRecord,
+};
 pub use objects::{MAX_OBJECT_KEY_LEN, ObjectStorage, S3Config, validate_object_key};
 pub use pattern_images::{
     MAX_PATTERN_IMAGE_BYTES, PatternImageError, fetch_pattern_images, load_material_images,
     pattern_image_refs,
 };
-pub use payloads::{CaptureJob, PatternImageRef, RenderJob};
+pub use payloads::{CaptureJob, EditJob, GuideRef, PatternImageRef, RenderJob};
 pub use queue::{
     CancelOutcome, ClaimedJob, CompleteOutcome, FailOutcome, HeartbeatOutcome, Job, JobKind,
     JobOutput, JobResult, JobState, LeaseOutcome, MAX_ATTEMPTS_LIMIT, MAX_DEDUPE_KEY_LEN,

@@ -3,7 +3,7 @@
 
 use chrono::{DateTime, Utc};
 
-use crate::db::{Col, Sql, from_ms, on_pool};
+use crate::db::{BEGIN_WRITE, Col, Sql, from_ms, on_pool};
 use crate::{JobId, MaterialId, Store, StoreError, TenantId};
 
 /// Largest material blob accepted (the schema enforces it too).
@@ -20,6 +20,9 @@ pub struct MaterialInput {
     pub metadata: serde_json::Value,
     /// The final loss of the capture, if any; must be finite.
     pub loss: Option<f64>,
+    /// The material an edit started from (`None` for captures and imports); it must be the
+    /// same tenant's.
+    pub parent: Option<MaterialId>,
 }
 
 impl MaterialInput {
@@ -62,18 +65,36 @@ pub struct MaterialRecord {
     pub loss: Option<f64>,
     /// The capture job that produced it (`None` for imports).
     pub source_job: Option<JobId>,
+    /// The material it was edited from (`None` for captures and imports, and once that
+    /// material is deleted).
+    pub parent: Option<MaterialId>,
     /// When it was stored.
     pub created_at: DateTime<Utc>,
 }
 
+/// Most materials one listing returns ([`Store::list_children`]).
+pub const MAX_LIST_LIMIT: u32 = 1000;
+
 /// Insert shared by imports and by job completion (which runs it inside its transaction).
+/// The parent `$7` is kept only when it is the same tenant's material (a scalar subquery,
+/// `NULL` otherwise); callers check beforehand with [`PARENT_TENANT`] which case applies.
 pub(crate) static INSERT_MATERIAL: Sql = Sql::both(
-    "INSERT INTO materials (id, tenant_id, blob, metadata, loss, source_job, created_at) \
-     VALUES ($1, $2, $3, $4, $5, $6, NOW_MS)",
+    "INSERT INTO materials (id, tenant_id, blob, metadata, loss, source_job, parent_id, \
+     created_at) VALUES ($1, $2, $3, $4, $5, $6, \
+     (SELECT m.id FROM materials m WHERE m.id = $7 AND m.tenant_id = $2), NOW_MS)",
 );
+/// The tenant of material `$1`, if it exists.
+pub(crate) static PARENT_TENANT: Sql = Sql::both("SELECT tenant_id FROM materials WHERE id = $1");
 static GET_MATERIAL: Sql = Sql::both(
-    "SELECT id, tenant_id, blob, metadata, loss, source_job, created_at \
+    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, created_at \
      FROM materials WHERE id = $1 AND tenant_id = $2",
+);
+static EXISTS_MATERIAL: Sql =
+    Sql::both("SELECT id FROM materials WHERE id = $1 AND tenant_id = $2");
+static LIST_CHILDREN: Sql = Sql::both(
+    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, created_at \
+     FROM materials WHERE parent_id = $1 AND tenant_id = $2 \
+     ORDER BY created_at, id LIMIT $3",
 );
 static DELETE_MATERIAL: Sql = Sql::both("DELETE FROM materials WHERE id = $1 AND tenant_id = $2");
 
@@ -90,12 +111,39 @@ fn decode(r: &impl Col) -> Result<MaterialRecord, StoreError> {
             .text_opt("source_job")?
             .map(|s| JobId::from_db(&s))
             .transpose()?,
+        parent: r
+            .text_opt("parent_id")?
+            .map(|s| MaterialId::from_db(&s))
+            .transpose()?,
         created_at: from_ms(r.int("created_at")?)?,
     })
 }
 
+/// Where a new material's parent stands, read by [`PARENT_TENANT`].
+pub(crate) enum ParentCheck {
+    /// No parent given, or the parent is `tenant`'s: insert as asked.
+    Fine,
+    /// The parent does not exist (any more).
+    Missing,
+    /// The parent is another tenant's.
+    Foreign,
+}
+
+impl ParentCheck {
+    /// Reads the answer of [`PARENT_TENANT`] for a material of `tenant`.
+    pub(crate) fn of(row: Option<&impl Col>, tenant: TenantId) -> Result<Self, StoreError> {
+        Ok(match row {
+            None => ParentCheck::Missing,
+            Some(r) if r.text("tenant_id")? == tenant.to_string() => ParentCheck::Fine,
+            Some(_) => ParentCheck::Foreign,
+        })
+    }
+}
+
 impl Store {
-    /// Stores an imported material for `tenant`.
+    /// Stores an imported material for `tenant` (or, in tests and tools, an edit's result
+    /// with its `parent`); [`StoreError::NotFound`] when the parent is not one of `tenant`'s
+    /// materials.
     pub async fn insert_material(
         &self,
         tenant: TenantId,
@@ -103,7 +151,18 @@ impl Store {
     ) -> Result<MaterialId, StoreError> {
         let metadata = material.validate()?;
         let id = MaterialId::new();
+        let parent = material.parent.map(|m| m.to_string());
         on_pool!(self, p, b => {
+            let mut tx = p.begin_with(BEGIN_WRITE.get(b)).await?;
+            if let Some(parent) = &parent {
+                let row = sqlx::query(PARENT_TENANT.get(b))
+                    .bind(parent)
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                if !matches!(ParentCheck::of(row.as_ref(), tenant)?, ParentCheck::Fine) {
+                    return Err(StoreError::NotFound);
+                }
+            }
             sqlx::query(INSERT_MATERIAL.get(b))
                 .bind(id.to_string())
                 .bind(tenant.to_string())
@@ -111,10 +170,42 @@ impl Store {
                 .bind(metadata)
                 .bind(material.loss)
                 .bind(None::<String>)
-                .execute(p)
+                .bind(parent)
+                .execute(&mut *tx)
                 .await?;
+            tx.commit().await?;
         });
         Ok(id)
+    }
+
+    /// The materials edited from `parent` (its children), oldest first, at most `limit`
+    /// (1 ..= [`MAX_LIST_LIMIT`]); [`StoreError::NotFound`] when `parent` is not `tenant`'s.
+    pub async fn list_children(
+        &self,
+        parent: MaterialId,
+        tenant: TenantId,
+        limit: u32,
+    ) -> Result<Vec<MaterialRecord>, StoreError> {
+        if !(1..=MAX_LIST_LIMIT).contains(&limit) {
+            return Err(StoreError::Invalid(format!(
+                "limit must be 1 ..= {MAX_LIST_LIMIT} (got {limit})"
+            )));
+        }
+        on_pool!(self, p, b => {
+            sqlx::query(EXISTS_MATERIAL.get(b))
+                .bind(parent.to_string())
+                .bind(tenant.to_string())
+                .fetch_optional(p)
+                .await?
+                .ok_or(StoreError::NotFound)?;
+            let rows = sqlx::query(LIST_CHILDREN.get(b))
+                .bind(parent.to_string())
+                .bind(tenant.to_string())
+                .bind(i64::from(limit))
+                .fetch_all(p)
+                .await?;
+            rows.iter().map(decode).collect()
+        })
     }
 
     /// The material `id` of `tenant`; [`StoreError::NotFound`] for another tenant's.
@@ -163,6 +254,7 @@ mod tests {
             blob: vec![7; len],
             metadata: serde_json::json!({"class": "wood"}),
             loss: Some(0.25),
+            parent: None,
         }
     }
 

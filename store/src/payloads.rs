@@ -36,6 +36,39 @@ pub struct CaptureJob {
     pub seed: u64,
 }
 
+/// A guide image of an edit: the material map it steers and where the upload is kept.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GuideRef {
+    /// `albedo`, `roughness` or `height`.
+    pub map: String,
+    /// Hex SHA-256 of the uploaded file.
+    pub sha256: String,
+    /// Object key of the file.
+    pub object_key: String,
+}
+
+/// Fine-tune a stored material after pattern edits and/or toward guide maps (issue 10): the
+/// result is a new material whose parent is `parent`; the parent never changes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EditJob {
+    /// The material edited.
+    pub parent: MaterialId,
+    /// Object key of the photo the fine-tune's loss is taken against: the parent's own photo,
+    /// or one uploaded with the edit (imported materials have none).
+    pub photo_key: String,
+    /// Pattern edits, each `N=KIND[:key=value,...]` (N from 1).
+    #[serde(default)]
+    pub edits: Vec<String>,
+    /// User images that the edits refer to (`image:sha256=…`), beyond the parent's own.
+    #[serde(default)]
+    pub pattern_images: Vec<PatternImageRef>,
+    /// Guide maps, at most one per map.
+    #[serde(default)]
+    pub guides: Vec<GuideRef>,
+    /// Adam iterations of the fine-tune.
+    pub iterations: u32,
+}
+
 /// Render one map of a stored material at a size too large for the request path.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RenderJob {

@@ -88,6 +88,48 @@ mod harness {
             }
         }
 
+        /// Applies only the first migration (`0001_init`), as a database made before later
+        /// migrations existed, then runs `statements` on it, behind the store's back.
+        pub async fn at_first_migration(&self, statements: &[String]) {
+            use sqlx::SqlSafeStr;
+            use sqlx::migrate::{Migration, MigrationType, Migrator};
+            let sql = match self.db {
+                Db::Sqlite => include_str!("../../migrations/sqlite/0001_init.sql"),
+                Db::Postgres => include_str!("../../migrations/postgres/0001_init.sql"),
+            };
+            let m = Migrator::with_migrations(vec![Migration::new(
+                1,
+                "init".into(),
+                MigrationType::Simple,
+                sql.into_sql_str(),
+                false,
+            )]);
+            match self.db {
+                Db::Sqlite => {
+                    let p = sqlx::SqlitePool::connect(&self.url).await.unwrap();
+                    m.run(&p).await.unwrap();
+                    for s in statements {
+                        sqlx::query(AssertSqlSafe(s.clone()))
+                            .execute(&p)
+                            .await
+                            .unwrap();
+                    }
+                    p.close().await;
+                }
+                Db::Postgres => {
+                    let p = sqlx::PgPool::connect(&self.url).await.unwrap();
+                    m.run(&p).await.unwrap();
+                    for s in statements {
+                        sqlx::query(AssertSqlSafe(s.clone()))
+                            .execute(&p)
+                            .await
+                            .unwrap();
+                    }
+                    p.close().await;
+                }
+            }
+        }
+
         /// The SQLite file (for byte-level checks); `None` on PostgreSQL.
         pub fn sqlite_dir(&self) -> Option<&std::path::Path> {
             self._dir.as_ref().map(|d| d.path())
@@ -224,6 +266,7 @@ fn material(tag: u8) -> MaterialInput {
         blob: vec![tag; 1000],
         metadata: serde_json::json!({"class": "wood", "tag": tag}),
         loss: Some(0.125),
+        parent: None,
     }
 }
 
@@ -246,13 +289,79 @@ mod schema {
             assert_eq!(third.authenticate(&key.key).await.unwrap(), Some(key.tenant));
             assert_eq!(
                 ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM _sqlx_migrations").await,
-                1
+                2
             );
             second.ping().await.unwrap();
             let backend = second.backend();
             assert_eq!(
                 backend == Backend::Sqlite,
                 ctx.db == crate::harness::Db::Sqlite
+            );
+        }
+    }
+
+    dual_test! {
+        async fn a_first_migration_database_keeps_its_jobs_and_idempotency_keys(ctx: Ctx) {
+            // A database of 0001 with a tenant, a material, a finished capture holding an
+            // idempotency key and a live render with a dedupe key.
+            let (t, m, done, live) = (TenantId::new(), MaterialId::new(), JobId::new(), JobId::new());
+            let now = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .unwrap()
+                .as_millis() as i64;
+            let hash = request_hash(&[b"photo"]);
+            let blob = match ctx.db {
+                crate::harness::Db::Sqlite => "x'0102'",
+                crate::harness::Db::Postgres => "'\\x0102'::bytea",
+            };
+            ctx.at_first_migration(&[
+                format!("INSERT INTO tenants (id, name, created_at) VALUES ('{t}', 'acme', {now})"),
+                format!(
+                    "INSERT INTO materials (id, tenant_id, blob, metadata, loss, source_job, created_at) \
+                     VALUES ('{m}', '{t}', {blob}, '{{}}', 0.5, '{done}', {now})"
+                ),
+                format!(
+                    "INSERT INTO jobs (id, tenant_id, kind, state, payload, max_attempts, run_after, \
+                     result_material, created_at, updated_at, finished_at) VALUES ('{done}', '{t}', \
+                     'capture', 'succeeded', '{{\"iterations\":20}}', 3, {now}, '{m}', {now}, {now}, {now})"
+                ),
+                format!(
+                    "INSERT INTO jobs (id, tenant_id, kind, state, payload, dedupe_key, max_attempts, \
+                     run_after, created_at, updated_at) VALUES ('{live}', '{t}', 'render', 'queued', \
+                     '{{}}', 'render:x', 3, {now}, {now}, {now})"
+                ),
+                format!(
+                    "INSERT INTO idempotency_keys (tenant_id, key, request_hash, job_id, created_at) \
+                     VALUES ('{t}', 'order-1', '{hash}', '{done}', {now})"
+                ),
+            ])
+            .await;
+
+            let store = ctx.open().await;
+            assert_eq!(
+                ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM _sqlx_migrations").await,
+                2
+            );
+            assert_eq!(ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM idempotency_keys").await, 1);
+            let job = store.get(done, t).await.unwrap();
+            assert_eq!((job.kind, job.state), (JobKind::Capture, JobState::Succeeded));
+            assert_eq!(job.output, Some(JobOutput::Material(m)));
+            assert_eq!(job.payload["iterations"], 20);
+            let material = store.get_material(m, t).await.unwrap();
+            assert_eq!((material.blob, material.parent), (vec![1, 2], None));
+            // The key still answers with its job.
+            let again = store.enqueue_idempotent(&capture(t, 1), "order-1", &hash).await.unwrap();
+            assert_eq!(again, Enqueued { id: done, replayed: true });
+            // The dedupe index is back: the live render is joined, not duplicated.
+            let mut render = NewJob::new(t, JobKind::Render, serde_json::json!({}));
+            render.dedupe_key = Some("render:x".into());
+            assert_eq!(store.enqueue(&render).await.unwrap(), live);
+            // Edit jobs are now allowed, and the key still cascades with its job.
+            let edit = store.enqueue(&NewJob::new(t, JobKind::Edit, serde_json::json!({}))).await.unwrap();
+            assert_eq!(store.get(edit, t).await.unwrap().kind, JobKind::Edit);
+            assert_eq!(
+                ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM jobs").await,
+                3
             );
         }
     }
@@ -889,6 +998,165 @@ mod materials {
             store.delete_material(m, t).await.unwrap();
             assert!(matches!(store.get_material(m, t).await, Err(StoreError::NotFound)));
             assert_eq!(ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM renders").await, 0);
+        }
+    }
+}
+
+mod lineage {
+    use super::*;
+
+    fn edit(tenant: TenantId, parent: MaterialId) -> NewJob {
+        let payload = EditJob {
+            parent,
+            photo_key: photo_key(tenant, &"ab".repeat(32)),
+            edits: vec!["2=bricks:rows=8".into()],
+            pattern_images: vec![],
+            guides: vec![GuideRef {
+                map: "albedo".into(),
+                sha256: "cd".repeat(32),
+                object_key: guide_key(tenant, &"cd".repeat(32)),
+            }],
+            iterations: 50,
+        };
+        NewJob::new(
+            tenant,
+            JobKind::Edit,
+            serde_json::to_value(payload).unwrap(),
+        )
+    }
+
+    fn child(tag: u8, parent: MaterialId) -> MaterialInput {
+        MaterialInput {
+            parent: Some(parent),
+            ..material(tag)
+        }
+    }
+
+    dual_test! {
+        async fn an_edit_job_runs_like_a_capture_and_its_material_names_the_parent(ctx: Ctx) {
+            let store = ctx.open().await;
+            let t = tenant(&store, "acme").await;
+            let parent = store.insert_material(t, &material(1)).await.unwrap();
+            let id = store.enqueue(&edit(t, parent)).await.unwrap();
+            let job = store.get(id, t).await.unwrap();
+            assert_eq!(job.kind, JobKind::Edit);
+            let payload: EditJob = serde_json::from_value(job.payload).unwrap();
+            assert_eq!((payload.parent, payload.iterations), (parent, 50));
+
+            // Claimed only by workers that take edits.
+            assert!(store.claim("w1", &[JobKind::Capture, JobKind::Render], LEASE).await.unwrap().is_none());
+            let c = store.claim("w1", &[JobKind::Capture, JobKind::Edit], LEASE).await.unwrap().unwrap();
+            assert_eq!((c.id, c.kind, c.attempt), (id, JobKind::Edit, 1));
+            let progress = Progress { iteration: 10, total: 50, loss: Some(0.3), eta_seconds: Some(1.0) };
+            assert!(matches!(
+                store.heartbeat(id, "w1", Some(&progress)).await.unwrap(),
+                HeartbeatOutcome::Renewed { .. }
+            ));
+            assert_eq!(store.get(id, t).await.unwrap().progress, Some(progress));
+            assert_eq!(
+                store.save_checkpoint(id, "w1", "checkpoints/edit-1").await.unwrap(),
+                LeaseOutcome::Applied
+            );
+            // A released edit resumes from its checkpoint.
+            assert_eq!(store.release(id, "w1").await.unwrap(), LeaseOutcome::Applied);
+            let c = store.claim("w2", &[JobKind::Edit], LEASE).await.unwrap().unwrap();
+            assert_eq!(c.checkpoint_key.as_deref(), Some("checkpoints/edit-1"));
+
+            let done = store.complete(id, "w2", &JobResult::Material(child(2, parent))).await.unwrap();
+            let CompleteOutcome::Stored(JobOutput::Material(mid)) = done else {
+                panic!("not stored: {done:?}");
+            };
+            let m = store.get_material(mid, t).await.unwrap();
+            assert_eq!((m.parent, m.source_job), (Some(parent), Some(id)));
+            // The parent never changes.
+            let p = store.get_material(parent, t).await.unwrap();
+            assert_eq!((p.parent, p.blob), (None, vec![1; 1000]));
+            let kids = store.list_children(parent, t, 10).await.unwrap();
+            assert_eq!(kids.iter().map(|k| k.id).collect::<Vec<_>>(), vec![mid]);
+
+            // Cancelling a queued edit works as for captures.
+            let other = store.enqueue(&edit(t, parent)).await.unwrap();
+            assert_eq!(store.cancel(other, t).await.unwrap(), CancelOutcome::Cancelled);
+            assert!(store.claim("w1", &[JobKind::Edit], LEASE).await.unwrap().is_none());
+        }
+    }
+
+    dual_test! {
+        async fn children_are_listed_oldest_first_per_tenant(ctx: Ctx) {
+            let store = ctx.open().await;
+            let a = tenant(&store, "acme").await;
+            let b = tenant(&store, "globex").await;
+            let parent = store.insert_material(a, &material(1)).await.unwrap();
+            assert!(store.list_children(parent, a, 100).await.unwrap().is_empty());
+            let mut kids = Vec::new();
+            for tag in 2..6 {
+                kids.push(store.insert_material(a, &child(tag, parent)).await.unwrap());
+            }
+            // A grandchild is its own parent's child, not the root's.
+            let grandchild = store.insert_material(a, &child(9, kids[0])).await.unwrap();
+            let listed: Vec<MaterialId> = store
+                .list_children(parent, a, 100)
+                .await
+                .unwrap()
+                .iter()
+                .map(|m| m.id)
+                .collect();
+            assert_eq!(listed, kids);
+            let first_two = store.list_children(parent, a, 2).await.unwrap();
+            assert_eq!(first_two.iter().map(|m| m.id).collect::<Vec<_>>(), kids[..2]);
+            assert_eq!(first_two[0].parent, Some(parent));
+            assert_eq!(store.list_children(kids[0], a, 100).await.unwrap()[0].id, grandchild);
+
+            // Another tenant sees neither the parent nor its children, and cannot adopt it.
+            assert!(matches!(store.list_children(parent, b, 100).await, Err(StoreError::NotFound)));
+            assert!(matches!(
+                store.list_children(MaterialId::new(), a, 100).await,
+                Err(StoreError::NotFound)
+            ));
+            assert!(matches!(
+                store.insert_material(b, &child(7, parent)).await,
+                Err(StoreError::NotFound)
+            ));
+            assert!(matches!(
+                store.insert_material(a, &child(7, MaterialId::new())).await,
+                Err(StoreError::NotFound)
+            ));
+            for limit in [0, MAX_LIST_LIMIT + 1] {
+                assert!(matches!(
+                    store.list_children(parent, a, limit).await,
+                    Err(StoreError::Invalid(_))
+                ));
+            }
+
+            // Deleting the parent leaves its children, without a parent.
+            store.delete_material(parent, a).await.unwrap();
+            assert_eq!(store.get_material(kids[1], a).await.unwrap().parent, None);
+            assert_eq!(store.get_material(grandchild, a).await.unwrap().parent, Some(kids[0]));
+        }
+    }
+
+    dual_test! {
+        async fn an_edit_result_keeps_to_its_tenant(ctx: Ctx) {
+            let store = ctx.open().await;
+            let a = tenant(&store, "acme").await;
+            let b = tenant(&store, "globex").await;
+            let theirs = store.insert_material(b, &material(1)).await.unwrap();
+            let mine = store.insert_material(a, &material(1)).await.unwrap();
+            // A job of tenant a whose result names b's material is refused and stores nothing.
+            let id = store.enqueue(&edit(a, mine)).await.unwrap();
+            store.claim("w", &[JobKind::Edit], LEASE).await.unwrap().unwrap();
+            assert!(matches!(
+                store.complete(id, "w", &JobResult::Material(child(2, theirs))).await,
+                Err(StoreError::Invalid(_))
+            ));
+            assert!(store.list_children(theirs, b, 10).await.unwrap().is_empty());
+            // A parent deleted while the edit ran leaves the result without one.
+            store.delete_material(mine, a).await.unwrap();
+            let done = store.complete(id, "w", &JobResult::Material(child(2, mine))).await.unwrap();
+            let CompleteOutcome::Stored(JobOutput::Material(mid)) = done else {
+                panic!("not stored: {done:?}");
+            };
+            assert_eq!(store.get_material(mid, a).await.unwrap().parent, None);
         }
     }
 }

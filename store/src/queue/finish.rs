@@ -8,7 +8,7 @@ use super::outcomes::{CancelOutcome, CompleteOutcome, FailOutcome, LeaseOutcome}
 use super::sql::{CANCEL, GIVE_UP, LOCK_FOR_FINISH, RELEASE, RETRY, SUCCEED, TENANT_STATE_OF};
 use super::types::{JobOutput, JobResult, JobState, Progress};
 use crate::db::{BEGIN_WRITE, Col, ms, on_pool};
-use crate::materials::{INSERT_MATERIAL, MaterialInput};
+use crate::materials::{INSERT_MATERIAL, MaterialInput, PARENT_TENANT, ParentCheck};
 use crate::{JobId, MaterialId, Store, StoreError, TenantId};
 
 /// The backoff before the attempt after `attempts` failed ones: `base · 2^(attempts-1)`, capped.
@@ -115,6 +115,22 @@ impl Store {
             let output = match &prepared {
                 PreparedResult::Material(m, metadata) => {
                     let id = MaterialId::new();
+                    if let Some(parent) = m.parent {
+                        let row = sqlx::query(PARENT_TENANT.get(b))
+                            .bind(parent.to_string())
+                            .fetch_optional(&mut *tx)
+                            .await?;
+                        match ParentCheck::of(row.as_ref(), tenant)? {
+                            // Deleted while the edit ran: the result stands, without a
+                            // parent (as if the parent were deleted afterwards).
+                            ParentCheck::Fine | ParentCheck::Missing => {}
+                            ParentCheck::Foreign => {
+                                return Err(StoreError::Invalid(format!(
+                                    "material {parent} is another tenant's"
+                                )));
+                            }
+                        }
+                    }
                     sqlx::query(INSERT_MATERIAL.get(b))
                         .bind(id.to_string())
                         .bind(tenant.to_string())
@@ -122,6 +138,7 @@ impl Store {
                         .bind(metadata.as_str())
                         .bind(m.loss)
                         .bind(job.to_string())
+                        .bind(m.parent.map(|p| p.to_string()))
                         .execute(&mut *tx)
                         .await?;
                     JobOutput::Material(id)

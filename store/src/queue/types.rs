@@ -18,14 +18,22 @@ pub enum JobKind {
     Capture,
     /// Render maps of a stored material (large sizes, on a GPU worker where there is one).
     Render,
+    /// Fine-tune a stored material after pattern edits or toward guide maps.
+    Edit,
 }
 
 impl JobKind {
+    /// True for the kinds that run the optimiser (with progress and checkpoints).
+    pub fn optimises(self) -> bool {
+        matches!(self, JobKind::Capture | JobKind::Edit)
+    }
+
     /// The stored name.
     pub fn as_str(self) -> &'static str {
         match self {
             JobKind::Capture => "capture",
             JobKind::Render => "render",
+            JobKind::Edit => "edit",
         }
     }
 
@@ -33,6 +41,7 @@ impl JobKind {
         match s {
             "capture" => Ok(JobKind::Capture),
             "render" => Ok(JobKind::Render),
+            "edit" => Ok(JobKind::Edit),
             _ => Err(StoreError::Corrupt(format!("job kind {s:?}"))),
         }
     }
@@ -240,7 +249,7 @@ mod tests {
 
     #[test]
     fn kinds_and_states_round_trip_through_their_names() {
-        for k in [JobKind::Capture, JobKind::Render] {
+        for k in [JobKind::Capture, JobKind::Render, JobKind::Edit] {
             assert_eq!(JobKind::parse(k.as_str()).unwrap(), k);
         }
         for s in [
