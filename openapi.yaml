@@ -126,7 +126,7 @@ paths:
     get:
       tags: [captures]
       operationId: getCapture
-      summary: A capture's state, progress, result and error.
+      summary: A capture's (or an edit's) state, progress, result and error.
       security:
         - bearer: []
         - signed: []
@@ -148,7 +148,7 @@ paths:
     delete:
       tags: [captures]
       operationId: cancelCapture
-      summary: Cancel a queued or running capture.
+      summary: Cancel a queued or running capture (or edit).
       description: Cancelling a cancelled capture is fine; a succeeded or failed one is 409.
       responses:
         '200':
@@ -174,7 +174,7 @@ paths:
     get:
       tags: [captures]
       operationId: captureEvents
-      summary: Server-sent events with a capture's progress.
+      summary: Server-sent events with a capture's (or an edit's) progress.
       security:
         - bearer: []
         - signed: []
@@ -247,6 +247,14 @@ paths:
               operationId: getMaterialHistory
               parameters:
                 id: '$response.body#/id'
+            GetMaterialChildren:
+              operationId: getMaterialChildren
+              parameters:
+                id: '$response.body#/id'
+            EditMaterial:
+              operationId: submitEdit
+              parameters:
+                id: '$response.body#/id'
             ExportMaterial:
               operationId: exportMaterial
               parameters:
@@ -272,7 +280,7 @@ paths:
     get:
       tags: [materials]
       operationId: getMaterial
-      summary: A material's metadata, blob size, patterns, loss and links.
+      summary: A material's metadata, blob size, patterns, loss, lineage and links.
       security:
         - bearer: []
         - signed: []
@@ -283,6 +291,15 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Material'
+          links:
+            GetMaterialChildren:
+              operationId: getMaterialChildren
+              parameters:
+                id: '$response.body#/id'
+            EditMaterial:
+              operationId: submitEdit
+              parameters:
+                id: '$response.body#/id'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '404':
@@ -349,6 +366,165 @@ paths:
           $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/children:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    get:
+      tags: [materials]
+      operationId: getMaterialChildren
+      summary: The materials edited from this one, oldest first.
+      security:
+        - bearer: []
+        - signed: []
+      parameters:
+        - name: limit
+          in: query
+          description: Most children listed.
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 100
+      responses:
+        '200':
+          description: The children (empty when the material was never edited).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Children'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+
+  /v1/materials/{id}/edits:
+    parameters:
+      - $ref: '#/components/parameters/MaterialId'
+    post:
+      tags: [materials]
+      operationId: submitEdit
+      summary: Queue an edit of a material (pattern edits and/or guide maps, then a fine-tune).
+      description: |
+        Changes the material's inputs (`patterns`: each `N=KIND[:key=value,...]`, as the
+        `edits` preview parameter of maps and renders takes them) and/or pulls maps toward
+        guide images, then fine-tunes the material's own weights for `iterations` (50 by
+        default) against its photo. At least one pattern edit or guide is needed (else 422).
+        The result is a new material whose `parent` is this one; this one never changes. The
+        job is queued like a capture and followed, streamed and cancelled under
+        `/v1/captures/{id}` (its `kind` is `edit`).
+
+        The body is JSON, or multipart when images come with it: the same JSON as the `options`
+        part, a `photo`, and guides `guide_albedo`, `guide_roughness`, `guide_height` (each a
+        JPEG or PNG decoded under the photo limits; any size, resampled). The loss is taken
+        against the material's own photo; a material without one (imported) needs a `photo`
+        part, else 409. An edit may name a user image (`image:sha256=…`) that the material uses
+        or that this tenant uploaded with an earlier capture. With an `Idempotency-Key`,
+        repeating the same request returns the same job; the same key with a different request
+        is 422.
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/EditOptions'
+          multipart/form-data:
+            schema:
+              type: object
+              properties:
+                options:
+                  $ref: '#/components/schemas/EditOptions'
+                photo:
+                  type: string
+                  format: binary
+                  description: The photo to fine-tune against (needed for imported materials); at most 20 MB, 8192 pixels a side.
+                guide_albedo:
+                  type: string
+                  format: binary
+                  description: An sRGB picture of the albedo wanted.
+                guide_roughness:
+                  type: string
+                  format: binary
+                  description: A gray picture of the roughness wanted (its luminance is used).
+                guide_height:
+                  type: string
+                  format: binary
+                  description: A gray picture of the height wanted (its luminance is used).
+            encoding:
+              options:
+                contentType: application/json
+              photo:
+                contentType: image/jpeg, image/png
+              guide_albedo:
+                contentType: image/jpeg, image/png
+              guide_roughness:
+                contentType: image/jpeg, image/png
+              guide_height:
+                contentType: image/jpeg, image/png
+      responses:
+        '202':
+          description: Accepted and queued (or, for a replay, the original job).
+          headers:
+            Location:
+              description: The job's URL (under `/v1/captures`).
+              schema:
+                type: string
+            Idempotent-Replayed:
+              description: '`true` when this answers a repeated idempotent request.'
+              schema:
+                type: string
+                enum: ['true']
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Accepted'
+          links:
+            GetEdit:
+              operationId: getCapture
+              parameters:
+                id: '$response.body#/id'
+            FollowEdit:
+              operationId: captureEvents
+              parameters:
+                id: '$response.body#/id'
+            CancelEdit:
+              operationId: cancelCapture
+              parameters:
+                id: '$response.body#/id'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: The material has no photo (it was imported) and none was sent.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '500':
           $ref: '#/components/responses/InternalError'
         '503':
@@ -976,14 +1152,19 @@ components:
 
     Capture:
       type: object
-      required: [id, url, state, iteration, total, loss, eta_seconds, attempts, result, error,
-        created_at, updated_at, finished_at, signed]
+      description: A capture, or an edit of a material (both are jobs of the optimiser).
+      required: [id, url, kind, state, iteration, total, loss, eta_seconds, attempts, result,
+        error, created_at, updated_at, finished_at, signed]
       properties:
         id:
           type: string
           format: uuid
         url:
           type: string
+        kind:
+          type: string
+          enum: [capture, edit]
+          description: '`capture` (from a photo) or `edit` (a fine-tune of a stored material, `POST /v1/materials/{id}/edits`).'
         state:
           $ref: '#/components/schemas/JobState'
         iteration:
@@ -1027,7 +1208,7 @@ components:
     Material:
       type: object
       required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
-        patterns, pattern_spec, loss, capture, metadata, created_at, links, signed]
+        patterns, pattern_spec, loss, capture, parent, edit, metadata, created_at, links, signed]
       properties:
         id:
           type: string
@@ -1063,10 +1244,18 @@ components:
           type: [number, 'null']
         capture:
           type: [string, 'null']
-          description: The capture that made it; null for imports.
+          description: The capture or edit job that made it; null for imports.
+        parent:
+          type: [string, 'null']
+          description: The material it was edited from; null for captures and imports (and once that one is deleted).
+        edit:
+          description: The edit that made it; null for captures and imports.
+          oneOf:
+            - type: 'null'
+            - $ref: '#/components/schemas/EditRecord'
         metadata:
           type: object
-          description: What was recorded with it (class, options...); the loss history is at `links.history`.
+          description: What was recorded with it (class, options...); the loss history is at `links.history`, the edit under `edit`.
         created_at:
           type: string
           format: date-time
@@ -1085,7 +1274,7 @@ components:
 
     MaterialLinks:
       type: object
-      required: [self, blob, render, history, maps, exports]
+      required: [self, blob, render, history, children, maps, exports]
       properties:
         self:
           type: string
@@ -1095,6 +1284,15 @@ components:
           type: string
         history:
           type: string
+        children:
+          type: string
+          description: The materials edited from it.
+        edits:
+          type: string
+          description: Where edits of it are submitted (POST; not among the signed links).
+        parent:
+          type: string
+          description: The material it was edited from, if any.
         capture:
           type: string
         maps:
@@ -1107,6 +1305,66 @@ components:
           required: [gltf, glb, mtlx, zip]
           additionalProperties:
             type: string
+
+    EditOptions:
+      type: object
+      additionalProperties: false
+      properties:
+        patterns:
+          description: Pattern edits, each `N=KIND[:key=value,...]` with N from 1 (e.g. `2=bricks:rows=8`); each input at most once.
+          oneOf:
+            - type: array
+              maxItems: 16
+              items:
+                type: string
+                maxLength: 1024
+            - type: 'null'
+        iterations:
+          type: integer
+          description: Adam iterations of the fine-tune.
+          minimum: 1
+          maximum: 10000
+          default: 50
+
+    EditRecord:
+      type: object
+      description: An edit as the worker recorded it with its result.
+      properties:
+        parent:
+          type: string
+          description: The material edited.
+        patterns:
+          type: array
+          description: The pattern edits, `N=KIND[:key=value,...]`.
+          items:
+            type: string
+        guides:
+          type: array
+          description: The guided maps.
+          items:
+            type: string
+            enum: [albedo, roughness, height]
+        iterations:
+          type: integer
+        loss:
+          type: number
+          description: The fine-tune's final loss.
+        parent_loss:
+          type: [number, 'null']
+          description: The parent's final loss, for comparison.
+
+    Children:
+      type: object
+      required: [material, children]
+      properties:
+        material:
+          type: string
+          description: The parent's URL.
+        children:
+          type: array
+          description: The materials edited from it, oldest first.
+          items:
+            $ref: '#/components/schemas/Material'
 
     History:
       type: object

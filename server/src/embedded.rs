@@ -40,6 +40,7 @@ impl JobObserver for MetricsObserver {
         let kind = match r.kind {
             JobKind::Capture => "capture",
             JobKind::Render => "render",
+            JobKind::Edit => "edit",
         };
         self.0
             .observe_job(kind, r.outcome.name(), r.seconds, r.iterations_per_second);

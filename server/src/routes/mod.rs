@@ -118,6 +118,15 @@ pub fn table() -> Vec<Route> {
         route(Get, "/v1/materials/{id}", materials::get::show),
         route(Get, "/v1/materials/{id}/blob", materials::blob::download),
         route(Get, "/v1/materials/{id}/history", materials::history::show),
+        route(
+            Get,
+            "/v1/materials/{id}/children",
+            materials::children::list,
+        ),
+        body(
+            route(Post, "/v1/materials/{id}/edits", materials::edits::submit),
+            BodyLimit::Upload,
+        ),
         route(Get, "/v1/materials/{id}/export", materials::export::export),
         route(Get, "/v1/materials/{id}/maps/{map}", materials::maps::map),
         route(Get, "/v1/materials/{id}/render", materials::maps::render),

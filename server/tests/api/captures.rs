@@ -255,6 +255,7 @@ async fn a_finished_capture_cannot_be_cancelled() {
         blob: swatch_core::blob::encode(&test_material()).unwrap(),
         metadata: serde_json::json!({}),
         loss: Some(0.1),
+        parent: None,
     };
     store
         .complete(id, "w", &JobResult::Material(input))

@@ -78,6 +78,7 @@ async fn the_event_stream_reports_progress_then_done_and_ends() {
         blob: swatch_core::blob::encode(&test_material()).unwrap(),
         metadata: serde_json::json!({}),
         loss: Some(0.05),
+        parent: None,
     };
     store
         .complete(job, "w", &JobResult::Material(input))

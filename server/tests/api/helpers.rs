@@ -139,6 +139,7 @@ impl TestApp {
             blob: blob::encode(material).unwrap(),
             metadata: serde_json::json!({"class": "stone"}),
             loss: Some(0.5),
+            parent: None,
         };
         self.state
             .store

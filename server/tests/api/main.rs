@@ -8,6 +8,7 @@ mod helpers;
 mod auth;
 mod captures;
 mod cors;
+mod edits;
 mod events;
 mod exports;
 mod idempotency;

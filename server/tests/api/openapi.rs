@@ -207,6 +207,30 @@ fn the_documented_bounds_are_the_ones_the_code_enforces() {
         .and_then(|alts| alts.iter().find(|a| a["type"].as_str() == Some("array")))
         .expect("a list form of patterns");
     assert_eq!(n(&list["maxItems"]), limits::MAX_PATTERNS as u64);
+    let edit = &doc["components"]["schemas"]["EditOptions"]["properties"];
+    assert_eq!(n(&edit["iterations"]["minimum"]), 1);
+    assert_eq!(
+        n(&edit["iterations"]["maximum"]),
+        u64::from(limits::MAX_ITERATIONS)
+    );
+    assert_eq!(
+        n(&edit["iterations"]["default"]),
+        u64::from(limits::DEFAULT_EDIT_ITERATIONS)
+    );
+    let edits = edit["patterns"]["oneOf"]
+        .as_sequence()
+        .and_then(|alts| alts.iter().find(|a| a["type"].as_str() == Some("array")))
+        .expect("a list of pattern edits");
+    assert_eq!(n(&edits["maxItems"]), limits::MAX_PATTERNS as u64);
+    let children = &doc["paths"]["/v1/materials/{id}/children"]["get"]["parameters"][0]["schema"];
+    assert_eq!(
+        n(&children["maximum"]),
+        u64::from(swatch_store::MAX_LIST_LIMIT)
+    );
+    assert_eq!(
+        n(&children["default"]),
+        u64::from(swatch_server::routes::materials::children::DEFAULT_CHILDREN_LIMIT)
+    );
     let size = &doc["components"]["parameters"]["Size"]["schema"];
     assert_eq!(n(&size["maximum"]), u64::from(limits::MAX_MAP_SIZE));
     assert_eq!(

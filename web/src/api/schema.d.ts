@@ -36,12 +36,12 @@ export interface paths {
             };
             cookie?: never;
         };
-        /** A capture's state, progress, result and error. */
+        /** A capture's (or an edit's) state, progress, result and error. */
         get: operations["getCapture"];
         put?: never;
         post?: never;
         /**
-         * Cancel a queued or running capture.
+         * Cancel a queued or running capture (or edit).
          * @description Cancelling a cancelled capture is fine; a succeeded or failed one is 409.
          */
         delete: operations["cancelCapture"];
@@ -61,7 +61,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Server-sent events with a capture's progress.
+         * Server-sent events with a capture's (or an edit's) progress.
          * @description A `progress` event (a `Capture` as JSON) whenever the capture changes, then one `done`
          *     event in its terminal state, after which the stream ends. An `error` event (a
          *     `Problem`) ends the stream if the store fails. Not subject to the request timeout.
@@ -106,7 +106,7 @@ export interface paths {
             };
             cookie?: never;
         };
-        /** A material's metadata, blob size, patterns, loss and links. */
+        /** A material's metadata, blob size, patterns, loss, lineage and links. */
         get: operations["getMaterial"];
         put?: never;
         post?: never;
@@ -150,6 +150,64 @@ export interface paths {
         get: operations["getMaterialHistory"];
         put?: never;
         post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/materials/{id}/children": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description A material id. */
+                id: components["parameters"]["MaterialId"];
+            };
+            cookie?: never;
+        };
+        /** The materials edited from this one, oldest first. */
+        get: operations["getMaterialChildren"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/materials/{id}/edits": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description A material id. */
+                id: components["parameters"]["MaterialId"];
+            };
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Queue an edit of a material (pattern edits and/or guide maps, then a fine-tune).
+         * @description Changes the material's inputs (`patterns`: each `N=KIND[:key=value,...]`, as the
+         *     `edits` preview parameter of maps and renders takes them) and/or pulls maps toward
+         *     guide images, then fine-tunes the material's own weights for `iterations` (50 by
+         *     default) against its photo. At least one pattern edit or guide is needed (else 422).
+         *     The result is a new material whose `parent` is this one; this one never changes. The
+         *     job is queued like a capture and followed, streamed and cancelled under
+         *     `/v1/captures/{id}` (its `kind` is `edit`).
+         *
+         *     The body is JSON, or multipart when images come with it: the same JSON as the `options`
+         *     part, a `photo`, and guides `guide_albedo`, `guide_roughness`, `guide_height` (each a
+         *     JPEG or PNG decoded under the photo limits; any size, resampled). The loss is taken
+         *     against the material's own photo; a material without one (imported) needs a `photo`
+         *     part, else 409. An edit may name a user image (`image:sha256=…`) that the material uses
+         *     or that this tenant uploaded with an earlier capture. With an `Idempotency-Key`,
+         *     repeating the same request returns the same job; the same key with a different request
+         *     is 422.
+         */
+        post: operations["submitEdit"];
         delete?: never;
         options?: never;
         head?: never;
@@ -385,10 +443,16 @@ export interface components {
             self: string;
             events: string;
         };
+        /** @description A capture, or an edit of a material (both are jobs of the optimiser). */
         Capture: {
             /** Format: uuid */
             id: string;
             url: string;
+            /**
+             * @description `capture` (from a photo) or `edit` (a fine-tune of a stored material, `POST /v1/materials/{id}/edits`).
+             * @enum {string}
+             */
+            kind: "capture" | "edit";
             state: components["schemas"]["JobState"];
             iteration: number;
             total: number;
@@ -425,9 +489,13 @@ export interface components {
             patterns: components["schemas"]["Pattern"][];
             pattern_spec: string;
             loss: number | null;
-            /** @description The capture that made it; null for imports. */
+            /** @description The capture or edit job that made it; null for imports. */
             capture: string | null;
-            /** @description What was recorded with it (class, options...); the loss history is at `links.history`. */
+            /** @description The material it was edited from; null for captures and imports (and once that one is deleted). */
+            parent: string | null;
+            /** @description The edit that made it; null for captures and imports. */
+            edit: null | components["schemas"]["EditRecord"];
+            /** @description What was recorded with it (class, options...); the loss history is at `links.history`, the edit under `edit`. */
             metadata: Record<string, never>;
             /** Format: date-time */
             created_at: string;
@@ -443,6 +511,12 @@ export interface components {
             blob: string;
             render: string;
             history: string;
+            /** @description The materials edited from it. */
+            children: string;
+            /** @description Where edits of it are submitted (POST; not among the signed links). */
+            edits?: string;
+            /** @description The material it was edited from, if any. */
+            parent?: string;
             capture?: string;
             maps: {
                 [key: string]: string;
@@ -450,6 +524,35 @@ export interface components {
             exports: {
                 [key: string]: string;
             };
+        };
+        EditOptions: {
+            /** @description Pattern edits, each `N=KIND[:key=value,...]` with N from 1 (e.g. `2=bricks:rows=8`); each input at most once. */
+            patterns?: string[] | null;
+            /**
+             * @description Adam iterations of the fine-tune.
+             * @default 50
+             */
+            iterations: number;
+        };
+        /** @description An edit as the worker recorded it with its result. */
+        EditRecord: {
+            /** @description The material edited. */
+            parent?: string;
+            /** @description The pattern edits, `N=KIND[:key=value,...]`. */
+            patterns?: string[];
+            /** @description The guided maps. */
+            guides?: ("albedo" | "roughness" | "height")[];
+            iterations?: number;
+            /** @description The fine-tune's final loss. */
+            loss?: number;
+            /** @description The parent's final loss, for comparison. */
+            parent_loss?: number | null;
+        };
+        Children: {
+            /** @description The parent's URL. */
+            material: string;
+            /** @description The materials edited from it, oldest first. */
+            children: components["schemas"]["Material"][];
         };
         History: {
             material: string;
@@ -895,6 +998,113 @@ export interface operations {
             };
             401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
+            500: components["responses"]["InternalError"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    getMaterialChildren: {
+        parameters: {
+            query?: {
+                /** @description Most children listed. */
+                limit?: number;
+            };
+            header?: never;
+            path: {
+                /** @description A material id. */
+                id: components["parameters"]["MaterialId"];
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The children (empty when the material was never edited). */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Children"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
+            404: components["responses"]["NotFound"];
+            422: components["responses"]["Unprocessable"];
+            500: components["responses"]["InternalError"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    submitEdit: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description Makes retries safe; 1 to 255 visible ASCII characters. */
+                "Idempotency-Key"?: components["parameters"]["IdempotencyKey"];
+            };
+            path: {
+                /** @description A material id. */
+                id: components["parameters"]["MaterialId"];
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EditOptions"];
+                "multipart/form-data": {
+                    options?: components["schemas"]["EditOptions"];
+                    /**
+                     * Format: binary
+                     * @description The photo to fine-tune against (needed for imported materials); at most 20 MB, 8192 pixels a side.
+                     */
+                    photo?: string;
+                    /**
+                     * Format: binary
+                     * @description An sRGB picture of the albedo wanted.
+                     */
+                    guide_albedo?: string;
+                    /**
+                     * Format: binary
+                     * @description A gray picture of the roughness wanted (its luminance is used).
+                     */
+                    guide_roughness?: string;
+                    /**
+                     * Format: binary
+                     * @description A gray picture of the height wanted (its luminance is used).
+                     */
+                    guide_height?: string;
+                };
+            };
+        };
+        responses: {
+            /** @description Accepted and queued (or, for a replay, the original job). */
+            202: {
+                headers: {
+                    /** @description The job's URL (under `/v1/captures`). */
+                    Location?: string;
+                    /** @description `true` when this answers a repeated idempotent request. */
+                    "Idempotent-Replayed"?: "true";
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Accepted"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
+            404: components["responses"]["NotFound"];
+            /** @description The material has no photo (it was imported) and none was sent. */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            413: components["responses"]["TooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            429: components["responses"]["TooManyRequests"];
             500: components["responses"]["InternalError"];
             503: components["responses"]["Unavailable"];
         };

@@ -1,4 +1,6 @@
 //! `/v1/captures`: submit a photo (`post`), follow it (`get`, `events`), cancel it (`delete`).
+//! Edits of a material (`POST /v1/materials/{id}/edits`) are followed and cancelled here too:
+//! they are jobs of the same queue, shown with `kind: edit`.
 
 pub mod delete;
 pub mod events;
@@ -32,6 +34,8 @@ pub struct CaptureView {
     pub id: String,
     /// Its URL.
     pub url: String,
+    /// `capture` (from a photo) or `edit` (a fine-tune of a stored material).
+    pub kind: JobKind,
     /// `queued`, `running`, `succeeded`, `failed` or `cancelled`.
     pub state: JobState,
     /// Iterations done (0 until the worker reports).
@@ -105,6 +109,7 @@ impl CaptureView {
         Self {
             id: job.id.to_string(),
             url: capture_url(job.id),
+            kind: job.kind,
             state: job.state,
             iteration: match (done, progress) {
                 (true, _) => planned,
@@ -131,12 +136,13 @@ impl CaptureView {
     }
 }
 
-/// The tenant's capture `id`: malformed ids, other tenants' jobs and render jobs are all
-/// [`StoreError::NotFound`].
+/// The tenant's capture or edit `id`: malformed ids, other tenants' jobs and render jobs are
+/// all [`StoreError::NotFound`].
 pub async fn find(store: &Store, tenant: TenantId, id: &str) -> Result<Job, StoreError> {
     let id: JobId = id.parse().map_err(|_| StoreError::NotFound)?;
     let job = store.get(id, tenant).await?;
-    if job.kind != JobKind::Capture {
+    // Captures and edits (the optimiser's jobs); render jobs are the server's own business.
+    if !job.kind.optimises() {
         return Err(StoreError::NotFound);
     }
     Ok(job)

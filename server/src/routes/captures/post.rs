@@ -116,22 +116,7 @@ impl SubmitError {
                 "Upload too large",
                 detail,
             ),
-            Self::Photo(e) => match e {
-                ImageIoError::NotAnImage | ImageIoError::Unsupported(_) => Problem::new(
-                    StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                    "unsupported-image",
-                    "Unsupported image",
-                    detail,
-                ),
-                ImageIoError::FileTooLarge { .. } => Problem::new(
-                    StatusCode::PAYLOAD_TOO_LARGE,
-                    "too-large",
-                    "Upload too large",
-                    detail,
-                ),
-                ImageIoError::Io(err) => Problem::internal(err),
-                _ => unprocessable("invalid-image", "Invalid image"),
-            },
+            Self::Photo(e) => image_problem(e, detail),
             Self::IdempotencyKey => Problem::malformed(detail),
             Self::IdempotencyConflict(_) => {
                 unprocessable("idempotency-conflict", "Idempotency key reused")
@@ -151,7 +136,8 @@ impl SubmitError {
         }
     }
 
-    fn multipart(e: MultipartError, limit: usize) -> Self {
+    /// A multipart read error, over `limit` or malformed.
+    pub(crate) fn multipart(e: MultipartError, limit: usize) -> Self {
         match e.status() {
             StatusCode::PAYLOAD_TOO_LARGE => Self::TooLarge(limit),
             // Anything else is the client's stream: cut off, or not multipart.
@@ -159,7 +145,8 @@ impl SubmitError {
         }
     }
 
-    fn store(e: StoreError) -> Self {
+    /// A store error, queue limits and idempotency conflicts told apart.
+    pub(crate) fn store(e: StoreError) -> Self {
         match e {
             StoreError::QueueFull { scope, limit } => Self::QueueFull(scope, limit),
             StoreError::IdempotencyConflict { job } => Self::IdempotencyConflict(job.to_string()),
@@ -169,6 +156,32 @@ impl SubmitError {
 }
 
 crate::problem_response!(SubmitError);
+
+/// The answer to an uploaded image (a photo or an edit's guide) that does not decode: 415 for
+/// what is not an image this service reads, 413 for a file over the limit, 422 otherwise.
+pub(crate) fn image_problem(e: &ImageIoError, detail: String) -> Problem {
+    match e {
+        ImageIoError::NotAnImage | ImageIoError::Unsupported(_) => Problem::new(
+            StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            "unsupported-image",
+            "Unsupported image",
+            detail,
+        ),
+        ImageIoError::FileTooLarge { .. } => Problem::new(
+            StatusCode::PAYLOAD_TOO_LARGE,
+            "too-large",
+            "Upload too large",
+            detail,
+        ),
+        ImageIoError::Io(err) => Problem::internal(err),
+        _ => Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-image",
+            "Invalid image",
+            detail,
+        ),
+    }
+}
 
 /// The answer to an accepted submission.
 #[derive(Debug, Clone, Serialize)]
@@ -224,7 +237,7 @@ async fn read_parts(multipart: &mut Multipart, limit: usize) -> Result<Parts, Su
 }
 
 /// `multipart/form-data` (parameters aside)?
-fn is_multipart(headers: &HeaderMap) -> Result<(), SubmitError> {
+pub(crate) fn is_multipart(headers: &HeaderMap) -> Result<(), SubmitError> {
     let ct = headers
         .get(header::CONTENT_TYPE)
         .and_then(|v| v.to_str().ok())
@@ -242,7 +255,7 @@ fn is_multipart(headers: &HeaderMap) -> Result<(), SubmitError> {
 }
 
 /// The `Idempotency-Key`, if any, checked.
-fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, SubmitError> {
+pub(crate) fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, SubmitError> {
     let Some(v) = headers.get("idempotency-key") else {
         return Ok(None);
     };
@@ -258,7 +271,11 @@ fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, SubmitError> {
 }
 
 /// Decodes the photo under the limits (on a blocking thread, one of the CPU-gated slots).
-async fn check_photo(state: &AppState, photo: Bytes, resolution: u32) -> Result<(), SubmitError> {
+pub(crate) async fn check_photo(
+    state: &AppState,
+    photo: Bytes,
+    resolution: u32,
+) -> Result<(), SubmitError> {
     let _permit = state
         .cpu
         .clone()

@@ -19,7 +19,7 @@ use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use swatch_core::Material;
 use swatch_core::maps::{DrawError, MapRequest, MapRequestError, Target, draw};
-use swatch_core::patterns::{EditError, PatternEdit, PatternSpec, apply_edits};
+use swatch_core::patterns::{self, PatternEdit};
 use swatch_store::{
     JobKind, MaterialId, MaterialRecord, NewJob, NewRender, ObjectError, PatternImageError,
     RenderJob, StoreError, TenantId, load_material_images, render_key,
@@ -27,6 +27,7 @@ use swatch_store::{
 
 use super::{LookupError, find};
 use crate::auth::Tenant;
+use crate::domain::pattern_edits::{self, EditsError};
 use crate::http_cache::{
     IMMUTABLE, PRIVATE_IMMUTABLE, cached_bytes, not_modified, not_modified_response,
 };
@@ -63,9 +64,9 @@ pub enum MapError {
     /// The drawing task failed.
     #[error("render task failed: {0}")]
     Task(String),
-    /// A pattern edit that does not parse or apply.
+    /// A pattern edit that does not parse or apply, or too many.
     #[error(transparent)]
-    Edit(#[from] EditError),
+    Edit(#[from] EditsError),
     /// A preview that cannot be drawn as asked.
     #[error("{0}")]
     Preview(String),
@@ -123,7 +124,7 @@ pub async fn map(
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = parse(target, &query)?;
     match edits(&query)? {
-        Some(edits) => preview(&state, record, material, &edits, req, &headers).await,
+        Some(edits) => preview(&state, record, material, edits, req, &headers).await,
         None => serve(&state, tenant.0, record, material, req, &headers).await,
     }
 }
@@ -141,7 +142,7 @@ pub async fn render(
     let Query(query) = query.map_err(|e| MapError::Query(e.body_text()))?;
     let req = parse(Target::Render, &query)?;
     match edits(&query)? {
-        Some(edits) => preview(&state, record, material, &edits, req, &headers).await,
+        Some(edits) => preview(&state, record, material, edits, req, &headers).await,
         None => serve(&state, tenant.0, record, material, req, &headers).await,
     }
 }
@@ -151,14 +152,7 @@ fn edits(query: &HashMap<String, String>) -> Result<Option<Vec<PatternEdit>>, Ma
     let Some(text) = query.get("edits") else {
         return Ok(None);
     };
-    let list: Vec<PatternEdit> = text.split(';').map(str::parse).collect::<Result<_, _>>()?;
-    if list.len() > swatch_core::limits::MAX_PATTERNS {
-        return Err(MapError::Preview(format!(
-            "at most {} edits",
-            swatch_core::limits::MAX_PATTERNS
-        )));
-    }
-    Ok(Some(list))
+    Ok(Some(pattern_edits::parse_edits(text.split(';'))?))
 }
 
 /// An instant preview: the material with its inputs edited and its weights unchanged (no
@@ -168,7 +162,7 @@ async fn preview(
     state: &AppState,
     record: MaterialRecord,
     material: Material,
-    edits: &[PatternEdit],
+    edits: Vec<PatternEdit>,
     req: MapRequest,
     headers: &HeaderMap,
 ) -> Result<Response, MapError> {
@@ -178,17 +172,15 @@ async fn preview(
             state.limits.inline_render_max
         )));
     }
-    let patterns = apply_edits(&material.patterns, edits)?;
+    let edited = pattern_edits::apply(&material.patterns, edits)?;
     // The user images are the material's own: an edit cannot name a new one.
-    if let Some(img) = patterns
-        .iter()
-        .find(|p| matches!(p, PatternSpec::Image { .. }) && !material.patterns.contains(p))
-    {
+    if let Some(digest) = edited.new_images.first() {
         return Err(MapError::Preview(format!(
-            "an edit cannot bring in an image the material does not use ({})",
-            swatch_core::patterns::format_spec(img)
+            "an edit cannot bring in an image the material does not use (image:sha256={})",
+            patterns::hex(digest)
         )));
     }
+    let patterns = edited.patterns;
     let images = load_material_images(&state.objects, &record.metadata, &material.patterns).await?;
     let edited = Material {
         patterns,

@@ -1,7 +1,9 @@
-//! `/v1/materials`: show (`get`), download (`blob`), import (`post`), and maps and renders on
-//! request (`maps`).
+//! `/v1/materials`: show (`get`), download (`blob`), import (`post`), maps and renders on
+//! request (`maps`), and edits: queue one (`edits`), list the results (`children`).
 
 pub mod blob;
+pub mod children;
+pub mod edits;
 pub mod export;
 pub mod get;
 pub mod history;
@@ -24,6 +26,9 @@ use crate::signing::{Expiring, Signer};
 /// The metadata key of the loss history, served at `/v1/materials/{id}/history` rather than
 /// inline.
 pub const HISTORY_KEY: &str = "history";
+/// The metadata key of an edited material's edit (parent, pattern edits, guides, iterations,
+/// losses), as workers record it; shown as the material's `edit`.
+pub const EDIT_KEY: &str = "edit";
 
 /// The URL of a material.
 pub fn material_url(id: MaterialId) -> String {
@@ -53,6 +58,14 @@ pub struct Links {
     pub render: String,
     /// Its loss history.
     pub history: String,
+    /// The materials edited from it.
+    pub children: String,
+    /// Where edits of it are submitted (`POST`; not among the signed links, which only read).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edits: Option<String>,
+    /// The material it was edited from, if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub parent: Option<String>,
     /// Its maps by name.
     pub maps: BTreeMap<&'static str, String>,
     /// Its exports by format.
@@ -64,12 +77,15 @@ pub struct Links {
 
 impl Links {
     /// The links of material `id`.
-    fn of(id: MaterialId, capture: Option<String>) -> Self {
+    fn of(id: MaterialId, capture: Option<String>, parent: Option<MaterialId>) -> Self {
         let url = material_url(id);
         Self {
             blob: format!("{url}/blob"),
             render: format!("{url}/render"),
             history: format!("{url}/history"),
+            children: format!("{url}/children"),
+            edits: Some(format!("{url}/edits")),
+            parent: parent.map(material_url),
             maps: Target::ALL
                 .iter()
                 .filter(|t| matches!(t, Target::Map(_)))
@@ -101,6 +117,9 @@ impl Links {
             blob: sign(&self.blob),
             render: sign(&self.render),
             history: sign(&self.history),
+            children: sign(&self.children),
+            edits: None,
+            parent: self.parent.as_deref().map(sign),
             maps: all(&self.maps),
             exports: all(&self.exports),
             capture: None,
@@ -131,10 +150,16 @@ pub struct MaterialView {
     pub pattern_spec: String,
     /// The final loss of the capture, if recorded.
     pub loss: Option<f64>,
-    /// The capture that produced it (`null` for imports).
+    /// The capture or edit job that produced it (`null` for imports).
     pub capture: Option<String>,
-    /// What was recorded with it (class, options...), its loss history aside (see
-    /// `links.history`).
+    /// The material it was edited from (`null` for captures and imports, and once that one
+    /// is deleted).
+    pub parent: Option<String>,
+    /// The edit that made it, as the worker recorded it (`parent`, `patterns`, `guides`,
+    /// `iterations`, `loss`, `parent_loss`); `null` for captures and imports.
+    pub edit: Option<serde_json::Value>,
+    /// What was recorded with it (class, options...), its loss history and edit aside (see
+    /// `links.history` and `edit`).
     pub metadata: serde_json::Value,
     /// When it was stored.
     pub created_at: DateTime<Utc>,
@@ -148,11 +173,13 @@ impl MaterialView {
     /// The view of a record whose blob decoded to `material`, its links signed by `signer`.
     pub fn of(record: &MaterialRecord, material: &Material, signer: &Signer) -> Self {
         let capture = record.source_job.map(crate::routes::captures::capture_url);
-        let links = Links::of(record.id, capture);
+        let links = Links::of(record.id, capture, record.parent);
         let expires_at = signer.expiry(Utc::now());
         let mut metadata = record.metadata.clone();
+        let mut edit = None;
         if let Some(m) = metadata.as_object_mut() {
             m.remove(HISTORY_KEY);
+            edit = m.remove(EDIT_KEY).filter(|e| !e.is_null());
         }
         Self {
             id: record.id.to_string(),
@@ -169,6 +196,8 @@ impl MaterialView {
             pattern_spec: patterns::format_list(&material.patterns),
             loss: record.loss,
             capture: record.source_job.map(|j| j.to_string()),
+            parent: record.parent.map(|p| p.to_string()),
+            edit,
             metadata,
             created_at: record.created_at,
             signed: Expiring {

@@ -133,6 +133,7 @@ pub async fn import(
         blob: body.to_vec(),
         metadata: serde_json::json!({"source": "import", "pattern_images": refs}),
         loss: None,
+        parent: None,
     };
     let id = state.store.insert_material(tenant.0, &input).await?;
     let record = state.store.get_material(id, tenant.0).await?;
