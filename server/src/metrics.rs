@@ -1,5 +1,5 @@
 //! Prometheus metrics of one server: request counts and latencies, render latency and cache
-//! outcomes, capture submissions, queue depth (read at scrape time), and the job durations and
+//! outcomes, capture and edit submissions, queue depth (read at scrape time), and the job durations and
 //! iteration rates the in-process worker reports through [`Metrics::observe_job`].
 
 use prometheus::{
@@ -20,6 +20,7 @@ pub struct Metrics {
     render_seconds: HistogramVec,
     render_cache: IntCounterVec,
     captures: IntCounterVec,
+    edits: IntCounterVec,
     queue_depth: IntGaugeVec,
     job_seconds: HistogramVec,
     iterations_per_second: Gauge,
@@ -44,7 +45,7 @@ impl Metrics {
     /// and alerts see them before the first job or render.
     pub fn new() -> Result<Self, prometheus::Error> {
         let m = Self::families()?;
-        for kind in ["capture", "render"] {
+        for kind in ["capture", "edit", "render"] {
             for outcome in ["succeeded", "failed"] {
                 m.job_seconds.with_label_values(&[kind, outcome]);
             }
@@ -110,6 +111,16 @@ impl Metrics {
                     &["outcome"],
                 )?,
             ),
+            edits: register(
+                &registry,
+                IntCounterVec::new(
+                    Opts::new(
+                        "edit_submissions_total",
+                        "Material edit submissions by outcome",
+                    ),
+                    &["outcome"],
+                )?,
+            ),
             queue_depth: register(
                 &registry,
                 IntGaugeVec::new(
@@ -161,6 +172,11 @@ impl Metrics {
     /// Counts a capture submission by outcome (`accepted`, `replayed`, `refused`).
     pub fn count_capture(&self, outcome: &str) {
         self.captures.with_label_values(&[outcome]).inc();
+    }
+
+    /// Counts an edit submission by outcome (`accepted`, `replayed`, `refused`).
+    pub fn count_edit(&self, outcome: &str) {
+        self.edits.with_label_values(&[outcome]).inc();
     }
 
     /// Records a job finished by a worker of this process, and for captures its iteration rate.

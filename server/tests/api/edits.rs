@@ -424,6 +424,11 @@ async fn an_idempotency_key_returns_the_same_edit_or_a_conflict() {
     assert_eq!(again.headers()["idempotent-replayed"], "true");
     let (again, _) = accepted(&app, again).await;
     assert_eq!(first, again);
+    let metrics = app.metrics().await;
+    assert!(
+        metrics.contains(r#"swatch_edit_submissions_total{outcome="replayed"} 1"#),
+        "{metrics}"
+    );
     let p = expect_problem(
         send(parent, r#"{"patterns":["1=fbm:seed=4"]}"#).await,
         StatusCode::UNPROCESSABLE_ENTITY,

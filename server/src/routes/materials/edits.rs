@@ -410,7 +410,13 @@ pub async fn submit(
     headers: HeaderMap,
     request: Request,
 ) -> Result<Response, EditSubmitError> {
-    let (accepted, replayed) = submit_inner(&state, tenant.0, &id, &headers, request).await?;
+    let outcome = submit_inner(&state, tenant.0, &id, &headers, request).await;
+    state.metrics.count_edit(match &outcome {
+        Ok((_, true)) => "replayed",
+        Ok((_, false)) => "accepted",
+        Err(_) => "refused",
+    });
+    let (accepted, replayed) = outcome?;
     let mut response = (StatusCode::ACCEPTED, Json(&accepted)).into_response();
     let h = response.headers_mut();
     if let Ok(v) = HeaderValue::from_str(&accepted.url) {
