@@ -13,6 +13,7 @@
 
 pub mod blob;
 pub mod export;
+pub mod guide;
 pub mod icc;
 pub mod image_io;
 pub mod limits;

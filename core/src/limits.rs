@@ -33,6 +33,9 @@ pub const DEFAULT_EXPORT_SIZE: u32 = 1024;
 /// Iterations of a capture that names none: the paper's budget (SPEC.md).
 pub const DEFAULT_ITERATIONS: u32 = 2000;
 
+/// Iterations of an edit's fine-tune that names none (SPEC.md: 50 from a captured material).
+pub const DEFAULT_EDIT_ITERATIONS: u32 = 50;
+
 /// A request outside the bounds above.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 pub enum LimitError {
