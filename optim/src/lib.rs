@@ -4,12 +4,14 @@
 //! that run it. [`engine::CpuEngine`] runs everything on the CPU (gemm + rayon); the GPU
 //! engine lives in `swatch-gpu` behind the same [`engine::Engine`] trait. [`capture`] is the
 //! one capture recipe (prepare, choose a start, optimise with progress and cancellation, make
-//! the material) that the CLI, the worker and the benchmark share.
+//! the material) that the CLI, the worker and the benchmark share; [`edit`] prepares an edit
+//! of a captured material as a capture that starts from its parent.
 #![deny(missing_docs)]
 
 pub mod adam;
 pub mod capture;
 pub mod cpu;
+pub mod edit;
 pub mod engine;
 pub mod loss;
 pub mod metrics;

@@ -2,11 +2,15 @@
 //! code the CPU engine runs in `f32` is checked in `f64` by directional derivatives:
 //! patterns → prior → maps → flash render → VGG Gram + L1₃₂ loss, and back.
 
+use std::sync::Arc;
+
+use swatch_core::guide::{self, GUIDE_WEIGHT, Guide, GuideMap};
 use swatch_core::prior::{self, Layout};
 use swatch_core::render::{self, RenderGrad};
 use swatch_core::{Architecture, Real, Tensor};
 
 use crate::loss::{GramLoss, LossError};
+use crate::vgg::Vgg;
 
 /// The loss terms of one evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -32,6 +36,42 @@ pub fn render_image<T: Real>(arch: &Architecture, params: &[T], inputs: &Tensor<
     render::render(&fwd.maps, h, s)
 }
 
+/// One guide's term of an edit's loss: `λe · TD(map, guide)` (the paper's eq. 4), the Gram
+/// distance alone (no L1 thumbnail term) against the guide's prepared Grams.
+#[derive(Debug)]
+pub struct GuideTerm<T> {
+    /// The map it steers.
+    pub map: GuideMap,
+    loss: GramLoss<T>,
+}
+
+impl<T: Real> GuideTerm<T> {
+    /// Prepares the term of `guide` under `vgg`.
+    pub fn new(vgg: Arc<Vgg<T>>, guide: &Guide) -> Result<Self, LossError> {
+        let loss = GramLoss::new(vgg, &guide.image.cast())?.with_weights(GUIDE_WEIGHT, 0.0);
+        Ok(Self {
+            map: guide.map,
+            loss,
+        })
+    }
+
+    /// The term's value for `maps`, and its gradient added to `d_maps`.
+    fn add(&mut self, maps: &Tensor<T>, d_maps: &mut Tensor<T>) -> Result<f64, LossError> {
+        let eval = self.loss.evaluate(&guide::map_image(maps, self.map))?;
+        guide::map_image_backward(&eval.grad, self.map, d_maps);
+        Ok(eval.total.f64())
+    }
+
+    /// The term's value for `maps`.
+    pub fn value(&mut self, maps: &Tensor<T>) -> Result<f64, LossError> {
+        Ok(self
+            .loss
+            .value_only(&guide::map_image(maps, self.map))?
+            .0
+            .f64())
+    }
+}
+
 /// Loss and its gradient w.r.t. `params` (weights, then H, then S).
 pub fn loss_and_grad<T: Real>(
     arch: &Architecture,
@@ -39,21 +79,37 @@ pub fn loss_and_grad<T: Real>(
     inputs: &Tensor<T>,
     loss: &mut GramLoss<T>,
 ) -> Result<(LossTerms, Vec<T>), LossError> {
+    loss_and_grad_guided(arch, params, inputs, loss, &mut [])
+}
+
+/// [`loss_and_grad`] with an edit's guide terms: `total` then includes them (`td` and `l1`
+/// stay the photo's), and their gradients reach the maps directly, not through the render.
+pub fn loss_and_grad_guided<T: Real>(
+    arch: &Architecture,
+    params: &[T],
+    inputs: &Tensor<T>,
+    loss: &mut GramLoss<T>,
+    guides: &mut [GuideTerm<T>],
+) -> Result<(LossTerms, Vec<T>), LossError> {
     let (w, h, s) = split(params);
     debug_assert_eq!(w.len(), Layout::new(arch).len());
     let fwd = prior::forward(arch, w, inputs);
     let image = render::render(&fwd.maps, h, s);
     let eval = loss.evaluate(&image)?;
     let RenderGrad {
-        d_maps,
+        mut d_maps,
         d_h_scale,
         d_light,
     } = render::render_backward(&fwd.maps, h, s, &eval.grad);
+    let mut guided = 0.0;
+    for g in guides.iter_mut() {
+        guided += g.add(&fwd.maps, &mut d_maps)?;
+    }
     let mut grad = prior::backward(arch, w, &fwd, &d_maps);
     grad.push(d_h_scale);
     grad.push(d_light);
     let terms = LossTerms {
-        total: eval.total.f64(),
+        total: eval.total.f64() + guided,
         td: eval.td.f64(),
         l1: eval.l1.f64(),
     };
@@ -127,6 +183,74 @@ mod tests {
                 |e: f64, f: &mut dyn FnMut(&[f64]) -> f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
             let (d1, d2) = (fd(1e-6, &mut f), fd(1e-7, &mut f));
             // Two step sizes that disagree mean a ReLU or |·| kink lies in between: skip.
+            if (d1 - d2).abs() > 1e-6 * d1.abs().max(1e-9) {
+                continue;
+            }
+            let an: f64 = grad.iter().zip(&dir).map(|(g, d)| g * d).sum();
+            let rel = (an - d1).abs() / an.abs().max(d1.abs());
+            assert!(
+                rel < 1e-5,
+                "directional derivative {d1} vs analytic {an} (rel {rel})"
+            );
+            checked += 1;
+        }
+        assert!(
+            checked >= 3,
+            "only {checked} of 10 directions were free of kinks"
+        );
+    }
+
+    #[test]
+    fn guided_gradient_matches_directional_derivatives() {
+        use swatch_core::guide::{Guide, GuideMap};
+        let arch = Architecture::default();
+        let r = 32;
+        let vgg = std::sync::Arc::new(Vgg::<f64>::random(VggArch::Vgg16, 3, [4, 8, 8, 8, 8]));
+        let inputs = smooth_inputs(5, r, 1);
+        let other = smooth_inputs(5, r, 2);
+        let target = render_image(&arch, &params(&arch, 9, -6.0, 0.7), &other);
+        let mut loss = GramLoss::new(vgg.clone(), &target).expect("valid target");
+        // Guides drawn from another material's maps: far from the current ones.
+        let maps = swatch_core::prior::forward(&arch, split(&params(&arch, 9, 0.0, 0.0)).0, &other)
+            .maps
+            .cast::<f32>();
+        let mut guides: Vec<GuideTerm<f64>> =
+            [GuideMap::Albedo, GuideMap::Roughness, GuideMap::Height]
+                .into_iter()
+                .map(|map| {
+                    let g = Guide {
+                        map,
+                        image: guide::map_image(&maps, map),
+                    };
+                    GuideTerm::new(vgg.clone(), &g).expect("guide")
+                })
+                .collect();
+        let p = params(&arch, 4, 8.0, 0.6);
+        let (plain, _) = loss_and_grad(&arch, &p, &inputs, &mut loss).expect("loss");
+        let (terms, grad) =
+            loss_and_grad_guided(&arch, &p, &inputs, &mut loss, &mut guides).expect("loss");
+        assert!(terms.total > plain.total, "the guides add to the loss");
+        assert_eq!((terms.td, terms.l1), (plain.td, plain.l1));
+        let mut f = |q: &[f64]| -> f64 {
+            let (w, h, s) = split(q);
+            let fwd = prior::forward(&arch, w, &inputs);
+            let mut v = loss
+                .value_only(&render::render(&fwd.maps, h, s))
+                .expect("loss")
+                .0;
+            for g in guides.iter_mut() {
+                v += g.value(&fwd.maps).expect("guide");
+            }
+            v
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(6);
+        let mut checked = 0;
+        for _ in 0..10 {
+            let dir: Vec<f64> = (0..p.len()).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let at = |e: f64| -> Vec<f64> { p.iter().zip(&dir).map(|(a, d)| a + e * d).collect() };
+            let fd =
+                |e: f64, f: &mut dyn FnMut(&[f64]) -> f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
+            let (d1, d2) = (fd(1e-6, &mut f), fd(1e-7, &mut f));
             if (d1 - d2).abs() > 1e-6 * d1.abs().max(1e-9) {
                 continue;
             }

@@ -21,11 +21,13 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
 
+use swatch_core::guide::Guide;
 use swatch_core::image_io::{ImageIoError, load_photo, load_photo_file};
 use swatch_core::limits::{self, LimitError};
 use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternError, PatternSpec};
 use swatch_core::{Architecture, Material, Tensor};
 
+use crate::adam::{Adam, AdamConfig};
 use crate::engine::{
     Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem, initial_state,
 };
@@ -130,6 +132,11 @@ pub struct Prepared {
     pub inputs: Tensor<f32>,
     /// The photo at R0, `3 × R0 × R0` in [0, 1].
     pub photo: Tensor<f32>,
+    /// The parameters to start from instead of a seeded initialisation (an edit starts from
+    /// its parent's weights, H and S), with fresh Adam moments.
+    pub start: Option<Vec<f32>>,
+    /// Guide maps (edits only).
+    pub guides: Vec<Guide>,
 }
 
 /// Checks `spec`, decodes the photo at R0 and generates the inputs (user images from
@@ -165,13 +172,22 @@ pub fn prepare(
         arch,
         inputs,
         photo,
+        start: None,
+        guides: Vec::new(),
     })
 }
 
 impl Prepared {
-    /// The seed's own fresh state.
+    /// The state a run starts from: the given start's parameters, or the seed's own
+    /// initialisation; Adam's moments fresh either way.
     pub fn fresh_state(&self) -> OptimState {
-        initial_state(&self.arch, self.spec.seed)
+        match &self.start {
+            Some(params) => OptimState {
+                adam: Adam::new(params.len(), AdamConfig::default()),
+                params: params.clone(),
+            },
+            None => initial_state(&self.arch, self.spec.seed),
+        }
     }
 
     /// The engine's problem, starting from `state`.
@@ -182,6 +198,7 @@ impl Prepared {
             photo: self.photo.clone(),
             vgg,
             state,
+            guides: self.guides.clone(),
         }
     }
 
@@ -308,15 +325,23 @@ pub fn run(
         }
     }
     let mut stopped = false;
+    // A given start (an edit's parent) is kept, never replaced by a seeded one.
+    let starts = match prepared.start {
+        Some(_) => Starts {
+            count: 1,
+            ..spec.starts
+        },
+        None => spec.starts,
+    };
     let chosen_start = choose_start(
         engine.as_mut(),
         &prepared.arch,
         spec.seed,
         total,
-        spec.starts,
+        starts,
         &mut history,
         |k, loss| {
-            let c = observer.start_tried(k, spec.starts.count, loss);
+            let c = observer.start_tried(k, starts.count, loss);
             stopped = c == Control::Stop;
             c
         },

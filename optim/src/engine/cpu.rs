@@ -7,13 +7,14 @@ use swatch_core::{Architecture, Tensor};
 
 use super::{Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem};
 use crate::loss::GramLoss;
-use crate::pipeline::{self, LossTerms};
+use crate::pipeline::{self, GuideTerm, LossTerms};
 
 /// Optimises one capture on the CPU.
 pub struct CpuEngine {
     arch: Architecture,
     inputs: Tensor<f32>,
     loss: GramLoss<f32>,
+    guides: Vec<GuideTerm<f32>>,
     state: OptimState,
 }
 
@@ -29,14 +30,23 @@ impl CpuEngine {
             arch,
             inputs,
             loss,
+            guides: Vec::new(),
             state,
         }
     }
 
-    /// The engine for `problem`: its loss prepared against the photo.
+    /// The engine for `problem`: its loss prepared against the photo, and one guide term per
+    /// guide map.
     pub fn for_problem(problem: Problem) -> Result<Self, EngineError> {
         let loss = GramLoss::new(Arc::clone(&problem.vgg), &problem.photo)?;
-        Ok(Self::new(problem.arch, problem.inputs, loss, problem.state))
+        let guides = problem
+            .guides
+            .iter()
+            .map(|g| GuideTerm::new(Arc::clone(&problem.vgg), g))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut me = Self::new(problem.arch, problem.inputs, loss, problem.state);
+        me.guides = guides;
+        Ok(me)
     }
 }
 
@@ -52,11 +62,12 @@ impl Engine for CpuEngine {
             l1: f64::NAN,
         };
         for _ in 0..n {
-            let (terms, grad) = pipeline::loss_and_grad(
+            let (terms, grad) = pipeline::loss_and_grad_guided(
                 &self.arch,
                 &self.state.params,
                 &self.inputs,
                 &mut self.loss,
+                &mut self.guides,
             )?;
             let iteration = self.state.adam.step + 1;
             if !terms.total.is_finite() || grad.iter().any(|g| !g.is_finite()) {
@@ -113,6 +124,7 @@ mod tests {
             photo,
             vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
             state: initial_state(&arch, 0),
+            guides: Vec::new(),
         };
         let mut engine = CpuMaker.make(problem).unwrap();
         let good = engine.state().unwrap();

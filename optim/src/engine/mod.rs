@@ -11,6 +11,7 @@ pub use device::{Device, DeviceParseError};
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
+use swatch_core::guide::Guide;
 use swatch_core::{Architecture, Tensor};
 
 use crate::adam::{Adam, AdamConfig};
@@ -80,6 +81,9 @@ pub struct Problem {
     pub vgg: Arc<Vgg<f32>>,
     /// The starting state.
     pub state: OptimState,
+    /// Guide maps of an edit, each adding `λe · TD(map, guide)` to the loss (none for a
+    /// capture).
+    pub guides: Vec<Guide>,
 }
 
 /// Makes the engine for a problem (the CPU one, or whichever a device choice picks).
