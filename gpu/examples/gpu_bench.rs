@@ -116,6 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &vgg,
             state,
             options,
+            &[],
         )?;
         let setup = t0.elapsed().as_secs_f64();
         let mut history = Vec::new();

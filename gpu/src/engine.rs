@@ -14,7 +14,10 @@ use swatch_optim::engine::{Engine, EngineError, LossRecord, OptimState};
 use swatch_optim::pipeline::LossTerms;
 use swatch_optim::vgg::Vgg;
 
+use swatch_core::guide::Guide;
+
 use crate::ops::adam::{self, AdamHyper};
+use crate::ops::guide::GpuGuide;
 use crate::ops::prior::GpuPrior;
 use crate::ops::render::{GpuRenderer, ScalarsAt};
 use crate::vgg::{GpuLoss, GpuVgg, VggOptions};
@@ -27,6 +30,8 @@ pub struct GpuEngine {
     prior: GpuPrior,
     renderer: GpuRenderer,
     loss: GpuLoss,
+    /// An edit's guide terms (none for a capture).
+    guides: Vec<GpuGuide>,
     inputs: GpuArray,
     /// Prior weights, then H, then S (as in [`OptimState::params`]).
     params: GpuArray,
@@ -75,11 +80,21 @@ impl GpuEngine {
         vgg: &Vgg<f32>,
         state: OptimState,
     ) -> Result<Self, GpuError> {
-        Self::with_options(ctx, arch, inputs, target, vgg, state, VggOptions::default())
+        Self::with_options(
+            ctx,
+            arch,
+            inputs,
+            target,
+            vgg,
+            state,
+            VggOptions::default(),
+            &[],
+        )
     }
 
     /// [`GpuEngine::new`] with the texture loss's network run as `options` say (f16
-    /// convolutions, for instance).
+    /// convolutions, for instance), and an edit's guide terms.
+    #[allow(clippy::too_many_arguments)]
     pub fn with_options(
         ctx: Arc<GpuContext>,
         arch: Architecture,
@@ -88,6 +103,7 @@ impl GpuEngine {
         vgg: &Vgg<f32>,
         state: OptimState,
         options: VggOptions,
+        guides: &[Guide],
     ) -> Result<Self, GpuError> {
         let r = inputs.h;
         if inputs.c != arch.inputs as usize
@@ -113,6 +129,19 @@ impl GpuEngine {
         let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?;
         let loss = GpuLoss::new(&ctx, gpu_vgg, target)?;
         let pixels = r * r;
+        let d_maps = ctx.zeros(Architecture::OUTPUTS * pixels)?;
+        let guides = guides
+            .iter()
+            .map(|g| {
+                if (g.image.h, g.image.w) != (r, r) {
+                    return Err(GpuError::Shape(format!(
+                        "the {} guide is {}×{}, the maps {r}×{r}",
+                        g.map, g.image.h, g.image.w
+                    )));
+                }
+                GpuGuide::new(&ctx, vgg, options, g, &d_maps)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         let me = Self {
             inputs: ctx.upload(&inputs.data)?,
             params: ctx.upload(&state.params)?,
@@ -121,7 +150,8 @@ impl GpuEngine {
             v: ctx.upload(&state.adam.v)?,
             image: ctx.zeros(3 * pixels)?,
             d_image: ctx.zeros(3 * pixels)?,
-            d_maps: ctx.zeros(Architecture::OUTPUTS * pixels)?,
+            d_maps,
+            guides,
             scalars: ScalarsAt {
                 h: weights,
                 s: weights + 1,
@@ -164,6 +194,9 @@ impl GpuEngine {
             &self.grad,
             self.scalars,
         )?;
+        for g in &mut self.guides {
+            g.record(ctx, enc, self.prior.maps())?;
+        }
         self.prior.backward(
             ctx,
             enc,
@@ -223,8 +256,16 @@ impl Engine for GpuEngine {
             .values()
             .ok_or_else(|| EngineError::Device("the loss recorded no values".into()))?;
         let v = self.ctx.read(values).map_err(device_error)?;
+        let mut guided = 0.0;
+        for g in &self.guides {
+            let values = g
+                .values()
+                .ok_or_else(|| EngineError::Device("a guide recorded no values".into()))?;
+            let gv = self.ctx.read(values).map_err(device_error)?;
+            guided += gv.first().copied().unwrap_or(f32::NAN) as f64;
+        }
         let terms = LossTerms {
-            total: v.first().copied().unwrap_or(f32::NAN) as f64,
+            total: v.first().copied().unwrap_or(f32::NAN) as f64 + guided,
             td: v.get(1).copied().unwrap_or(f32::NAN) as f64,
             l1: v.get(2).copied().unwrap_or(f32::NAN) as f64,
         };

@@ -73,6 +73,7 @@ impl EngineMaker for EngineChoice {
                 &p.vgg,
                 p.state.clone(),
                 options,
+                &p.guides,
             )
         };
         let cpu = |p: Problem| -> Result<Box<dyn Engine>, EngineError> {

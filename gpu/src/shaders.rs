@@ -153,8 +153,14 @@ shader!(
     "loss.wgsl"
 );
 
+shader!(
+    /// An edit's guide term: the map-to-image adjoint.
+    GUIDE,
+    "guide.wgsl"
+);
+
 /// Every shader, for tools that want to validate them all.
-pub const ALL: [&Shader; 17] = [
+pub const ALL: [&Shader; 18] = [
     &REDUCE,
     &SEPARABLE,
     &POINTWISE,
@@ -172,6 +178,7 @@ pub const ALL: [&Shader; 17] = [
     &L1,
     &PREPROCESS,
     &LOSS,
+    &GUIDE,
 ];
 
 #[cfg(test)]

@@ -16,6 +16,7 @@ pub mod avgpool;
 pub mod conv3x3;
 pub mod depthwise;
 pub mod gram;
+pub mod guide;
 pub mod l1;
 pub mod pointwise;
 pub mod preprocess;

@@ -162,8 +162,16 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
             precision,
             ..VggOptions::default()
         };
-        let mut e =
-            GpuEngine::with_options(ctx.clone(), arch, &x, &photo, &vgg, state.clone(), options)?;
+        let mut e = GpuEngine::with_options(
+            ctx.clone(),
+            arch,
+            &x,
+            &photo,
+            &vgg,
+            state.clone(),
+            options,
+            &[],
+        )?;
         let mut h = Vec::new();
         Ok(e.run(20, &mut h)
             .map_err(|e| GpuError::Invalid(e.to_string()))?
