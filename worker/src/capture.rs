@@ -88,7 +88,7 @@ async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError>
 
 /// The checkpoint a previous attempt left, if it is usable. An unusable one is not an error:
 /// starting over gives the same result, only later.
-async fn load_checkpoint(
+pub(crate) async fn load_checkpoint(
     inner: &Inner,
     claimed: &ClaimedJob,
     key: &str,
@@ -217,28 +217,25 @@ impl Observer for CaptureObserver<'_> {
 }
 
 /// What the compute task hands back.
-struct Finished {
-    prepared: Prepared,
-    captured: Captured,
+pub(crate) struct Finished {
+    pub(crate) prepared: Prepared,
+    pub(crate) captured: Captured,
     /// Seconds of every attempt so far.
-    seconds: f64,
+    pub(crate) seconds: f64,
 }
 
-/// Prepares and runs the capture on the calling (blocking) thread.
+/// Runs a prepared optimisation (a capture, or an edit's fine-tune) on the calling (blocking)
+/// thread, from `resume` when given.
 fn optimise_blocking(
     inner: &Inner,
     id: swatch_store::JobId,
-    f: Fetched,
+    prepared: Prepared,
+    resume: Option<Checkpoint>,
     shared: &Shared,
     checkpoints: mpsc::Sender<CheckpointMsg>,
 ) -> Result<Finished, JobError> {
-    let prepared =
-        capture::prepare(PhotoSource::Bytes(&f.photo), f.spec, &f.images).map_err(job_error)?;
-    if !prepared.adapted.is_empty() {
-        tracing::info!(changes = %prepared.adapted.join(", "), "class defaults fitted to the photo");
-    }
-    let prior_seconds = f.resume.as_ref().map_or(0.0, |c| c.seconds);
-    let resume = f.resume.map(|c| Resume {
+    let prior_seconds = resume.as_ref().map_or(0.0, |c| c.seconds);
+    let resume = resume.map(|c| Resume {
         state: c.state,
         history: c.history,
     });
@@ -291,6 +288,80 @@ fn optimise_blocking(
     })
 }
 
+/// How a supervised optimisation ended.
+pub(crate) enum Ran {
+    /// Every iteration done.
+    Done(Box<Finished>),
+    /// Stopped early: what the job does next.
+    Step(Step),
+}
+
+/// Prepares (with `prepare`, on the compute pool) and runs an optimisation job under the
+/// supervisor: heartbeats with progress, checkpoints, cancellation and shutdown.
+pub(crate) async fn supervised(
+    inner: &Arc<Inner>,
+    claimed: &ClaimedJob,
+    resume: Option<Checkpoint>,
+    prepare: impl FnOnce() -> Result<Prepared, JobError> + Send + 'static,
+) -> Result<Ran, JobError> {
+    let shared = Arc::new(Shared::default());
+    let (tx, rx) = mpsc::channel(1);
+    let task = {
+        let (inner, shared, span, id) = (
+            inner.clone(),
+            shared.clone(),
+            tracing::Span::current(),
+            claimed.id,
+        );
+        tokio::task::spawn_blocking(move || {
+            let _entered = span.enter();
+            inner.in_pool(|| {
+                let prepared = prepare()?;
+                optimise_blocking(&inner, id, prepared, resume, &shared, tx)
+            })
+        })
+    };
+    let finished = supervise(inner, claimed.id, &shared, rx, task)
+        .await
+        .map_err(|e| JobError::transient(format!("optimisation task failed: {e}")))??;
+    if let Some(reason) = shared.stopped() {
+        return Ok(Ran::Step(Step::Stopped(reason)));
+    }
+    if !finished.captured.complete {
+        if inner.shutting_down() {
+            return Ok(Ran::Step(Step::Release(Some(Checkpoint {
+                job: claimed.id,
+                state: finished.captured.state,
+                history: finished.captured.history,
+                seconds: finished.seconds,
+            }))));
+        }
+        return Err(JobError::transient("optimisation stopped early"));
+    }
+    Ok(Ran::Done(Box::new(finished)))
+}
+
+/// The parts of a finished optimisation's metadata that captures and edits share.
+pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> serde_json::Value {
+    json!({
+        "patterns": patterns::format_list(&f.prepared.patterns),
+        "resolution": f.prepared.spec.resolution,
+        "iterations": f.prepared.spec.iterations,
+        "loss": f.captured.history.last().map(|r| r.terms),
+        "engine": f.captured.engine,
+        "seconds": f.seconds,
+        "resumed_from": f.captured.resumed_from,
+        "attempt": attempt,
+        "history": subsample(&f.captured.history, MAX_HISTORY_POINTS),
+        "blob_bytes": blob_bytes,
+    })
+}
+
+/// Iterations per second over every attempt, when it is a number.
+pub(crate) fn rate(iterations: u32, seconds: f64) -> Option<f64> {
+    Some(f64::from(iterations) / seconds).filter(|r| r.is_finite() && seconds > 0.0)
+}
+
 /// Every `len / max`-th record, first and last included, at most `max` of them.
 pub fn subsample(history: &[LossRecord], max: usize) -> Vec<LossRecord> {
     if history.len() <= max {
@@ -307,73 +378,59 @@ pub fn subsample(history: &[LossRecord], max: usize) -> Vec<LossRecord> {
 
 /// Runs a claimed capture job to its end (or to a stop).
 pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<Step, JobError> {
-    let fetched = fetch(inner, claimed).await?;
-    let job = fetched.job.clone();
-    let shared = Arc::new(Shared::default());
-    let (tx, rx) = mpsc::channel(1);
-    let task = {
-        let (inner, shared, span, id) = (
-            inner.clone(),
-            shared.clone(),
-            tracing::Span::current(),
-            claimed.id,
-        );
-        tokio::task::spawn_blocking(move || {
-            let _entered = span.enter();
-            inner.in_pool(|| optimise_blocking(&inner, id, fetched, &shared, tx))
-        })
-    };
-    let finished = supervise(inner, claimed.id, &shared, rx, task)
-        .await
-        .map_err(|e| JobError::transient(format!("capture task failed: {e}")))??;
-    if let Some(reason) = shared.stopped() {
-        return Ok(Step::Stopped(reason));
-    }
-    let Finished {
-        prepared,
-        captured,
-        seconds,
-    } = finished;
-    if !captured.complete {
-        if inner.shutting_down() {
-            return Ok(Step::Release(Some(Checkpoint {
-                job: claimed.id,
-                state: captured.state,
-                history: captured.history,
-                seconds,
-            })));
+    let Fetched {
+        job,
+        spec,
+        images,
+        photo,
+        resume,
+    } = fetch(inner, claimed).await?;
+    let finished = match supervised(inner, claimed, resume, move || {
+        let prepared =
+            capture::prepare(PhotoSource::Bytes(&photo), spec, &images).map_err(job_error)?;
+        if !prepared.adapted.is_empty() {
+            tracing::info!(changes = %prepared.adapted.join(", "), "class defaults fitted to the photo");
         }
-        return Err(JobError::transient("optimisation stopped early"));
-    }
-    let material = prepared.material(&captured.state);
+        Ok(prepared)
+    })
+    .await?
+    {
+        Ran::Done(f) => f,
+        Ran::Step(step) => return Ok(step),
+    };
+    let material = finished.prepared.material(&finished.captured.state);
     let blob = blob::encode(&material)
         .map_err(|e| JobError::permanent(format!("encoding the material: {e}")))?;
-    let last = captured.history.last().map(|r| r.terms);
-    let loss = last.map(|t| t.total).filter(|l| l.is_finite());
-    let metadata = json!({
+    let loss = finished
+        .captured
+        .history
+        .last()
+        .map(|r| r.terms.total)
+        .filter(|l| l.is_finite());
+    let mut metadata = run_metadata(&finished, blob.len(), claimed.attempt);
+    let extra = json!({
         "class": job.class,
-        "patterns": patterns::format_list(&prepared.patterns),
         "pattern_images": job.pattern_images,
-        "resolution": job.resolution,
-        "iterations": job.iterations,
         "seed": job.seed,
-        "loss": last,
-        "engine": captured.engine,
-        "seconds": seconds,
-        "resumed_from": captured.resumed_from,
-        "attempt": claimed.attempt,
-        "history": subsample(&captured.history, MAX_HISTORY_POINTS),
-        "blob_bytes": blob.len(),
+        "photo_key": job.photo_key,
     });
-    let rate = Some(f64::from(job.iterations) / seconds).filter(|r| r.is_finite() && seconds > 0.0);
+    merge(&mut metadata, extra);
     Ok(Step::Complete {
         result: JobResult::Material(MaterialInput {
             blob,
             metadata,
             loss,
+            parent: None,
         }),
-        iterations_per_second: rate,
+        iterations_per_second: rate(job.iterations, finished.seconds),
     })
+}
+
+/// Adds `extra`'s fields to the object `into`.
+pub(crate) fn merge(into: &mut serde_json::Value, extra: serde_json::Value) {
+    if let (Some(a), serde_json::Value::Object(b)) = (into.as_object_mut(), extra) {
+        a.extend(b);
+    }
 }
 
 #[cfg(test)]

@@ -78,7 +78,7 @@ impl WorkerConfig {
             storage_url: storage_url.into(),
             worker_id: default_worker_id(),
             device: Device::Auto,
-            kinds: vec![JobKind::Capture, JobKind::Render],
+            kinds: vec![JobKind::Capture, JobKind::Edit, JobKind::Render],
             lease: DEFAULT_LEASE,
             heartbeat: DEFAULT_HEARTBEAT,
             checkpoint_every: DEFAULT_CHECKPOINT_EVERY,
@@ -165,10 +165,13 @@ mod tests {
     }
 
     #[test]
-    fn defaults_are_valid_and_take_both_job_kinds() {
+    fn defaults_are_valid_and_take_every_job_kind() {
         let c = config();
         assert!(c.validate().is_ok());
-        assert_eq!(c.kinds, vec![JobKind::Capture, JobKind::Render]);
+        assert_eq!(
+            c.kinds,
+            vec![JobKind::Capture, JobKind::Edit, JobKind::Render]
+        );
         assert_eq!(c.lease, Duration::from_secs(30));
         assert_eq!(c.heartbeat, Duration::from_secs(5));
         assert_eq!(c.checkpoint_every, 100);

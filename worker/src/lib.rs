@@ -75,6 +75,7 @@
 mod capture;
 mod checkpoint;
 mod config;
+mod edit_job;
 mod error;
 mod observer;
 mod render_job;
@@ -466,6 +467,7 @@ impl Worker {
         tracing::info!(resume = claimed.checkpoint_key.is_some(), "job claimed");
         let step = match claimed.kind {
             JobKind::Capture => capture::execute(&self.inner, &claimed).await,
+            JobKind::Edit => edit_job::execute(&self.inner, &claimed).await,
             JobKind::Render => render_job::execute(&self.inner, &claimed).await,
         };
         let rate = match &step {
@@ -503,7 +505,8 @@ impl Worker {
     ) -> Result<ExecutionOutcome, WorkerError> {
         let (inner, job) = (&self.inner, claimed.id);
         let worker = inner.config.worker_id.as_str();
-        let is_capture = claimed.kind == JobKind::Capture;
+        // Captures and edits checkpoint; renders do not.
+        let is_capture = claimed.kind.optimises();
         match step {
             Ok(Step::Complete { result, .. }) => {
                 match inner.store.complete(job, worker, &result).await {
@@ -565,7 +568,7 @@ impl Worker {
             JobError::Permanent(reason) => {
                 tracing::warn!(%reason, "job failed permanently");
                 let outcome = inner.store.fail_permanently(job, worker, &reason).await?;
-                if claimed.kind == JobKind::Capture && outcome == FailOutcome::Failed {
+                if claimed.kind.optimises() && outcome == FailOutcome::Failed {
                     self.drop_checkpoint(job).await;
                 }
                 Ok(failed(job, reason, outcome))

@@ -33,8 +33,8 @@ struct Args {
     /// Lease-owner id (default: hostname-pid-random).
     #[arg(long, env = "SWATCH_WORKER_ID")]
     worker_id: Option<String>,
-    /// Job kinds to take: capture, render, or both (comma-separated).
-    #[arg(long, default_value = "capture,render", value_delimiter = ',')]
+    /// Job kinds to take: capture, edit, render (comma-separated).
+    #[arg(long, default_value = "capture,edit,render", value_delimiter = ',')]
     kinds: Vec<String>,
     /// Lease length in seconds.
     #[arg(long, default_value_t = 30.0)]
@@ -62,7 +62,8 @@ fn kind(name: &str) -> Result<JobKind> {
     match name.trim() {
         "capture" => Ok(JobKind::Capture),
         "render" => Ok(JobKind::Render),
-        other => bail!("unknown job kind {other:?}: expected capture or render"),
+        "edit" => Ok(JobKind::Edit),
+        other => bail!("unknown job kind {other:?}: expected capture, edit or render"),
     }
 }
 

@@ -433,6 +433,7 @@ async fn material_with_image(env: &Env) -> MaterialId {
                 blob: blob::encode(&material).unwrap(),
                 metadata: serde_json::json!({ "pattern_images": refs }),
                 loss: None,
+                parent: None,
             },
         )
         .await
