@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Fit a material to a flash photo and write its blob, maps and previews.
     Capture(commands::capture::Args),
+    /// Edit a captured material (pattern edits, guide maps) and fine-tune it from its weights.
+    Edit(commands::edit::Args),
     /// Render a material blob's maps at any resolution.
     Render(commands::render::Args),
     /// Package a material blob for other tools: glTF, GLB, MaterialX or a zip of every map.
@@ -35,6 +37,7 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Capture(a) => commands::capture::run(a),
+        Command::Edit(a) => commands::edit::run(a),
         Command::Render(a) => commands::render::run(a),
         Command::Export(a) => commands::export::run(a),
         Command::Patterns(a) => commands::patterns::run(a),

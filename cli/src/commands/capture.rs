@@ -130,14 +130,47 @@ pub fn run(args: Args) -> Result<()> {
             prepared.adapted.join(", ")
         );
     }
-    let vgg = std::sync::Arc::new(load_vgg(args.weights.as_deref())?);
-    let maker = EngineChoice {
-        device: args.device.parse()?,
-        precision: args.gpu_precision.parse()?,
+    let engine = EngineArgs {
+        weights: args.weights,
+        device: args.device,
+        gpu_precision: args.gpu_precision,
+        normal: args.normal,
+        out: args.out,
     };
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
-    let bar = ProgressBar::new(args.iters as u64);
+    fit_and_write(&prepared, &engine)?;
+    Ok(())
+}
+
+/// How an optimisation runs and where it writes: what `swatch capture` and `swatch edit`
+/// share.
+pub struct EngineArgs {
+    /// VGG weights, imported on first use when absent.
+    pub weights: Option<PathBuf>,
+    /// `auto`, `cpu` or `gpu`.
+    pub device: String,
+    /// GPU convolution arithmetic.
+    pub gpu_precision: String,
+    /// `gl` or `dx`.
+    pub normal: String,
+    /// Output folder.
+    pub out: PathBuf,
+}
+
+/// Runs `prepared` with a progress bar and writes the material's blob, maps, previews and
+/// loss history into `engine.out`; returns the material and the run.
+pub fn fit_and_write(
+    prepared: &capture::Prepared,
+    engine: &EngineArgs,
+) -> Result<(swatch_core::Material, capture::Captured)> {
+    let iters = prepared.spec.iterations;
+    let vgg = std::sync::Arc::new(load_vgg(engine.weights.as_deref())?);
+    let maker = EngineChoice {
+        device: engine.device.parse()?,
+        precision: engine.gpu_precision.parse()?,
+    };
+    std::fs::create_dir_all(&engine.out)
+        .with_context(|| format!("creating {}", engine.out.display()))?;
+    let bar = ProgressBar::new(u64::from(iters));
     bar.set_style(
         ProgressStyle::with_template(
             "{bar:40} {pos}/{len} it  loss {msg}  {elapsed} elapsed, ETA {eta}",
@@ -145,7 +178,8 @@ pub fn run(args: Args) -> Result<()> {
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let starts = prepared.spec.starts;
-    if u64::from(args.iters) >= starts.min_total {
+    let choosing = prepared.start.is_none() && starts.count > 1;
+    if choosing && u64::from(iters) >= starts.min_total {
         bar.set_message(format!(
             "trying {} starts for {} iterations each",
             starts.count, starts.warmup
@@ -154,7 +188,7 @@ pub fn run(args: Args) -> Result<()> {
     let started = Instant::now();
     let mut observer = Bar { bar };
     let out = capture::run(
-        &prepared,
+        prepared,
         vgg,
         &maker,
         None,
@@ -174,10 +208,10 @@ pub fn run(args: Args) -> Result<()> {
 
     let material = prepared.material(&out.state);
     let bytes = blob::encode(&material).context("encoding the material blob")?;
-    write(&args.out.join("material.swatch"), &bytes)?;
-    let conv = outputs::normal_convention(&args.normal);
+    write(&engine.out.join("material.swatch"), &bytes)?;
+    let conv = outputs::normal_convention(&engine.normal);
     outputs::write_capture(
-        &args.out,
+        &engine.out,
         &material,
         &prepared.inputs,
         &prepared.photo,
@@ -190,14 +224,13 @@ pub fn run(args: Args) -> Result<()> {
         .map(|h| h.terms.total)
         .unwrap_or(f64::NAN);
     println!(
-        "{} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
-        args.iters,
-        seconds / args.iters as f64,
+        "{iters} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
+        seconds / f64::from(iters),
         out.engine,
         bytes.len(),
-        args.out.display()
+        engine.out.display()
     );
-    Ok(())
+    Ok((material, out))
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<()> {

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod capture;
+pub mod edit;
 pub mod export;
 pub mod patterns;
 pub mod render;
