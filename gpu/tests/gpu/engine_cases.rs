@@ -189,3 +189,84 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
     }
     Ok(())
 }
+
+/// An edit's guided fine-tune (albedo and roughness guides) on both engines: the same losses,
+/// guide terms included, and the same parameters after ten steps.
+pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
+    use swatch_core::guide::{Guide, GuideMap, map_image};
+    use swatch_optim::engine::Problem;
+    let arch = Architecture::default();
+    let r = 32;
+    let vgg = Arc::new(Vgg::<f32>::random(VggArch::Vgg16, 5, [4, 8, 8, 8, 8]));
+    let x = inputs(arch.inputs as usize, r, 1);
+    let photo = target(&arch, r);
+    // Guides drawn from another material's maps.
+    let other = initial_state(&arch, 91).params;
+    let weights = &other[..other.len() - 2];
+    let maps = swatch_core::prior::forward(&arch, weights, &inputs(arch.inputs as usize, r, 8)).maps;
+    let guides: Vec<Guide> = [GuideMap::Albedo, GuideMap::Roughness]
+        .into_iter()
+        .map(|map| Guide {
+            map,
+            image: map_image(&maps, map),
+        })
+        .collect();
+    let state = initial_state(&arch, 4);
+    let problem = |guides: Vec<Guide>| Problem {
+        arch,
+        inputs: x.clone(),
+        photo: photo.clone(),
+        vgg: vgg.clone(),
+        state: state.clone(),
+        guides,
+    };
+    let mut cpu = CpuEngine::for_problem(problem(guides.clone())).expect("cpu engine");
+    let mut plain = CpuEngine::for_problem(problem(Vec::new())).expect("cpu engine");
+    let mut gpu = GpuEngine::with_options(
+        ctx,
+        arch,
+        &x,
+        &photo,
+        &vgg,
+        state.clone(),
+        Default::default(),
+        &guides,
+    )?;
+    let (mut hc, mut hg, mut hp) = (Vec::new(), Vec::new(), Vec::new());
+    plain.run(1, &mut hp).expect("plain step");
+    for _ in 0..10 {
+        cpu.run(1, &mut hc).expect("cpu step");
+        gpu.run(1, &mut hg).expect("gpu step");
+    }
+    assert!(
+        hc[0].terms.total > 1.5 * hp[0].terms.total,
+        "the guide terms add little: {} guided vs {} plain",
+        hc[0].terms.total,
+        hp[0].terms.total
+    );
+    let mut worst = 0.0f64;
+    for (c, g) in hc.iter().zip(&hg) {
+        let rel = (c.terms.total - g.terms.total).abs() / c.terms.total.abs();
+        worst = worst.max(rel);
+        assert!(
+            rel < 1e-3,
+            "iteration {}: cpu loss {} vs gpu {} (rel {rel:.1e})",
+            c.iteration,
+            c.terms.total,
+            g.terms.total
+        );
+    }
+    let (sc, sg) = (
+        cpu.state().expect("cpu state"),
+        gpu.state().expect("gpu state"),
+    );
+    let dp = sc
+        .params
+        .iter()
+        .zip(&sg.params)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f32, f32::max);
+    assert!(dp < 2e-3, "final parameters differ by up to {dp}");
+    println!("guided engine: worst loss rel error {worst:.1e}, params max diff {dp:.1e}");
+    Ok(())
+}

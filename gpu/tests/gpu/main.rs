@@ -216,6 +216,14 @@ fn run_engine(name: &str, f: fn(Arc<GpuContext>) -> Result<(), GpuError>) {
 }
 
 #[test]
+fn a_guided_fine_tune_follows_the_cpu_engine() {
+    run_engine(
+        "a_guided_fine_tune_follows_the_cpu_engine",
+        engine_cases::a_guided_fine_tune_follows_the_cpu_engine,
+    );
+}
+
+#[test]
 fn a_twenty_step_capture_follows_the_cpu_engine() {
     run_engine(
         "a_twenty_step_capture_follows_the_cpu_engine",
