@@ -389,3 +389,110 @@ fn export_writes_each_format_and_refuses_what_it_cannot_make() {
     let help = String::from_utf8_lossy(&swatch(&["export", "--help"]).stdout).to_string();
     assert!(help.contains(&format!("1 to {bound}")), "{help}");
 }
+
+#[test]
+fn edit_fine_tunes_a_capture_and_writes_what_capture_writes() {
+    let Some(w) = weights() else { return };
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let photo = write_photo(tmp.path());
+    let parent = tmp.path().join("parent");
+    let o = swatch(&[
+        "capture",
+        photo.to_str().unwrap(),
+        "--patterns",
+        "bricks:rows=4,seed=1;fbm:seed=2",
+        "--res",
+        "64",
+        "--iters",
+        "10",
+        "--weights",
+        &w,
+        "--out",
+        parent.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "capture failed: {}", stderr(&o));
+    let blob = parent.join("material.swatch");
+    let before = std::fs::read(&blob).expect("blob");
+    // A grayscale roughness guide, and the bricks' rows doubled.
+    let guide = tmp.path().join("rough.png");
+    ImageBuffer::from_fn(40, 40, |x, _| Luma([(x * 6) as u8]))
+        .save(&guide)
+        .expect("guide");
+    let out = tmp.path().join("edit");
+    let o = swatch(&[
+        "edit",
+        blob.to_str().unwrap(),
+        "--photo",
+        photo.to_str().unwrap(),
+        "--pattern",
+        "1=bricks:rows=8",
+        "--guide-roughness",
+        guide.to_str().unwrap(),
+        "--iters",
+        "6",
+        "--weights",
+        &w,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "edit failed: {}", stderr(&o));
+    for f in [
+        "albedo.png",
+        "height.png",
+        "roughness.png",
+        "normal.png",
+        "render.png",
+    ] {
+        let img = decode(&out.join(f));
+        assert_eq!((img.width(), img.height()), (64, 64), "{f}");
+    }
+    let lineage: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("edit.json")).expect("edit.json"))
+            .expect("json");
+    assert_eq!(lineage["patterns"], serde_json::json!(["1=bricks:rows=8"]));
+    assert_eq!(lineage["guides"], serde_json::json!(["roughness"]));
+    assert_eq!(lineage["iterations"], 6);
+    assert!(
+        lineage["edited_patterns"]
+            .as_str()
+            .is_some_and(|p| p.contains("rows=8")),
+        "{lineage}"
+    );
+    let history: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("loss.json")).expect("loss.json"))
+            .expect("json");
+    assert_eq!(history.as_array().map(Vec::len), Some(6));
+    // The parent is untouched; the child differs from it.
+    assert_eq!(std::fs::read(&blob).expect("blob"), before);
+    assert_ne!(
+        std::fs::read(out.join("material.swatch")).expect("child"),
+        before
+    );
+
+    // Nothing to edit, an edit of a missing input, a bad guide: clear errors.
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "edit",
+            blob.to_str().unwrap(),
+            "--photo",
+            photo.to_str().unwrap(),
+            "--weights",
+            &w,
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        swatch(&args)
+    };
+    let o = run(&[]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("nothing to edit"), "{}", stderr(&o));
+    let o = run(&["--pattern", "5=fbm"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("2 inputs"), "{}", stderr(&o));
+    let junk = tmp.path().join("junk.png");
+    std::fs::write(&junk, b"not an image").expect("junk");
+    let o = run(&["--guide-albedo", junk.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("albedo guide"), "{}", stderr(&o));
+}
