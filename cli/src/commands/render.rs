@@ -24,6 +24,10 @@ pub struct Args {
     /// Grayscale images the material uses as inputs (matched by content hash).
     #[arg(long = "pattern-image")]
     pattern_images: Vec<PathBuf>,
+    /// A pattern edit `N=KIND[:key=value,...]` drawn with the material's weights as they are:
+    /// the instant preview of what `swatch edit` would fine-tune. Repeatable.
+    #[arg(long = "pattern")]
+    patterns: Vec<String>,
     /// Where to synthesise: auto (a real GPU if there is one), cpu or gpu.
     #[arg(long, default_value = "auto", value_parser = ["auto", "cpu", "gpu"])]
     device: String,
@@ -34,7 +38,19 @@ pub struct Args {
 
 /// Runs `swatch render`.
 pub fn run(args: Args) -> Result<()> {
-    let (material, images) = crate::material_file::load(&args.blob, &args.pattern_images)?;
+    let (mut material, images) = crate::material_file::load(&args.blob, &args.pattern_images)?;
+    if !args.patterns.is_empty() {
+        let edits = args
+            .patterns
+            .iter()
+            .map(|e| {
+                e.parse::<swatch_core::patterns::PatternEdit>()
+                    .with_context(|| format!("--pattern {e}"))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        material.patterns = swatch_core::patterns::apply_edits(&material.patterns, &edits)
+            .context("applying --pattern")?;
+    }
     let started = Instant::now();
     let device: swatch_gpu::Device = args.device.parse()?;
     let maps = swatch_gpu::engines::maps_at(device, &material, args.size, &images)
