@@ -529,3 +529,72 @@ async fn a_material_shows_its_parent_its_edit_and_its_children() {
     let body: serde_json::Value = r.json().await.unwrap();
     assert_eq!(body["children"].as_array().unwrap().len(), 3);
 }
+
+/// The whole path through the API and a worker: a capture, then an edit of its material run
+/// against the photo the capture stored, whose result names its parent and its edit, is
+/// listed among the parent's children, and leaves the parent as it was.
+#[tokio::test]
+async fn an_edit_of_a_capture_runs_to_a_child_material() {
+    use swatch_worker::ExecutionOutcome;
+    let app = spawn_app().await;
+    let capture = app.submit_small().await;
+    let worker = app.worker().await;
+    let outcome = worker.try_execute_one().await.unwrap();
+    assert!(
+        matches!(outcome, ExecutionOutcome::Succeeded { .. }),
+        "{outcome:?}"
+    );
+    let shown = app.get_json(&format!("/v1/captures/{capture}")).await;
+    let parent_url = shown["result"]["url"].as_str().unwrap().to_owned();
+    let parent = app.get_json(&parent_url).await;
+    let parent_id = parent["id"].as_str().unwrap().to_owned();
+    let parent_blob = app.get(&format!("{parent_url}/blob")).send().await.unwrap();
+    let parent_blob = parent_blob.bytes().await.unwrap();
+
+    let r = post_json(
+        &app,
+        &parent_id,
+        r#"{"patterns":["1=fbm:seed=97"],"iterations":12}"#,
+    )
+    .await;
+    let (job, payload) = accepted(&app, r).await;
+    assert_eq!(payload.iterations, 12);
+    let outcome = worker.try_execute_one().await.unwrap();
+    assert!(
+        matches!(outcome, ExecutionOutcome::Succeeded { .. }),
+        "{outcome:?}"
+    );
+    let done = app.get_json(&format!("/v1/captures/{job}")).await;
+    assert_eq!(done["kind"], "edit", "{done}");
+    assert_eq!(done["state"], "succeeded", "{done}");
+    assert_eq!(
+        (&done["iteration"], &done["total"]),
+        (&12.into(), &12.into())
+    );
+    let child = app.get_json(done["result"]["url"].as_str().unwrap()).await;
+    assert_eq!(child["parent"], parent_id.as_str(), "{child}");
+    let edit = &child["edit"];
+    assert_eq!(edit["parent"], parent_id.as_str());
+    assert_eq!(edit["patterns"], serde_json::json!(["1=fbm:seed=97"]));
+    assert_eq!(edit["guides"], serde_json::json!([]));
+    assert_eq!(edit["iterations"], 12);
+    assert!(edit["loss"].as_f64().is_some_and(f64::is_finite), "{edit}");
+    assert_eq!(edit["parent_loss"], parent["loss"]);
+    assert_eq!(child["loss"], edit["loss"]);
+    let listed = app
+        .get_json(&format!("/v1/materials/{parent_id}/children"))
+        .await;
+    assert_eq!(listed["children"][0]["id"], child["id"]);
+    // The parent is unchanged; the child's maps render.
+    let again = app.get(&format!("{parent_url}/blob")).send().await.unwrap();
+    assert_eq!(again.bytes().await.unwrap(), parent_blob);
+    let map = app
+        .get(&format!(
+            "/v1/materials/{}/maps/albedo?size=64",
+            child["id"].as_str().unwrap()
+        ))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(map.status(), StatusCode::OK);
+}
