@@ -10,8 +10,9 @@ use swatch_core::{Architecture, Tensor, blob, export};
 use swatch_optim::capture;
 use swatch_optim::engine::initial_state;
 use swatch_store::{
-    CaptureJob, JobId, JobKind, JobOutput, JobState, MaterialId, MaterialInput, NewJob,
-    ObjectStorage, PatternImageRef, RenderJob, Store, StoreConfig, TenantId,
+    CaptureJob, EditJob, GuideRef, JobId, JobKind, JobOutput, JobState, MaterialId, MaterialInput,
+    MaterialRecord, NewJob, ObjectStorage, PatternImageRef, RenderJob, Store, StoreConfig,
+    TenantId, guide_key,
 };
 use swatch_worker::{
     Checkpoint, Device, ExecutionOutcome, VggSource, Worker, WorkerConfig, WorkerError,
@@ -566,5 +567,752 @@ async fn a_gpu_worker_refuses_to_start_on_a_machine_without_a_real_gpu() {
     assert_eq!(
         err.to_string(),
         "GPU engine not available: no real GPU adapter"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Edit jobs (issue 10): a stored material fine-tuned from its own weights after pattern edits
+// and/or toward guide maps; the result is a child material, the parent never changes.
+
+/// The parent's inputs, explicit so that edits of them are known exactly.
+const PARENT_PATTERNS: &str = "fbm:seed=1;worley:seed=2;clouds:seed=3";
+/// Input 1 re-seeded: only the seed changes.
+const RESEED: &str = "1=fbm:seed=9";
+
+/// Captures the parent the edits start from (64², 20 iterations, explicit patterns) with `w`.
+async fn captured_parent(env: &Env, w: &Worker) -> MaterialId {
+    put_photo(env, "uploads/photo.png").await;
+    let mut job = capture_job("uploads/photo.png", 20);
+    job.patterns = Some(PARENT_PATTERNS.into());
+    let job = enqueue(env, JobKind::Capture, job).await;
+    let outcome = w.try_execute_one().await.unwrap();
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job: j, .. } if j == job));
+    let id = material_of(&outcome);
+    let record = env.store.get_material(id, env.tenant).await.unwrap();
+    // Captures record their photo, which is what an edit fine-tunes against.
+    assert_eq!(record.metadata["photo_key"], "uploads/photo.png");
+    assert_eq!(record.parent, None);
+    id
+}
+
+fn edit_job(parent: MaterialId, edits: &[&str], guides: Vec<GuideRef>, iterations: u32) -> EditJob {
+    EditJob {
+        parent,
+        photo_key: "uploads/photo.png".into(),
+        edits: edits.iter().map(|e| (*e).to_owned()).collect(),
+        pattern_images: Vec::new(),
+        guides,
+        iterations,
+    }
+}
+
+/// A reddish 96×96 PNG with a checker, unlike the photo, to steer the albedo toward.
+fn guide_png() -> Vec<u8> {
+    let r = 96;
+    let mut t = Tensor::zeros(3, r, r);
+    for i in 0..r {
+        for j in 0..r {
+            let check = if (i / 12 + j / 12) % 2 == 0 { 1.0 } else { 0.6 };
+            t.data[i * r + j] = 0.85 * check;
+            t.data[r * r + i * r + j] = 0.2 * check;
+            t.data[2 * r * r + i * r + j] = 0.15 * check;
+        }
+    }
+    export::png_rgb8(&t).unwrap()
+}
+
+/// Uploads `bytes` where the API keeps an edit's guides and returns its reference.
+async fn put_guide(env: &Env, map: &str, bytes: Vec<u8>) -> GuideRef {
+    let sha = patterns::hex(&patterns::sha256(&bytes));
+    let key = guide_key(env.tenant, &sha);
+    env.storage.put(&key, bytes).await.unwrap();
+    GuideRef {
+        map: map.into(),
+        sha256: sha,
+        object_key: key,
+    }
+}
+
+/// Checks what every stored edit result shares: its lineage, the `edit` record of its
+/// metadata, and the photo-only loss recorded as the material's loss.
+fn check_child(
+    child: &MaterialRecord,
+    parent: &MaterialRecord,
+    job: JobId,
+    edits: &[&str],
+    guides: &[&str],
+    iterations: u32,
+) {
+    assert_eq!(child.parent, Some(parent.id));
+    assert_eq!(child.source_job, Some(job));
+    let m = &child.metadata;
+    let e = &m["edit"];
+    assert_eq!(e["parent"], parent.id.to_string());
+    assert_eq!(e["patterns"], serde_json::json!(edits));
+    assert_eq!(e["guides"], serde_json::json!(guides));
+    assert_eq!(e["iterations"], iterations);
+    let loss = e["loss"].as_f64().expect("edit.loss is a number");
+    assert!(loss.is_finite() && loss > 0.0);
+    assert_eq!(child.loss, Some(loss));
+    assert_eq!(e["parent_loss"].as_f64(), parent.loss);
+    assert!(parent.loss.is_some());
+    // The rest of the metadata is a capture's, the parent's class, seed and photo carried.
+    assert_eq!(m["iterations"], iterations);
+    assert_eq!(m["resolution"], 64);
+    assert_eq!(m["engine"], "cpu");
+    assert_eq!(m["class"], parent.metadata["class"]);
+    assert_eq!(m["seed"], parent.metadata["seed"]);
+    assert_eq!(m["photo_key"], "uploads/photo.png");
+    assert_eq!(
+        m["history"].as_array().unwrap().len(),
+        iterations as usize,
+        "one loss record per fine-tune iteration"
+    );
+    let material = blob::decode(&child.blob).unwrap();
+    assert_eq!(
+        patterns::parse_list(m["patterns"].as_str().unwrap()).unwrap(),
+        material.patterns
+    );
+    assert_eq!(m["blob_bytes"], child.blob.len());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_fine_tunes_a_captured_material_into_a_child_and_leaves_the_parent_alone() {
+    let env = env().await;
+    let w = worker(&env).await;
+    let parent_id = captured_parent(&env, &w).await;
+    let parent = env.store.get_material(parent_id, env.tenant).await.unwrap();
+
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent_id, &[RESEED], vec![], 20),
+    )
+    .await;
+    let outcome = w.try_execute_one().await.unwrap();
+    let child_id = material_of(&outcome);
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job: j, .. } if j == job));
+    assert_ne!(child_id, parent_id);
+    assert_eq!(w.try_execute_one().await.unwrap(), ExecutionOutcome::Idle);
+
+    let stored = env.store.get(job, env.tenant).await.unwrap();
+    assert_eq!(stored.kind, JobKind::Edit);
+    assert_eq!(stored.state, JobState::Succeeded);
+    assert_eq!(stored.output, Some(JobOutput::Material(child_id)));
+    assert_eq!(stored.attempts, 1);
+    let child = env.store.get_material(child_id, env.tenant).await.unwrap();
+    let p = stored.progress.expect("progress recorded");
+    assert_eq!((p.iteration, p.total), (20, 20));
+    assert_eq!(p.loss, child.loss);
+
+    check_child(&child, &parent, job, &[RESEED], &[], 20);
+    let m = &child.metadata;
+    assert_eq!(m["resumed_from"], serde_json::Value::Null);
+    assert_eq!(m["attempt"], 1);
+    // Without guides the photo loss is the loss the optimiser minimised (the engine sums it
+    // in f32, the worker recombines its terms in f64).
+    let total = m["loss"]["total"].as_f64().unwrap();
+    let loss = child.loss.unwrap();
+    assert!((total - loss).abs() <= 1e-6 * total, "{total} vs {loss}");
+
+    // The child: input 1 re-seeded (kind and parameters kept), the rest as they were, the
+    // parent's prior fine-tuned at the parent's R0.
+    let before = blob::decode(&parent.blob).unwrap();
+    let after = blob::decode(&child.blob).unwrap();
+    assert_eq!(
+        before.patterns,
+        patterns::parse_list(PARENT_PATTERNS).unwrap()
+    );
+    assert_eq!(
+        after.patterns,
+        patterns::parse_list("fbm:seed=9;worley:seed=2;clouds:seed=3").unwrap()
+    );
+    match (&before.patterns[0], &after.patterns[0]) {
+        (
+            PatternSpec::Procedural {
+                kind: k0,
+                params: p0,
+                seed: 1,
+            },
+            PatternSpec::Procedural {
+                kind: k1,
+                params: p1,
+                seed: 9,
+            },
+        ) => assert_eq!((k0, p0), (k1, p1)),
+        other => panic!("input 1 should only be re-seeded: {other:?}"),
+    }
+    assert_eq!(after.arch, before.arch);
+    assert_eq!(after.r0, before.r0);
+    assert!(after.weights.iter().all(|w| w.is_finite()));
+    assert_ne!(
+        after.weights, before.weights,
+        "the fine-tune moved the weights"
+    );
+
+    // The parent is untouched, and lists its child.
+    let parent_now = env.store.get_material(parent_id, env.tenant).await.unwrap();
+    assert_eq!(parent_now, parent, "the parent changed");
+    let children = env
+        .store
+        .list_children(parent_id, env.tenant, 10)
+        .await
+        .unwrap();
+    assert_eq!(
+        children.iter().map(|c| c.id).collect::<Vec<_>>(),
+        [child_id]
+    );
+    assert!(
+        env.store
+            .list_children(child_id, env.tenant, 10)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    assert!(!env.storage.exists(&checkpoint_key(job)).await.unwrap());
+
+    // An edit of the edit: the child is a parent in turn, and its photo carries over.
+    let grandchild_job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(child_id, &["2=worley:seed=5"], vec![], 10),
+    )
+    .await;
+    let grandchild_id = material_of(&w.try_execute_one().await.unwrap());
+    let grandchild = env
+        .store
+        .get_material(grandchild_id, env.tenant)
+        .await
+        .unwrap();
+    check_child(
+        &grandchild,
+        &child,
+        grandchild_job,
+        &["2=worley:seed=5"],
+        &[],
+        10,
+    );
+    assert_eq!(
+        blob::decode(&grandchild.blob).unwrap().patterns,
+        patterns::parse_list("fbm:seed=9;worley:seed=5;clouds:seed=3").unwrap()
+    );
+    assert_eq!(
+        env.store
+            .list_children(parent_id, env.tenant, 10)
+            .await
+            .unwrap()
+            .len(),
+        1,
+        "a grandchild is not a child"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_guided_edit_fits_toward_its_guide_and_records_it() {
+    let env = env().await;
+    let w = worker(&env).await;
+    let parent_id = captured_parent(&env, &w).await;
+    let parent = env.store.get_material(parent_id, env.tenant).await.unwrap();
+    let guide = put_guide(&env, "albedo", guide_png()).await;
+
+    // A guide alone is an edit: the inputs stay the parent's.
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent_id, &[], vec![guide], 20),
+    )
+    .await;
+    let outcome = w.try_execute_one().await.unwrap();
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job: j, .. } if j == job));
+    let child = env
+        .store
+        .get_material(material_of(&outcome), env.tenant)
+        .await
+        .unwrap();
+    check_child(&child, &parent, job, &[], &["albedo"], 20);
+    assert_eq!(
+        child.metadata["edit"]["guides"],
+        serde_json::json!(["albedo"])
+    );
+    let after = blob::decode(&child.blob).unwrap();
+    assert_eq!(after.patterns, blob::decode(&parent.blob).unwrap().patterns);
+    // The optimised loss holds the guide's term; the recorded one is the photo's alone.
+    let total = child.metadata["loss"]["total"].as_f64().unwrap();
+    let photo_loss = child.loss.unwrap();
+    assert!(
+        total > photo_loss,
+        "guided total {total} should exceed the photo loss {photo_loss}"
+    );
+    let p = env
+        .store
+        .get(job, env.tenant)
+        .await
+        .unwrap()
+        .progress
+        .unwrap();
+    assert_eq!((p.iteration, p.total), (20, 20));
+    assert_eq!(
+        env.store.get_material(parent_id, env.tenant).await.unwrap(),
+        parent
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrupted_run() {
+    let env = env().await;
+    let config = |env: &Env| {
+        let mut c = config(env);
+        c.checkpoint_every = 5;
+        c
+    };
+    let w0 = Worker::with_store(config(&env), env.store.clone(), env.storage.clone())
+        .await
+        .unwrap();
+    let parent_id = captured_parent(&env, &w0).await;
+    let parent = env.store.get_material(parent_id, env.tenant).await.unwrap();
+    let guide = put_guide(&env, "albedo", guide_png()).await;
+    let payload = edit_job(parent_id, &[RESEED], vec![guide], 20);
+    let reference = enqueue(&env, JobKind::Edit, payload.clone()).await;
+    let crashed = enqueue(&env, JobKind::Edit, payload).await;
+
+    // The uninterrupted run (the older job is claimed first).
+    let first = w0.try_execute_one().await.unwrap();
+    assert!(matches!(first, ExecutionOutcome::Succeeded { job, .. } if job == reference));
+    let uninterrupted = material_of(&first);
+    drop(w0);
+
+    // A worker that "dies" right after its first checkpoint (iteration 5).
+    let w1 = Worker::new(config(&env)).await.unwrap();
+    w1.simulate_crash_after_checkpoints(1);
+    assert_eq!(
+        w1.try_execute_one().await.unwrap(),
+        ExecutionOutcome::Abandoned { job: crashed }
+    );
+    drop(w1);
+    let j = env.store.get(crashed, env.tenant).await.unwrap();
+    assert_eq!(j.state, JobState::Running);
+    assert_eq!(j.output, None);
+    assert_eq!(
+        j.checkpoint_key.as_deref(),
+        Some(checkpoint_key(crashed).as_str())
+    );
+    let saved = env.storage.get(&checkpoint_key(crashed)).await.unwrap();
+    assert_eq!(
+        Checkpoint::decode(&saved, crashed)
+            .unwrap()
+            .state
+            .iteration(),
+        5
+    );
+    assert_eq!(
+        env.store
+            .list_children(parent_id, env.tenant, 10)
+            .await
+            .unwrap()
+            .len(),
+        1,
+        "the abandoned attempt stored nothing"
+    );
+
+    // A second worker takes it over once the lease has expired, and resumes.
+    let w2 = Worker::with_store(config(&env), env.store.clone(), env.storage.clone())
+        .await
+        .unwrap();
+    let deadline = tokio::time::Instant::now() + Duration::from_secs(30);
+    let outcome = loop {
+        match w2.try_execute_one().await.unwrap() {
+            ExecutionOutcome::Idle => {
+                assert!(tokio::time::Instant::now() < deadline, "never reclaimed");
+                tokio::time::sleep(Duration::from_millis(100)).await;
+            }
+            other => break other,
+        }
+    };
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job, .. } if job == crashed));
+    let resumed = material_of(&outcome);
+    let a = env
+        .store
+        .get_material(uninterrupted, env.tenant)
+        .await
+        .unwrap();
+    let b = env.store.get_material(resumed, env.tenant).await.unwrap();
+    check_child(&a, &parent, reference, &[RESEED], &["albedo"], 20);
+    check_child(&b, &parent, crashed, &[RESEED], &["albedo"], 20);
+    assert_eq!(b.metadata["resumed_from"], 5);
+    assert_eq!(b.metadata["attempt"], 2);
+    assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);
+    assert_eq!(a.metadata["attempt"], 1);
+    assert_eq!(
+        a.blob, b.blob,
+        "resumed blob differs from the uninterrupted one"
+    );
+    assert_eq!(a.loss, b.loss);
+    assert_eq!(a.metadata["loss"], b.metadata["loss"]);
+    assert_eq!(a.metadata["history"], b.metadata["history"]);
+    assert_eq!(a.metadata["edit"], b.metadata["edit"]);
+    let j = env.store.get(crashed, env.tenant).await.unwrap();
+    assert_eq!(j.state, JobState::Succeeded);
+    assert_eq!(j.attempts, 2);
+    assert!(!env.storage.exists(&checkpoint_key(crashed)).await.unwrap());
+    let mut children: Vec<_> = env
+        .store
+        .list_children(parent_id, env.tenant, 10)
+        .await
+        .unwrap()
+        .into_iter()
+        .map(|c| c.id)
+        .collect();
+    children.sort();
+    let mut expected = vec![uninterrupted, resumed];
+    expected.sort();
+    assert_eq!(children, expected);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn cancelling_a_running_edit_stops_it_and_stores_nothing() {
+    let env = env().await;
+    let w = worker(&env).await;
+    let parent_id = captured_parent(&env, &w).await;
+    let parent = env.store.get_material(parent_id, env.tenant).await.unwrap();
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent_id, &[RESEED], vec![], MAX_ITERATIONS),
+    )
+    .await;
+    let running = tokio::spawn({
+        let w = w.clone();
+        async move { w.try_execute_one().await }
+    });
+    wait_for(&env, job, |j| j.progress.is_some_and(|p| p.iteration >= 10)).await;
+    let p = env
+        .store
+        .get(job, env.tenant)
+        .await
+        .unwrap()
+        .progress
+        .unwrap();
+    assert_eq!(p.total, MAX_ITERATIONS);
+    assert!(p.loss.is_some_and(f64::is_finite));
+    env.store.cancel(job, env.tenant).await.unwrap();
+
+    let outcome = tokio::time::timeout(Duration::from_secs(20), running)
+        .await
+        .expect("the edit did not stop after cancellation")
+        .unwrap()
+        .unwrap();
+    assert_eq!(outcome, ExecutionOutcome::Cancelled { job });
+    let j = env.store.get(job, env.tenant).await.unwrap();
+    assert_eq!(j.state, JobState::Cancelled);
+    assert_eq!(j.output, None);
+    assert!(!env.storage.exists(&checkpoint_key(job)).await.unwrap());
+    assert!(
+        env.store
+            .list_children(parent_id, env.tenant, 10)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    assert_eq!(
+        env.store.get_material(parent_id, env.tenant).await.unwrap(),
+        parent
+    );
+    assert_eq!(w.try_execute_one().await.unwrap(), ExecutionOutcome::Idle);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_edits_fail_permanently_with_a_reason() {
+    let env = env().await;
+    let w = worker(&env).await;
+    let parent = captured_parent(&env, &w).await;
+
+    // A material deleted before its edit ran.
+    let specs = patterns::parse_list(PARENT_PATTERNS).unwrap();
+    let arch = Architecture {
+        inputs: specs.len() as u16,
+        ..Architecture::default()
+    };
+    let gone = env
+        .store
+        .insert_material(
+            env.tenant,
+            &MaterialInput {
+                blob: blob::encode(&capture::material(
+                    arch,
+                    64,
+                    &initial_state(&arch, 5),
+                    specs,
+                ))
+                .unwrap(),
+                metadata: serde_json::json!({ "photo_key": "uploads/photo.png" }),
+                loss: None,
+                parent: None,
+            },
+        )
+        .await
+        .unwrap();
+    env.store.delete_material(gone, env.tenant).await.unwrap();
+    // Another tenant's material is not there for this tenant either.
+    let other = env.store.ensure_tenant("globex").await.unwrap();
+    let foreign = env
+        .store
+        .insert_material(
+            other,
+            &MaterialInput {
+                blob: env
+                    .store
+                    .get_material(parent, env.tenant)
+                    .await
+                    .unwrap()
+                    .blob,
+                metadata: serde_json::json!({}),
+                loss: None,
+                parent: None,
+            },
+        )
+        .await
+        .unwrap();
+
+    let albedo = put_guide(&env, "albedo", guide_png()).await;
+    let junk_guide = put_guide(&env, "albedo", b"not a picture".to_vec()).await;
+    let unknown_map = GuideRef {
+        map: "normal".into(),
+        ..albedo.clone()
+    };
+    let missing_guide = GuideRef {
+        object_key: guide_key(env.tenant, &"cd".repeat(32)),
+        ..albedo.clone()
+    };
+    let mut no_photo = edit_job(parent, &[RESEED], vec![], 20);
+    no_photo.photo_key = "uploads/none.png".into();
+
+    let cases: Vec<(serde_json::Value, &str)> = vec![
+        (
+            serde_json::to_value(edit_job(gone, &[RESEED], vec![], 20)).unwrap(),
+            "no longer exists",
+        ),
+        (
+            serde_json::to_value(edit_job(foreign, &[RESEED], vec![], 20)).unwrap(),
+            "no longer exists",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &["9=fbm"], vec![], 20)).unwrap(),
+            "the material has 3 inputs",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &["fbm"], vec![], 20)).unwrap(),
+            "a pattern edit is",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &["1=fbm:octaves=99"], vec![], 20)).unwrap(),
+            "octaves",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &["1=plasma"], vec![], 20)).unwrap(),
+            "plasma",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[RESEED, "1=fbm:seed=4"], vec![], 20)).unwrap(),
+            "edited twice",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[], vec![], 20)).unwrap(),
+            "at least one pattern edit or guide map",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[RESEED], vec![], 0)).unwrap(),
+            "iterations",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[RESEED], vec![], MAX_ITERATIONS + 1)).unwrap(),
+            "iterations",
+        ),
+        (serde_json::to_value(no_photo).unwrap(), "not found"),
+        (
+            serde_json::to_value(edit_job(parent, &[], vec![unknown_map], 20)).unwrap(),
+            "unknown guide map",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[], vec![missing_guide], 20)).unwrap(),
+            "guide",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[], vec![junk_guide], 20)).unwrap(),
+            "albedo guide",
+        ),
+        (
+            serde_json::to_value(edit_job(parent, &[], vec![albedo.clone(), albedo], 20)).unwrap(),
+            "guided twice",
+        ),
+        (
+            serde_json::json!({ "parent": parent, "photo_key": 5 }),
+            "invalid edit job",
+        ),
+    ];
+    let mut jobs = Vec::new();
+    for (payload, needle) in cases {
+        jobs.push((enqueue(&env, JobKind::Edit, payload).await, needle));
+    }
+    for (job, needle) in jobs {
+        match w.try_execute_one().await.unwrap() {
+            ExecutionOutcome::Failed {
+                job: j,
+                reason,
+                retrying,
+            } => {
+                assert_eq!(j, job, "{needle:?}");
+                assert!(!retrying, "{reason}");
+                assert!(
+                    reason.contains(needle),
+                    "{reason:?} should mention {needle:?}"
+                );
+            }
+            other => panic!("expected a failure for {needle:?}, got {other:?}"),
+        }
+        let stored = env.store.get(job, env.tenant).await.unwrap();
+        assert_eq!(stored.state, JobState::Failed);
+        assert_eq!(stored.attempts, 1, "permanent failures are not retried");
+        assert!(stored.error.unwrap().contains(needle));
+        assert_eq!(stored.output, None);
+    }
+    assert_eq!(w.try_execute_one().await.unwrap(), ExecutionOutcome::Idle);
+    assert!(
+        env.store
+            .list_children(parent, env.tenant, 10)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_keeps_the_user_images_its_inputs_still_use_and_adds_new_ones() {
+    let env = env().await;
+    put_photo(&env, "uploads/photo.png").await;
+    // Inputs fbm, worley, bricks, clouds and the image images/grain.png (input 5).
+    let parent = material_with_image(&env).await;
+    let old = pattern_image_refs(&env, parent).await;
+    assert_eq!(old.len(), 1);
+    let new_image = export::png_gray8(
+        &(0..32 * 32)
+            .map(|i| ((i * 13) % 29) as f32 / 28.0)
+            .collect::<Vec<_>>(),
+        32,
+        32,
+    )
+    .unwrap();
+    let new_sha = patterns::hex(&patterns::sha256(&new_image));
+    env.storage
+        .put("images/knots.png", new_image)
+        .await
+        .unwrap();
+    let new_ref = PatternImageRef {
+        sha256: new_sha.clone(),
+        object_key: "images/knots.png".into(),
+    };
+    let w = worker(&env).await;
+
+    // Input 1 becomes the new image: both images are the child's.
+    let swap_in = format!("1=image:sha256={new_sha}");
+    let mut job = edit_job(parent, &[&swap_in], vec![], 10);
+    job.pattern_images = vec![new_ref.clone()];
+    let job = enqueue(&env, JobKind::Edit, job).await;
+    let outcome = w.try_execute_one().await.unwrap();
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job: j, .. } if j == job));
+    let child = material_of(&outcome);
+    let mut refs = pattern_image_refs(&env, child).await;
+    refs.sort_by(|a, b| a.object_key.cmp(&b.object_key));
+    assert_eq!(refs, [old[0].clone(), new_ref]);
+    let record = env.store.get_material(child, env.tenant).await.unwrap();
+    assert_eq!(record.parent, Some(parent));
+    assert_eq!(
+        record.metadata["edit"]["parent_loss"],
+        serde_json::Value::Null
+    );
+    let m = blob::decode(&record.blob).unwrap();
+    assert!(
+        matches!(m.patterns[0], PatternSpec::Image { sha256 } if patterns::hex(&sha256) == new_sha)
+    );
+    assert!(matches!(m.patterns[4], PatternSpec::Image { .. }));
+
+    // Input 5 (the image) becomes a noise: the child refers to no image any more.
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent, &["5=fbm:seed=4"], vec![], 10),
+    )
+    .await;
+    let outcome = w.try_execute_one().await.unwrap();
+    assert!(matches!(outcome, ExecutionOutcome::Succeeded { job: j, .. } if j == job));
+    let child = material_of(&outcome);
+    assert!(pattern_image_refs(&env, child).await.is_empty());
+    let m = blob::decode(
+        &env.store
+            .get_material(child, env.tenant)
+            .await
+            .unwrap()
+            .blob,
+    )
+    .unwrap();
+    assert_eq!(
+        m.patterns,
+        patterns::parse_list("fbm;worley;bricks;clouds;fbm:seed=4").unwrap()
+    );
+
+    // An edit naming an image it did not upload fails for good.
+    let missing = format!("1=image:sha256={}", "ef".repeat(32));
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent, &[&missing], vec![], 10),
+    )
+    .await;
+    assert!(matches!(
+        w.try_execute_one().await.unwrap(),
+        ExecutionOutcome::Failed { job: j, retrying: false, reason }
+            if j == job && reason.contains("was not uploaded")
+    ));
+}
+
+/// The user-image references of a stored material's metadata.
+async fn pattern_image_refs(env: &Env, id: MaterialId) -> Vec<PatternImageRef> {
+    let record = env.store.get_material(id, env.tenant).await.unwrap();
+    swatch_store::pattern_image_refs(&record.metadata)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_whose_parent_is_deleted_while_it_runs_stores_an_orphan() {
+    let env = env().await;
+    let w = worker(&env).await;
+    let parent = captured_parent(&env, &w).await;
+    let job = enqueue(
+        &env,
+        JobKind::Edit,
+        edit_job(parent, &[RESEED], vec![], 150),
+    )
+    .await;
+    let running = tokio::spawn({
+        let w = w.clone();
+        async move { w.try_execute_one().await }
+    });
+    wait_for(&env, job, |j| j.progress.is_some_and(|p| p.iteration >= 10)).await;
+    env.store.delete_material(parent, env.tenant).await.unwrap();
+    let outcome = tokio::time::timeout(Duration::from_secs(60), running)
+        .await
+        .expect("the edit did not end")
+        .unwrap()
+        .unwrap();
+    let child = env
+        .store
+        .get_material(material_of(&outcome), env.tenant)
+        .await
+        .unwrap();
+    // The result stands, as if the parent had been deleted afterwards; its metadata still says
+    // what it was edited from.
+    assert_eq!(child.parent, None);
+    assert_eq!(child.metadata["edit"]["parent"], parent.to_string());
+    assert_eq!(
+        blob::decode(&child.blob).unwrap().patterns,
+        patterns::parse_list("fbm:seed=9;worley:seed=2;clouds:seed=3").unwrap()
     );
 }
