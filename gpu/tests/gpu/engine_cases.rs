@@ -203,7 +203,8 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
     // Guides drawn from another material's maps.
     let other = initial_state(&arch, 91).params;
     let weights = &other[..other.len() - 2];
-    let maps = swatch_core::prior::forward(&arch, weights, &inputs(arch.inputs as usize, r, 8)).maps;
+    let maps =
+        swatch_core::prior::forward(&arch, weights, &inputs(arch.inputs as usize, r, 8)).maps;
     let guides: Vec<Guide> = [GuideMap::Albedo, GuideMap::Roughness]
         .into_iter()
         .map(|map| Guide {
