@@ -12,6 +12,7 @@ use super::hash::{derive_seed, smoothstep, to_unit};
 use super::image_input::{ImageInputs, hex, resample};
 use super::noise::{Basis, Fbm};
 use super::spec::{PatternKind, PatternSpec};
+use super::spectral::Spectral;
 use super::strokes::Strokes;
 use super::weave::Weave;
 use super::wood::Wood;
@@ -181,6 +182,7 @@ enum Sampler {
     Weave(Weave),
     Grunge(Grunge),
     Clouds(Clouds),
+    Spectral(Spectral),
 }
 
 impl Sampler {
@@ -200,6 +202,7 @@ impl Sampler {
             PatternKind::Scratches => Sampler::Strokes(Strokes::scratches(&p, seed, res)),
             PatternKind::Grunge => Sampler::Grunge(Grunge::new(&p, seed)),
             PatternKind::Clouds => Sampler::Clouds(Clouds::new(&p, seed)),
+            PatternKind::Spectrum => Sampler::Spectral(Spectral::new(&p, seed)),
         })
     }
 
@@ -215,6 +218,7 @@ impl Sampler {
             Sampler::Weave(s) => s.eval(x, y),
             Sampler::Grunge(s) => s.eval(x, y),
             Sampler::Clouds(s) => s.eval(x, y),
+            Sampler::Spectral(s) => s.eval(x, y),
         }
     }
 
@@ -446,7 +450,8 @@ mod tests {
         // of the tile), about half the jump: bricks' ~24 tile-lengths of mortar edge give
         // 24/256 · ~0.3 ≈ 0.03. Fibres and scratches are strokes 1–1.5 px wide whose profile
         // curvature is resolved only coarsely: about 0.1 on stroke pixels, 70% of the tile for
-        // the default fibres.
+        // the default fibres. The spectrum's default weights reach bands of 91 and 128 cells,
+        // under 3 px a cell at R = 256: like an edge everywhere.
         let r = 256;
         for kind in PatternKind::ALL {
             let bound = match kind {
@@ -456,7 +461,7 @@ mod tests {
                 | PatternKind::Clouds => 0.005,
                 PatternKind::Voronoi | PatternKind::Grunge | PatternKind::Scratches => 0.015,
                 PatternKind::Bricks | PatternKind::Wood | PatternKind::Weave => 0.03,
-                PatternKind::Fibres => 0.07,
+                PatternKind::Fibres | PatternKind::Spectrum => 0.07,
             };
             let mad = mean_abs_diff(&map(kind, r), &down2(&map(kind, 2 * r), 2 * r));
             assert!(mad < bound, "{kind:?}: mean abs diff {mad} ≥ {bound}");

@@ -14,7 +14,8 @@
 //! Entry points: [`generate`] (one map), [`generate_inputs`] (the prior's `N × R × R` stack),
 //! [`parse_list`] / [`format_spec`] (the `--patterns` syntax), [`class_defaults`] and
 //! [`adapt_to_photo`] (the defaults turned and counted to match a photo),
-//! [`catalogue`], [`preview_png`], and user images through [`decode_gray`] and [`sha256`].
+//! [`catalogue`], [`preview_png`], user images through [`decode_gray`] and [`sha256`], and
+//! [`fit_amplitudes`] (the `spectrum` kind's band weights from a photo's own spectrum).
 //!
 //! # The `--patterns` syntax
 //!
@@ -24,7 +25,7 @@
 //!        | "image" ":" "sha256=" HEX64             a user image, by the SHA-256 of its file
 //! pair  := key "=" value
 //! kind  := value | fbm | worley | voronoi | bricks | wood | fibres | weave
-//!        | scratches | grunge | clouds
+//!        | scratches | grunge | clouds | spectrum
 //! ```
 //!
 //! * `key` is one of the kind's parameter names (see [`PatternKind::params`] or
@@ -52,6 +53,7 @@ mod image_input;
 mod noise;
 mod parse;
 mod spec;
+mod spectral;
 mod strokes;
 mod weave;
 mod wood;
@@ -71,3 +73,4 @@ pub use image_input::{
 };
 pub use parse::{format_list, format_spec, parse_list};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
+pub use spectral::{BAND_CELLS, fit_amplitudes, radial_power};

@@ -45,11 +45,13 @@ pub enum PatternKind {
     Grunge,
     /// Clouds: soft low-frequency turbulence.
     Clouds,
+    /// Spectrum-shaped noise: gradient-noise bands weighted to follow a radial spectrum.
+    Spectrum,
 }
 
 impl PatternKind {
     /// Every kind, in code order.
-    pub const ALL: [PatternKind; 11] = [
+    pub const ALL: [PatternKind; 12] = [
         PatternKind::Value,
         PatternKind::Fbm,
         PatternKind::Worley,
@@ -61,6 +63,7 @@ impl PatternKind {
         PatternKind::Scratches,
         PatternKind::Grunge,
         PatternKind::Clouds,
+        PatternKind::Spectrum,
     ];
 
     /// The name used on the command line and in the API.
@@ -77,6 +80,7 @@ impl PatternKind {
             PatternKind::Scratches => "scratches",
             PatternKind::Grunge => "grunge",
             PatternKind::Clouds => "clouds",
+            PatternKind::Spectrum => "spectrum",
         }
     }
 
@@ -109,6 +113,7 @@ impl PatternKind {
             PatternKind::Scratches => SCRATCHES_PARAMS,
             PatternKind::Grunge => GRUNGE_PARAMS,
             PatternKind::Clouds => CLOUDS_PARAMS,
+            PatternKind::Spectrum => SPECTRUM_PARAMS,
         }
     }
 
@@ -140,6 +145,10 @@ impl PatternKind {
             PatternKind::Scratches => "thin random scratches, wrapping around the tile",
             PatternKind::Grunge => "stains and blotches: thresholded, domain-warped fBm",
             PatternKind::Clouds => "soft low-frequency clouds: fBm mixed with turbulence",
+            PatternKind::Spectrum => {
+                "noise shaped to a radial spectrum: gradient-noise bands of 2 to 128 cells, \
+                 half an octave apart, each with its weight (fitted to a photo's own spectrum)"
+            }
         }
     }
 
@@ -147,7 +156,11 @@ impl PatternKind {
     pub fn is_noise(self) -> bool {
         matches!(
             self,
-            PatternKind::Value | PatternKind::Fbm | PatternKind::Worley | PatternKind::Clouds
+            PatternKind::Value
+                | PatternKind::Fbm
+                | PatternKind::Worley
+                | PatternKind::Clouds
+                | PatternKind::Spectrum
         )
     }
 }
@@ -447,6 +460,101 @@ const CLOUDS_PARAMS: &[ParamDef] = &[
         "turbulence",
         "mix from smooth fBm (0) to billowy turbulence (1)",
         0.5,
+        0.0,
+        1.0,
+    ),
+];
+
+/// One weight per band of `spectral::BAND_CELLS`; the defaults fall as 1/√cells.
+const SPECTRUM_PARAMS: &[ParamDef] = &[
+    real(
+        "a2",
+        "weight of the band with 2 cells across the tile",
+        1.0,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a3",
+        "weight of the band with 3 cells across the tile",
+        0.816,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a4",
+        "weight of the band with 4 cells across the tile",
+        0.707,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a6",
+        "weight of the band with 6 cells across the tile",
+        0.577,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a8",
+        "weight of the band with 8 cells across the tile",
+        0.5,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a11",
+        "weight of the band with 11 cells across the tile",
+        0.426,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a16",
+        "weight of the band with 16 cells across the tile",
+        0.354,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a23",
+        "weight of the band with 23 cells across the tile",
+        0.295,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a32",
+        "weight of the band with 32 cells across the tile",
+        0.25,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a45",
+        "weight of the band with 45 cells across the tile",
+        0.211,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a64",
+        "weight of the band with 64 cells across the tile",
+        0.177,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a91",
+        "weight of the band with 91 cells across the tile",
+        0.148,
+        0.0,
+        1.0,
+    ),
+    real(
+        "a128",
+        "weight of the band with 128 cells across the tile",
+        0.125,
         0.0,
         1.0,
     ),
