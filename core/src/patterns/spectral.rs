@@ -150,7 +150,24 @@ pub fn fit_amplitudes(photo: &Tensor<f32>) -> Option<Vec<f32>> {
                 + 0.0722 * photo.data[2 * n + i] as f64
         })
         .collect();
-    let target = radial_power(&lum, r);
+    fit_plane(&lum, r)
+}
+
+/// [`fit_amplitudes`] on one square `r × r` plane. A photo does not tile, so the plane is
+/// Hann-windowed first: its edges would otherwise add a cross of power at every radius. The
+/// window scales all power alike, which the normalised weights do not see.
+pub(crate) fn fit_plane(plane: &[f64], r: usize) -> Option<Vec<f32>> {
+    if r < 16 || plane.len() != r * r {
+        return None;
+    }
+    let mean = plane.iter().sum::<f64>() / plane.len() as f64;
+    let hann = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / r as f64).cos();
+    let windowed: Vec<f64> = plane
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v - mean) * hann(i % r) * hann(i / r))
+        .collect();
+    let target = radial_power(&windowed, r);
     if target.iter().all(|&p| p <= 1e-18) {
         return None;
     }
@@ -380,7 +397,8 @@ mod tests {
                 / a.len() as f64
         };
         let (fit, default) = (dist(&fitted), dist(&PatternKind::Spectrum.default_params()));
-        assert!(fit < 0.5 * default, "fitted {fit} vs default {default}");
+        // (The Hann window a photo needs smooths the fitted spectrum a little.)
+        assert!(fit < 0.65 * default, "fitted {fit} vs default {default}");
     }
 
     #[test]
