@@ -1,5 +1,6 @@
-//! Class defaults fitted to the photo: the grain direction of wood and fibres, and the row
-//! and column counts of bricks, measured from the photo's luminance.
+//! Class defaults fitted to the photo: the grain direction of wood and fibres, the row and
+//! column counts of bricks, and the spectrum noise's band weights, measured from the photo's
+//! luminance.
 //!
 //! The paper has the user pick patterns that roughly match the photo; with fixed defaults a
 //! photo of vertical grain meets horizontal rings and the fit never recovers (a strongly
@@ -107,6 +108,8 @@ pub fn adapt_to_photo(
         }
     };
     let res = photo.h as f64;
+    // The spectrum noise's weights, fitted once to the photo's detail (see `detail`).
+    let mut spectrum: Option<Option<Vec<f32>>> = None;
     for spec in specs.iter_mut() {
         let PatternSpec::Procedural { kind, .. } = spec else {
             continue;
@@ -139,10 +142,43 @@ pub fn adapt_to_photo(
                     set(spec, "cols", cols.clamp(1.0, 32.0) as f32, &mut changes);
                 }
             }
+            PatternKind::Spectrum => {
+                let fitted = spectrum.get_or_insert_with(|| {
+                    (photo.h == photo.w)
+                        .then(|| super::spectral::fit_plane(&detail(photo), photo.h))
+                        .flatten()
+                });
+                if let (Some(a), PatternSpec::Procedural { params, .. }) = (fitted, &mut *spec)
+                    && params.len() == a.len()
+                {
+                    params.copy_from_slice(a);
+                    let shown: Vec<String> = a.iter().map(|v| format!("{v:.2}")).collect();
+                    changes.push(format!("spectrum weights {}", shown.join("/")));
+                }
+            }
             _ => {}
         }
     }
     (Some(m), changes)
+}
+
+/// The photo's detail: its luminance over its local mean (box radius R/16), minus 1, so the
+/// flash's highlight and fall-off leave it and the texture's contrast stays relative to the
+/// light it is seen under.
+fn detail(photo: &Tensor<f32>) -> Vec<f64> {
+    let (h, w) = (photo.h, photo.w);
+    let lum: Vec<f64> = (0..h * w)
+        .map(|p| {
+            0.2126 * photo.data[p] as f64
+                + 0.7152 * photo.data[h * w + p] as f64
+                + 0.0722 * photo.data[2 * h * w + p] as f64
+        })
+        .collect();
+    let hp = high_pass(&lum, h, w, (h.min(w) / 16).max(2));
+    lum.iter()
+        .zip(&hp)
+        .map(|(l, d)| d / (l - d).max(0.02))
+        .collect()
 }
 
 /// `x` minus its box blur of radius `r` (edges clamped): removes the flash fall-off.
@@ -242,7 +278,11 @@ mod tests {
         assert!((m.stripes_degrees - 90.0).abs() < 10.0, "{m:?}");
         assert_eq!(param(&specs, PatternKind::Wood, "vertical"), 1.0);
         assert!((param(&specs, PatternKind::Fibres, "angle") - 90.0).abs() < 10.0);
-        assert_eq!(changes.len(), 2, "{changes:?}");
+        let turns: Vec<_> = changes
+            .iter()
+            .filter(|c| !c.starts_with("spectrum"))
+            .collect();
+        assert_eq!(turns.len(), 2, "{changes:?}");
         // The same photo turned by 90° keeps the horizontal defaults.
         let turned = photo(128, |x, y| {
             (((y as f32) * 0.6 + (x as f32 * 0.05).sin() * 2.0).sin() * 0.5 + 0.5).powi(3)
@@ -276,6 +316,39 @@ mod tests {
     }
 
     #[test]
+    fn the_spectrum_noise_takes_the_photos_detail_scale() {
+        // Fine speckle (bands of 45 to 91 cells) over a broad flash-like fall-off.
+        let mut amps = vec![0.0f32; super::super::BAND_CELLS.len()];
+        amps[9] = 1.0;
+        amps[10] = 0.7;
+        amps[11] = 0.5;
+        let speckle = PatternSpec::Procedural {
+            kind: PatternKind::Spectrum,
+            params: amps,
+            seed: 5,
+        };
+        let n = generate(&speckle, 256, &ImageInputs::new()).unwrap();
+        let shot = photo(256, |x, y| {
+            let d = ((x as f32 - 128.0).powi(2) + (y as f32 - 128.0).powi(2)).sqrt() / 256.0;
+            (0.8 - d) * (0.7 + 0.3 * n[y * 256 + x])
+        });
+        let mut specs = class_defaults(MaterialClass::Leather, 0);
+        let (_, changes) = adapt_to_photo(&mut specs, &shot);
+        assert!(
+            changes.iter().any(|c| c.starts_with("spectrum")),
+            "{changes:?}"
+        );
+        let Some(PatternSpec::Procedural { params, .. }) = specs.iter().find(
+            |s| matches!(s, PatternSpec::Procedural { kind, .. } if *kind == PatternKind::Spectrum),
+        ) else {
+            panic!("leather defaults have a spectrum noise");
+        };
+        // Most of the fitted weight sits in the fine bands, not in the flash's coarse ones.
+        let energy = |r: std::ops::Range<usize>| params[r].iter().map(|a| a * a).sum::<f32>();
+        assert!(energy(8..13) > 2.0 * energy(0..6), "fitted {params:?}");
+    }
+
+    #[test]
     fn isotropic_noise_leaves_the_defaults_alone() {
         let noise = PatternSpec::with_defaults(PatternKind::Fbm, 3);
         let n = generate(&noise, 128, &ImageInputs::new()).unwrap();
@@ -285,8 +358,21 @@ mod tests {
             let before = specs.clone();
             let (m, changes) = adapt_to_photo(&mut specs, &shot);
             assert!(m.unwrap().coherence < MIN_COHERENCE);
+            // The spectrum noise is fitted to any photo; nothing else turns or counts here.
+            let structural = |s: &[PatternSpec]| -> Vec<PatternSpec> {
+                s.iter()
+                    .filter(|p| {
+                        !matches!(p, PatternSpec::Procedural { kind, .. } if *kind == PatternKind::Spectrum)
+                    })
+                    .cloned()
+                    .collect()
+            };
             if class != MaterialClass::Tiles {
-                assert_eq!(specs, before, "{class:?}: {changes:?}");
+                assert_eq!(
+                    structural(&specs),
+                    structural(&before),
+                    "{class:?}: {changes:?}"
+                );
             }
         }
         // Too small to measure: nothing changes.

@@ -85,7 +85,8 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
     // Three noises at different scales: broad variation, mid detail and fine speckle.
     let broad = spec(K::Fbm, s(0), &[("scale", 2.0), ("octaves", 5.0)]);
     let clouds = spec(K::Clouds, s(1), &[("scale", 2.0)]);
-    let fine = spec(K::Value, s(2), &[("scale", 32.0), ("octaves", 3.0)]);
+    // Fine detail: a noise whose spectrum `adapt_to_photo` fits to the photo's own.
+    let fine = spec(K::Spectrum, s(2), &[]);
     let mid = spec(K::Fbm, s(5), &[("scale", 8.0), ("octaves", 4.0)]);
     let cells = |n: f32| spec(K::Worley, s(6), &[("cells", n)]);
     let mut out = match class {
