@@ -174,15 +174,20 @@ mod tests {
                 .expect("loss")
                 .0
         };
-        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        check_directions(&p, &grad, &mut f, 5);
+    }
+
+    /// Checks `grad` of `f` at `p` against central differences along ten random directions
+    /// (seeded by `seed`), skipping those where two step sizes disagree (a ReLU or |·| kink
+    /// lies in between); at least three must be checked.
+    fn check_directions(p: &[f64], grad: &[f64], f: &mut dyn FnMut(&[f64]) -> f64, seed: u64) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut checked = 0;
         for _ in 0..10 {
             let dir: Vec<f64> = (0..p.len()).map(|_| rng.random_range(-1.0..1.0)).collect();
             let at = |e: f64| -> Vec<f64> { p.iter().zip(&dir).map(|(a, d)| a + e * d).collect() };
-            let fd =
-                |e: f64, f: &mut dyn FnMut(&[f64]) -> f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
-            let (d1, d2) = (fd(1e-6, &mut f), fd(1e-7, &mut f));
-            // Two step sizes that disagree mean a ReLU or |·| kink lies in between: skip.
+            let mut fd = |e: f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
+            let (d1, d2) = (fd(1e-6), fd(1e-7));
             if (d1 - d2).abs() > 1e-6 * d1.abs().max(1e-9) {
                 continue;
             }
@@ -243,28 +248,6 @@ mod tests {
             }
             v
         };
-        let mut rng = ChaCha8Rng::seed_from_u64(6);
-        let mut checked = 0;
-        for _ in 0..10 {
-            let dir: Vec<f64> = (0..p.len()).map(|_| rng.random_range(-1.0..1.0)).collect();
-            let at = |e: f64| -> Vec<f64> { p.iter().zip(&dir).map(|(a, d)| a + e * d).collect() };
-            let fd =
-                |e: f64, f: &mut dyn FnMut(&[f64]) -> f64| (f(&at(e)) - f(&at(-e))) / (2.0 * e);
-            let (d1, d2) = (fd(1e-6, &mut f), fd(1e-7, &mut f));
-            if (d1 - d2).abs() > 1e-6 * d1.abs().max(1e-9) {
-                continue;
-            }
-            let an: f64 = grad.iter().zip(&dir).map(|(g, d)| g * d).sum();
-            let rel = (an - d1).abs() / an.abs().max(d1.abs());
-            assert!(
-                rel < 1e-5,
-                "directional derivative {d1} vs analytic {an} (rel {rel})"
-            );
-            checked += 1;
-        }
-        assert!(
-            checked >= 3,
-            "only {checked} of 10 directions were free of kinks"
-        );
+        check_directions(&p, &grad, &mut f, 6);
     }
 }

@@ -360,7 +360,14 @@ pub async fn submit(
         Err(_) => "refused",
     });
     let (accepted, replayed) = outcome?;
-    let mut response = (StatusCode::ACCEPTED, Json(&accepted)).into_response();
+    tracing::info!(capture = %accepted.id, replayed, "capture accepted");
+    Ok(accepted_response(&accepted, replayed))
+}
+
+/// The 202 of an accepted job (capture or edit): the body, `Location`, and the replay header
+/// when an idempotency key returned an earlier job.
+pub(crate) fn accepted_response(accepted: &Accepted, replayed: bool) -> Response {
+    let mut response = (StatusCode::ACCEPTED, Json(accepted)).into_response();
     let h = response.headers_mut();
     if let Ok(v) = HeaderValue::from_str(&accepted.url) {
         h.insert(header::LOCATION, v);
@@ -368,8 +375,7 @@ pub async fn submit(
     if replayed {
         h.insert(REPLAYED_HEADER, HeaderValue::from_static("true"));
     }
-    tracing::info!(capture = %accepted.id, replayed, "capture accepted");
-    Ok(response)
+    response
 }
 
 async fn submit_inner(

@@ -12,12 +12,11 @@
 
 use std::collections::BTreeMap;
 
-use axum::Json;
 use axum::body::Bytes;
 use axum::extract::multipart::Multipart;
 use axum::extract::{FromRequest, Path, Request, State};
-use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
-use axum::response::{IntoResponse, Response};
+use axum::http::{HeaderMap, StatusCode, header};
+use axum::response::Response;
 use swatch_core::Material;
 use swatch_core::guide::{Guide, GuideMap};
 use swatch_core::image_io::ImageIoError;
@@ -33,7 +32,7 @@ use crate::domain::pattern_edits::{self, EditedPatterns, EditsError};
 use crate::domain::{EditOptions, EditOptionsError};
 use crate::problem::Problem;
 use crate::routes::captures::post::{
-    Accepted, REPLAYED_HEADER, SubmitError, check_photo, idempotency_key, image_problem,
+    Accepted, SubmitError, accepted_response, check_photo, idempotency_key, image_problem,
     is_multipart,
 };
 use crate::routes::captures::{SignedCaptureLinks, capture_url};
@@ -417,16 +416,8 @@ pub async fn submit(
         Err(_) => "refused",
     });
     let (accepted, replayed) = outcome?;
-    let mut response = (StatusCode::ACCEPTED, Json(&accepted)).into_response();
-    let h = response.headers_mut();
-    if let Ok(v) = HeaderValue::from_str(&accepted.url) {
-        h.insert(header::LOCATION, v);
-    }
-    if replayed {
-        h.insert(REPLAYED_HEADER, HeaderValue::from_static("true"));
-    }
     tracing::info!(job = %accepted.id, replayed, "edit accepted");
-    Ok(response)
+    Ok(accepted_response(&accepted, replayed))
 }
 
 async fn submit_inner(
