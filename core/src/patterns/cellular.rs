@@ -21,6 +21,8 @@ pub(crate) struct Nearest {
     pub f2: f64,
     /// Hash of the nearest point's (wrapped) cell.
     pub id: u64,
+    /// The query minus the nearest point, in cell units (x then y).
+    pub offset: (f64, f64),
 }
 
 impl Cells {
@@ -46,6 +48,7 @@ impl Cells {
             f1: f64::INFINITY,
             f2: f64::INFINITY,
             id: 0,
+            offset: (0.0, 0.0),
         };
         let (mut d1, mut d2) = (f64::INFINITY, f64::INFINITY);
         // Visit the centre cell first, then rings outwards, so pruning bites early.
@@ -70,6 +73,7 @@ impl Cells {
                         d2 = d1;
                         d1 = d;
                         best.id = next(h2);
+                        best.offset = (qx - px, qy - py);
                     } else if d < d2 {
                         d2 = d;
                     }

@@ -8,6 +8,7 @@ use rayon::prelude::*;
 use super::bricks::Bricks;
 use super::cellular::{Voronoi, Worley};
 use super::error::PatternError;
+use super::flakes::Flakes;
 use super::hash::{derive_seed, smoothstep, to_unit};
 use super::image_input::{ImageInputs, hex, resample};
 use super::noise::{Basis, Fbm};
@@ -183,6 +184,7 @@ enum Sampler {
     Grunge(Grunge),
     Clouds(Clouds),
     Spectral(Spectral),
+    Flakes(Flakes),
 }
 
 impl Sampler {
@@ -203,6 +205,7 @@ impl Sampler {
             PatternKind::Grunge => Sampler::Grunge(Grunge::new(&p, seed)),
             PatternKind::Clouds => Sampler::Clouds(Clouds::new(&p, seed)),
             PatternKind::Spectrum => Sampler::Spectral(Spectral::new(&p, seed)),
+            PatternKind::Flakes => Sampler::Flakes(Flakes::new(&p, seed)),
         })
     }
 
@@ -219,6 +222,7 @@ impl Sampler {
             Sampler::Grunge(s) => s.eval(x, y),
             Sampler::Clouds(s) => s.eval(x, y),
             Sampler::Spectral(s) => s.eval(x, y),
+            Sampler::Flakes(s) => s.eval(x, y),
         }
     }
 
@@ -461,7 +465,7 @@ mod tests {
                 | PatternKind::Clouds => 0.005,
                 PatternKind::Voronoi | PatternKind::Grunge | PatternKind::Scratches => 0.015,
                 PatternKind::Bricks | PatternKind::Wood | PatternKind::Weave => 0.03,
-                PatternKind::Fibres | PatternKind::Spectrum => 0.07,
+                PatternKind::Fibres | PatternKind::Spectrum | PatternKind::Flakes => 0.07,
             };
             let mad = mean_abs_diff(&map(kind, r), &down2(&map(kind, 2 * r), 2 * r));
             assert!(mad < bound, "{kind:?}: mean abs diff {mad} ≥ {bound}");

@@ -47,6 +47,7 @@ mod cellular;
 mod classes;
 mod edit;
 mod error;
+mod flakes;
 mod generate;
 mod hash;
 mod image_input;

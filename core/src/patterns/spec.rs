@@ -47,11 +47,13 @@ pub enum PatternKind {
     Clouds,
     /// Spectrum-shaped noise: gradient-noise bands weighted to follow a radial spectrum.
     Spectrum,
+    /// Flakes: a fine mosaic of small tilted facets (metal flakes, glitter, sparkle).
+    Flakes,
 }
 
 impl PatternKind {
     /// Every kind, in code order.
-    pub const ALL: [PatternKind; 12] = [
+    pub const ALL: [PatternKind; 13] = [
         PatternKind::Value,
         PatternKind::Fbm,
         PatternKind::Worley,
@@ -64,6 +66,7 @@ impl PatternKind {
         PatternKind::Grunge,
         PatternKind::Clouds,
         PatternKind::Spectrum,
+        PatternKind::Flakes,
     ];
 
     /// The name used on the command line and in the API.
@@ -81,6 +84,7 @@ impl PatternKind {
             PatternKind::Grunge => "grunge",
             PatternKind::Clouds => "clouds",
             PatternKind::Spectrum => "spectrum",
+            PatternKind::Flakes => "flakes",
         }
     }
 
@@ -114,6 +118,7 @@ impl PatternKind {
             PatternKind::Grunge => GRUNGE_PARAMS,
             PatternKind::Clouds => CLOUDS_PARAMS,
             PatternKind::Spectrum => SPECTRUM_PARAMS,
+            PatternKind::Flakes => FLAKES_PARAMS,
         }
     }
 
@@ -148,6 +153,10 @@ impl PatternKind {
             PatternKind::Spectrum => {
                 "noise shaped to a radial spectrum: gradient-noise bands of 2 to 128 cells, \
                  half an octave apart, each with its weight (fitted to a photo's own spectrum)"
+            }
+            PatternKind::Flakes => {
+                "flakes: a fine mosaic of small tilted facets, each with its own slope and level \
+                 (metal flakes, glitter, galvanised sparkle)"
             }
         }
     }
@@ -555,6 +564,32 @@ const SPECTRUM_PARAMS: &[ParamDef] = &[
         "a128",
         "weight of the band with 128 cells across the tile",
         0.125,
+        0.0,
+        1.0,
+    ),
+];
+
+const FLAKES_PARAMS: &[ParamDef] = &[
+    int("cells", "flakes across the tile", 96.0, 8.0, 512.0),
+    real(
+        "jitter",
+        "how far flake sites stray from a regular grid",
+        1.0,
+        0.0,
+        1.0,
+    ),
+    real(
+        "tilt",
+        "largest slope of a flake's facet (0 = flat flakes)",
+        0.7,
+        0.0,
+        1.0,
+    ),
+    real("level", "random brightness of each flake", 0.3, 0.0, 1.0),
+    real(
+        "coverage",
+        "fraction of cells that are flakes; the rest stay flat at 0.5",
+        1.0,
         0.0,
         1.0,
     ),
