@@ -54,12 +54,22 @@ impl Bricks {
             return 0.0;
         }
         let level = 1.0 - self.variation * unit(hash3(c, r, self.seed, 0xb1c));
-        let rise = if self.bevel > 0.0 {
-            smoothstep(0.0, 1.0, (d - self.half_mortar) / self.bevel)
-        } else {
-            1.0
-        };
-        // Even a fresh bevel edge stands a little above the mortar, so the edge stays visible.
-        level * (0.15 + 0.85 * rise)
+        relief(d, self.half_mortar, self.bevel, level)
     }
+}
+
+/// The height of a laid tile at distance `d` from its nearest edge (any unit): 0 in the
+/// mortar (`d ≤ half_mortar`), rising over `bevel` to the tile's `level`. Shared by every
+/// tile layout so bricks, hexagons, herringbone and planks have the same profile.
+pub(crate) fn relief(d: f64, half_mortar: f64, bevel: f64, level: f64) -> f64 {
+    if d <= half_mortar {
+        return 0.0;
+    }
+    let rise = if bevel > 0.0 {
+        smoothstep(0.0, 1.0, (d - half_mortar) / bevel)
+    } else {
+        1.0
+    };
+    // Even a fresh bevel edge stands a little above the mortar, so the edge stays visible.
+    level * (0.15 + 0.85 * rise)
 }

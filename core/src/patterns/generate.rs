@@ -10,8 +10,12 @@ use super::cellular::{Voronoi, Worley};
 use super::error::PatternError;
 use super::flakes::Flakes;
 use super::hash::{derive_seed, smoothstep, to_unit};
+use super::herringbone::Herringbone;
+use super::hexagons::Hexagons;
 use super::image_input::{ImageInputs, hex, resample};
 use super::noise::{Basis, Fbm};
+use super::perforations::Perforations;
+use super::planks::Planks;
 use super::spec::{PatternKind, PatternSpec};
 use super::spectral::Spectral;
 use super::strokes::Strokes;
@@ -185,6 +189,10 @@ enum Sampler {
     Clouds(Clouds),
     Spectral(Spectral),
     Flakes(Flakes),
+    Hexagons(Hexagons),
+    Herringbone(Herringbone),
+    Planks(Planks),
+    Perforations(Perforations),
 }
 
 impl Sampler {
@@ -206,6 +214,10 @@ impl Sampler {
             PatternKind::Clouds => Sampler::Clouds(Clouds::new(&p, seed)),
             PatternKind::Spectrum => Sampler::Spectral(Spectral::new(&p, seed)),
             PatternKind::Flakes => Sampler::Flakes(Flakes::new(&p, seed)),
+            PatternKind::Hexagons => Sampler::Hexagons(Hexagons::new(&p, seed)),
+            PatternKind::Herringbone => Sampler::Herringbone(Herringbone::new(&p, seed)),
+            PatternKind::Planks => Sampler::Planks(Planks::new(&p, seed)),
+            PatternKind::Perforations => Sampler::Perforations(Perforations::new(&p, seed)),
         })
     }
 
@@ -223,6 +235,10 @@ impl Sampler {
             Sampler::Clouds(s) => s.eval(x, y),
             Sampler::Spectral(s) => s.eval(x, y),
             Sampler::Flakes(s) => s.eval(x, y),
+            Sampler::Hexagons(s) => s.eval(x, y),
+            Sampler::Herringbone(s) => s.eval(x, y),
+            Sampler::Planks(s) => s.eval(x, y),
+            Sampler::Perforations(s) => s.eval(x, y),
         }
     }
 
@@ -464,7 +480,13 @@ mod tests {
                 | PatternKind::Worley
                 | PatternKind::Clouds => 0.005,
                 PatternKind::Voronoi | PatternKind::Grunge | PatternKind::Scratches => 0.015,
-                PatternKind::Bricks | PatternKind::Wood | PatternKind::Weave => 0.03,
+                PatternKind::Bricks
+                | PatternKind::Wood
+                | PatternKind::Weave
+                | PatternKind::Hexagons
+                | PatternKind::Herringbone
+                | PatternKind::Planks
+                | PatternKind::Perforations => 0.03,
                 PatternKind::Fibres | PatternKind::Spectrum | PatternKind::Flakes => 0.07,
             };
             let mad = mean_abs_diff(&map(kind, r), &down2(&map(kind, 2 * r), 2 * r));

@@ -240,8 +240,11 @@ mod tests {
         specs.push(PatternSpec::Image {
             sha256: sha256(b"a user image"),
         });
-        let text = format_list(&specs);
-        assert_eq!(parse_list(&text).unwrap(), specs);
+        // A list holds at most MAX_PATTERNS items: round-trip the kinds in lists that fit.
+        for chunk in specs.chunks(super::super::MAX_PATTERNS) {
+            let text = format_list(chunk);
+            assert_eq!(parse_list(&text).unwrap(), chunk);
+        }
         for s in &specs {
             assert_eq!(parse_list(&format_spec(s)).unwrap(), vec![s.clone()]);
         }

@@ -49,11 +49,19 @@ pub enum PatternKind {
     Spectrum,
     /// Flakes: a fine mosaic of small tilted facets (metal flakes, glitter, sparkle).
     Flakes,
+    /// Hexagonal tiles with mortar, bevel and per-tile variation.
+    Hexagons,
+    /// Herringbone: 2:1 bricks laid flat and upright in diagonal staircases.
+    Herringbone,
+    /// Planks and boards: long boards in rows with random end joints.
+    Planks,
+    /// Perforations: round holes on a square or staggered grid.
+    Perforations,
 }
 
 impl PatternKind {
     /// Every kind, in code order.
-    pub const ALL: [PatternKind; 13] = [
+    pub const ALL: [PatternKind; 17] = [
         PatternKind::Value,
         PatternKind::Fbm,
         PatternKind::Worley,
@@ -67,6 +75,10 @@ impl PatternKind {
         PatternKind::Clouds,
         PatternKind::Spectrum,
         PatternKind::Flakes,
+        PatternKind::Hexagons,
+        PatternKind::Herringbone,
+        PatternKind::Planks,
+        PatternKind::Perforations,
     ];
 
     /// The name used on the command line and in the API.
@@ -85,6 +97,10 @@ impl PatternKind {
             PatternKind::Clouds => "clouds",
             PatternKind::Spectrum => "spectrum",
             PatternKind::Flakes => "flakes",
+            PatternKind::Hexagons => "hexagons",
+            PatternKind::Herringbone => "herringbone",
+            PatternKind::Planks => "planks",
+            PatternKind::Perforations => "perforations",
         }
     }
 
@@ -119,6 +135,10 @@ impl PatternKind {
             PatternKind::Clouds => CLOUDS_PARAMS,
             PatternKind::Spectrum => SPECTRUM_PARAMS,
             PatternKind::Flakes => FLAKES_PARAMS,
+            PatternKind::Hexagons => HEXAGONS_PARAMS,
+            PatternKind::Herringbone => HERRINGBONE_PARAMS,
+            PatternKind::Planks => PLANKS_PARAMS,
+            PatternKind::Perforations => PERFORATIONS_PARAMS,
         }
     }
 
@@ -158,6 +178,18 @@ impl PatternKind {
                 "flakes: a fine mosaic of small tilted facets, each with its own slope and level \
                  (metal flakes, glitter, galvanised sparkle)"
             }
+            PatternKind::Hexagons => {
+                "hexagonal tiles in offset rows, with mortar, bevel and per-tile variation"
+            }
+            PatternKind::Herringbone => {
+                "herringbone: 2:1 bricks laid flat and upright in diagonal staircases"
+            }
+            PatternKind::Planks => {
+                "planks and boards: long boards in rows, end joints at random along each row"
+            }
+            PatternKind::Perforations => {
+                "perforated sheet: round holes on a square or staggered grid"
+            }
         }
     }
 
@@ -170,6 +202,7 @@ impl PatternKind {
                 | PatternKind::Worley
                 | PatternKind::Clouds
                 | PatternKind::Spectrum
+                | PatternKind::Flakes
         )
     }
 }
@@ -590,6 +623,119 @@ const FLAKES_PARAMS: &[ParamDef] = &[
         "coverage",
         "fraction of cells that are flakes; the rest stay flat at 0.5",
         1.0,
+        0.0,
+        1.0,
+    ),
+];
+
+const MORTAR: ParamDef = real(
+    "mortar",
+    "mortar width, as a fraction of the tile's short side",
+    0.08,
+    0.0,
+    0.45,
+);
+const BEVEL: ParamDef = real(
+    "bevel",
+    "width of the rounded tile edge, as a fraction of the tile's short side",
+    0.1,
+    0.0,
+    0.5,
+);
+const VARIATION: ParamDef = real(
+    "variation",
+    "random brightness variation between tiles",
+    0.3,
+    0.0,
+    1.0,
+);
+
+const HEXAGONS_PARAMS: &[ParamDef] = &[
+    int(
+        "cells",
+        "hexagons across the tile (rows follow, even and near regular)",
+        8.0,
+        2.0,
+        64.0,
+    ),
+    MORTAR,
+    BEVEL,
+    VARIATION,
+];
+
+const HERRINGBONE_PARAMS: &[ParamDef] = &[
+    int(
+        "repeats",
+        "pattern repeats across the tile (each four brick widths)",
+        3.0,
+        1.0,
+        16.0,
+    ),
+    MORTAR,
+    BEVEL,
+    VARIATION,
+];
+
+const PLANKS_PARAMS: &[ParamDef] = &[
+    int("rows", "rows of boards across the tile", 6.0, 1.0, 64.0),
+    int("boards", "boards per row across the tile", 2.0, 1.0, 16.0),
+    real(
+        "gap",
+        "gap between boards, as a fraction of the board width",
+        0.04,
+        0.0,
+        0.45,
+    ),
+    real(
+        "bevel",
+        "width of the rounded board edge, as a fraction of the board width",
+        0.05,
+        0.0,
+        0.5,
+    ),
+    real(
+        "variation",
+        "random brightness variation between boards",
+        0.4,
+        0.0,
+        1.0,
+    ),
+    real(
+        "stagger",
+        "how far each row's joints shift at random, in boards (0 = aligned)",
+        1.0,
+        0.0,
+        1.0,
+    ),
+    int(
+        "vertical",
+        "0 = rows run horizontally, 1 = vertically",
+        0.0,
+        0.0,
+        1.0,
+    ),
+];
+
+const PERFORATIONS_PARAMS: &[ParamDef] = &[
+    int("cells", "holes across the tile", 16.0, 2.0, 128.0),
+    real(
+        "radius",
+        "hole radius, as a fraction of the hole spacing",
+        0.3,
+        0.05,
+        0.49,
+    ),
+    int(
+        "stagger",
+        "0 = square grid, 1 = every other row shifted by half (rows rounded up to even)",
+        1.0,
+        0.0,
+        1.0,
+    ),
+    real(
+        "softness",
+        "width of the hole edge, as a fraction of the radius",
+        0.2,
         0.0,
         1.0,
     ),
