@@ -9,7 +9,7 @@ use super::spec::{ParamDef, PatternKind};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Role {
-    /// A generic noise (value, fbm, worley, clouds, spectrum).
+    /// A generic noise (value, fbm, worley, clouds, spectrum, flakes).
     Noise,
     /// A structured pattern (bricks, wood, weave, ...).
     Pattern,
@@ -61,6 +61,6 @@ mod tests {
             assert_eq!(info.params.len(), k.params().len());
             assert!(!info.description.is_empty());
         }
-        assert_eq!(c.iter().filter(|i| i.role == Role::Noise).count(), 5);
+        assert_eq!(c.iter().filter(|i| i.role == Role::Noise).count(), 6);
     }
 }
