@@ -19,6 +19,7 @@ use super::planks::Planks;
 use super::spec::{PatternKind, PatternSpec};
 use super::spectral::Spectral;
 use super::strokes::Strokes;
+use super::treadplate::Treadplate;
 use super::weave::Weave;
 use super::wood::Wood;
 use crate::Tensor;
@@ -193,6 +194,7 @@ enum Sampler {
     Herringbone(Herringbone),
     Planks(Planks),
     Perforations(Perforations),
+    Treadplate(Treadplate),
 }
 
 impl Sampler {
@@ -218,6 +220,7 @@ impl Sampler {
             PatternKind::Herringbone => Sampler::Herringbone(Herringbone::new(&p, seed)),
             PatternKind::Planks => Sampler::Planks(Planks::new(&p, seed)),
             PatternKind::Perforations => Sampler::Perforations(Perforations::new(&p, seed)),
+            PatternKind::Treadplate => Sampler::Treadplate(Treadplate::new(&p, seed)),
         })
     }
 
@@ -239,6 +242,7 @@ impl Sampler {
             Sampler::Herringbone(s) => s.eval(x, y),
             Sampler::Planks(s) => s.eval(x, y),
             Sampler::Perforations(s) => s.eval(x, y),
+            Sampler::Treadplate(s) => s.eval(x, y),
         }
     }
 
@@ -486,7 +490,8 @@ mod tests {
                 | PatternKind::Hexagons
                 | PatternKind::Herringbone
                 | PatternKind::Planks
-                | PatternKind::Perforations => 0.03,
+                | PatternKind::Perforations
+                | PatternKind::Treadplate => 0.03,
                 PatternKind::Fibres | PatternKind::Spectrum | PatternKind::Flakes => 0.07,
             };
             let mad = mean_abs_diff(&map(kind, r), &down2(&map(kind, 2 * r), 2 * r));

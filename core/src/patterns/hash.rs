@@ -41,6 +41,13 @@ pub(crate) fn derive_seed(seed: u64, k: u64) -> u64 {
     )
 }
 
+/// Where a seed places a regular layout: a shift in [0, 1)² of its cell, so another seed moves
+/// the grid without changing it.
+pub(crate) fn seeded_shift(seed: u64, salt: u64) -> (f64, f64) {
+    let h = hash3(0, 0, seed, salt);
+    (unit(h), unit(next(h)))
+}
+
 /// `x` modulo the positive period `p`, in `0..p`.
 #[inline]
 pub(crate) fn wrap(x: i64, p: i64) -> i64 {

@@ -60,6 +60,7 @@ mod planks;
 mod spec;
 mod spectral;
 mod strokes;
+mod treadplate;
 mod weave;
 mod wood;
 

@@ -6,7 +6,7 @@
 //! shift wraps. The seed places the grid (a shift of up to one hole each way), as it places
 //! the other kinds' layouts.
 
-use super::hash::{hash3, next, smoothstep, unit, wrap};
+use super::hash::{seeded_shift, smoothstep, wrap};
 
 /// A prepared perforated sheet.
 #[derive(Clone, Debug)]
@@ -32,10 +32,7 @@ impl Perforations {
             radius: p[1],
             soft: p[3] * p[1],
             stagger,
-            shift: {
-                let h = hash3(0, 0, seed, 0x9e7);
-                (unit(h), unit(next(h)))
-            },
+            shift: seeded_shift(seed, 0x9e7),
         }
     }
 

@@ -57,11 +57,13 @@ pub enum PatternKind {
     Planks,
     /// Perforations: round holes on a square or staggered grid.
     Perforations,
+    /// Tread plate: raised lozenges, each turned a right angle from its neighbours.
+    Treadplate,
 }
 
 impl PatternKind {
     /// Every kind, in code order.
-    pub const ALL: [PatternKind; 17] = [
+    pub const ALL: [PatternKind; 18] = [
         PatternKind::Value,
         PatternKind::Fbm,
         PatternKind::Worley,
@@ -79,6 +81,7 @@ impl PatternKind {
         PatternKind::Herringbone,
         PatternKind::Planks,
         PatternKind::Perforations,
+        PatternKind::Treadplate,
     ];
 
     /// The name used on the command line and in the API.
@@ -101,6 +104,7 @@ impl PatternKind {
             PatternKind::Herringbone => "herringbone",
             PatternKind::Planks => "planks",
             PatternKind::Perforations => "perforations",
+            PatternKind::Treadplate => "treadplate",
         }
     }
 
@@ -139,6 +143,7 @@ impl PatternKind {
             PatternKind::Herringbone => HERRINGBONE_PARAMS,
             PatternKind::Planks => PLANKS_PARAMS,
             PatternKind::Perforations => PERFORATIONS_PARAMS,
+            PatternKind::Treadplate => TREADPLATE_PARAMS,
         }
     }
 
@@ -189,6 +194,10 @@ impl PatternKind {
             }
             PatternKind::Perforations => {
                 "perforated sheet: round holes on a square or staggered grid"
+            }
+            PatternKind::Treadplate => {
+                "tread (diamond) plate: raised lozenges on a grid, each turned a right angle \
+                 from its neighbours"
             }
         }
     }
@@ -736,6 +745,37 @@ const PERFORATIONS_PARAMS: &[ParamDef] = &[
         "softness",
         "width of the hole edge, as a fraction of the radius",
         0.2,
+        0.0,
+        1.0,
+    ),
+];
+
+const TREADPLATE_PARAMS: &[ParamDef] = &[
+    int(
+        "cells",
+        "lozenges across the tile (rounded up to even so the turns wrap)",
+        8.0,
+        2.0,
+        64.0,
+    ),
+    real(
+        "length",
+        "lozenge length, as a fraction of the cell diagonal",
+        0.8,
+        0.2,
+        1.0,
+    ),
+    real(
+        "width",
+        "lozenge width, as a fraction of the cell diagonal",
+        0.18,
+        0.05,
+        0.5,
+    ),
+    real(
+        "softness",
+        "rounded shoulder, as a fraction of the lozenge's half-width (0 = sharp)",
+        0.5,
         0.0,
         1.0,
     ),
