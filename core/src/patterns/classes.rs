@@ -14,7 +14,7 @@ pub enum MaterialClass {
     Wood,
     /// Leather: cellular grain and stains.
     Leather,
-    /// Stone: crystals and stains.
+    /// Stone: speckle (flakes) and stains.
     Stone,
     /// Metal: scratches and grunge.
     Metal,
@@ -88,11 +88,10 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
     // Fine detail: a noise whose spectrum `adapt_to_photo` fits to the photo's own.
     let fine = spec(K::Spectrum, s(2), &[]);
     let mid = spec(K::Fbm, s(5), &[("scale", 8.0), ("octaves", 4.0)]);
-    let cells = |n: f32| spec(K::Worley, s(6), &[("cells", n)]);
     let mut out = match class {
         MaterialClass::Wood => vec![broad, clouds, fine],
         MaterialClass::Leather => vec![broad, mid, fine],
-        MaterialClass::Stone => vec![broad, clouds, cells(6.0)],
+        MaterialClass::Stone => vec![broad, clouds, fine],
         MaterialClass::Metal => vec![broad, clouds, fine],
         MaterialClass::Tiles => vec![broad, mid, fine],
         MaterialClass::Fabric => vec![broad, clouds, fine],
@@ -125,7 +124,7 @@ pub fn class_defaults(class: MaterialClass, seed: u64) -> Vec<PatternSpec> {
             ),
         ],
         MaterialClass::Stone => vec![
-            spec(K::Voronoi, a, &[("cells", 12.0), ("jitter", 1.0)]),
+            spec(K::Flakes, a, &[]),
             spec(
                 K::Grunge,
                 b,
@@ -207,7 +206,7 @@ mod tests {
                 validate(*kind, params).unwrap();
                 assert_eq!(
                     kind.is_noise(),
-                    i < 3 || (*kind == PatternKind::Worley),
+                    i < 3 || matches!(kind, PatternKind::Worley | PatternKind::Flakes),
                     "{c:?} {i}"
                 );
             }
