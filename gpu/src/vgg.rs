@@ -14,7 +14,9 @@
 //! runs on any adapter with memory enough.
 
 use swatch_core::Tensor;
-use swatch_optim::loss::{L1_WEIGHT, LossEval, MAX_SIDE, MIN_SIDE, TD_WEIGHT, THUMB_SIDE};
+use swatch_optim::loss::{
+    L1_WEIGHT, LossEval, MAX_SIDE, MIN_SIDE, TD_WEIGHT, THUMB_SIDE, tap_weights,
+};
 use swatch_optim::{Preprocess, Vgg, VggArch};
 
 use crate::context::Plan;
@@ -124,7 +126,8 @@ impl GpuVgg {
         self.preprocess
     }
 
-    /// The factor every Gram matrix is multiplied by.
+    /// The weights' Gram scale; tap t's Gram is multiplied by it times the loss's tap weight
+    /// (`swatch_optim::loss::tap_weights`).
     pub fn gram_scale(&self) -> f32 {
         self.gram_scale
     }
@@ -259,7 +262,10 @@ impl VggPass {
         let partials = ctx.zeros(partials_len)?;
         let sym = ctx.zeros(gram_c.iter().map(|c| c * c).max().unwrap_or(1))?;
         let precision = vgg.options.precision;
-        let scale = vgg.gram_scale;
+        // The loss's per-tap weights ride on the Gram scale, as on the CPU (loss::tap_weights).
+        let weights = tap_weights(&gram_c.map(|c| c * c));
+        let scales: [f32; TAPS] =
+            std::array::from_fn(|t| (f64::from(vgg.gram_scale) * weights[t]) as f32);
 
         let mut forward = Plan::new();
         preprocess::forward(ctx, &mut forward, vgg.preprocess, &image, &input)?;
@@ -276,7 +282,7 @@ impl VggPass {
                         ctx,
                         &mut forward,
                         &fmaps[i],
-                        scale,
+                        scales[t],
                         &partials,
                         &grams,
                         gram_at[t],
@@ -295,7 +301,7 @@ impl VggPass {
             ctx,
             &mut backward,
             &fmaps[last],
-            scale,
+            scales[TAPS - 1],
             &d_grams,
             gram_at[TAPS - 1],
             &sym,
@@ -323,7 +329,7 @@ impl VggPass {
                     ctx,
                     &mut backward,
                     &fmaps[i - 1],
-                    scale,
+                    scales[t],
                     &d_grams,
                     gram_at[t],
                     &sym,

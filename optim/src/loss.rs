@@ -1,9 +1,13 @@
 //! The capture loss: `L = 1.0 · TD + 0.1 · L1₃₂`.
 //!
 //! - TD, the texture descriptor distance: both images go through the frozen [`Vgg`]; at each
-//!   of its five pooling taps the Gram matrix `G = s · F Fᵀ / (h·w)` is formed (s the weights'
-//!   Gram scale); TD is the mean of `|G(I) − G(target)|` over the entries of all five Grams
-//!   together. `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
+//!   of its five pooling taps the Gram matrix `G = s·w_t · F Fᵀ / (h·w)` is formed (s the
+//!   weights' Gram scale, w_t the tap's weight from [`tap_weights`]); TD is the mean of
+//!   `|G(I) − G(target)|` over the entries of all five Grams together.
+//!   `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
+//! - The paper's TD has every w_t = 1, so the two deepest taps (512² entries each) hold 86% of
+//!   the entries and the first (64²) under 1%: fine texture barely counts and fits stay smooth
+//!   (issue 11). [`TAP_BALANCE`] moves part of the way towards every tap counting alike.
 //! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
 //!
 //! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
@@ -24,6 +28,22 @@ pub const TD_WEIGHT: f64 = 1.0;
 pub const L1_WEIGHT: f64 = 0.1;
 /// Side of the thumbnails compared by the L1 term.
 pub const THUMB_SIDE: usize = 32;
+/// How far the taps' weights move from the paper's (0: every entry alike, so deep taps
+/// dominate) towards every tap's mean counting alike (1); see [`tap_weights`].
+pub const TAP_BALANCE: f64 = 0.5;
+
+/// Each tap's Gram weight, from the taps' entry counts: `w_t = (N / (T·N_t))^TAP_BALANCE`, with
+/// N_t the entries of tap t, N their sum and T the tap count. Scaling a tap's Gram by w_t
+/// weights its entries' part of the mean by w_t, so engines apply it as a per-tap Gram scale.
+pub fn tap_weights(entries: &[usize]) -> Vec<f64> {
+    let n: usize = entries.iter().sum();
+    let t = entries.len() as f64;
+    entries
+        .iter()
+        .map(|&e| (n as f64 / (t * e.max(1) as f64)).powf(TAP_BALANCE))
+        .collect()
+}
+
 /// Smallest image side accepted: five 2×2 poolings need 32 pixels.
 pub const MIN_SIDE: usize = 32;
 /// Largest image side accepted (bounds memory: activations grow with the pixel count).
@@ -73,6 +93,8 @@ pub struct LossEval<T> {
 #[derive(Debug)]
 pub struct GramLoss<T> {
     vgg: Arc<Vgg<T>>,
+    /// Gram scale times the tap's weight, per tap.
+    tap_scales: Vec<T>,
     target_grams: Vec<Vec<T>>,
     target_thumb: Tensor<T>,
     td_weight: f64,
@@ -112,6 +134,7 @@ impl<T: Real> GramLoss<T> {
         check_image(target)?;
         let mut me = Self {
             vgg: vgg.into(),
+            tap_scales: Vec::new(),
             target_grams: Vec::new(),
             target_thumb: resize::forward(target, THUMB_SIDE),
             td_weight: TD_WEIGHT,
@@ -121,6 +144,14 @@ impl<T: Real> GramLoss<T> {
             timings: Vec::new(),
         };
         me.features(target);
+        let entries: Vec<usize> = (0..me.ws.tap_count())
+            .map(|i| me.ws.tap(i).1.0.pow(2))
+            .collect();
+        let scale = me.vgg.gram_scale();
+        me.tap_scales = tap_weights(&entries)
+            .into_iter()
+            .map(|w| T::c(scale * w))
+            .collect();
         me.target_grams = me.grams();
         Ok(me)
     }
@@ -155,13 +186,12 @@ impl<T: Real> GramLoss<T> {
 
     /// The five Grams of the last forward pass, computed in parallel.
     fn grams(&self) -> Vec<Vec<T>> {
-        let scale = T::c(self.vgg.gram_scale());
         (0..self.ws.tap_count())
             .into_par_iter()
             .map(|i| {
                 let (f, (c, h, w)) = self.ws.tap(i);
                 let mut g = vec![T::zero(); c * c];
-                gram::forward(f, c, h * w, scale, &mut g);
+                gram::forward(f, c, h * w, self.tap_scales[i], &mut g);
                 g
             })
             .collect()
@@ -232,13 +262,13 @@ impl<T: Real> GramLoss<T> {
             })
             .collect();
         let gram_fwd = t0.elapsed().as_secs_f64();
-        let scale = T::c(self.vgg.gram_scale());
         let mut gram_bwd = 0.0;
         let vgg = Arc::clone(&self.vgg);
+        let scales = &self.tap_scales;
         let grad_pre = vgg.backward(&self.pre, &mut self.ws, |i, f, grad| {
             let t = Instant::now();
             let c = dgrams[i].len().isqrt();
-            gram::backward(f, c, f.len() / c.max(1), scale, &dgrams[i], grad, true);
+            gram::backward(f, c, f.len() / c.max(1), scales[i], &dgrams[i], grad, true);
             gram_bwd += t.elapsed().as_secs_f64();
         });
         let t1 = Instant::now();
@@ -286,6 +316,59 @@ mod tests {
     fn image(h: usize, w: usize, seed: u64) -> Tensor<f64> {
         let v: Vec<f64> = rand_vec(3 * h * w, seed, 0.5);
         Tensor::from_vec(3, h, w, v.iter().map(|x| 0.5 + x).collect())
+    }
+
+    #[test]
+    fn tap_weights_balance_taps_by_their_entry_counts() {
+        // VGG16's taps: 64², 128², 256², 512², 512² entries.
+        let e = [64 * 64, 128 * 128, 256 * 256, 512 * 512, 512 * 512];
+        let w = tap_weights(&e);
+        let n: f64 = e.iter().map(|&x| x as f64).sum();
+        for (wi, &ei) in w.iter().zip(&e) {
+            assert!((wi - (n / (5.0 * ei as f64)).sqrt()).abs() < 1e-12);
+        }
+        assert!(
+            (w[0] - 5.4594).abs() < 1e-3 && (w[4] - 0.6824).abs() < 1e-3,
+            "{w:?}"
+        );
+        // Equal taps keep the paper's weights.
+        assert_eq!(tap_weights(&[9, 9, 9]), vec![1.0; 3]);
+    }
+
+    #[test]
+    fn td_is_the_tap_weighted_mean_of_gram_differences() {
+        // An independent sum: each tap's |ΔG| (Grams at the weights' plain scale) times its
+        // weight, over all entries, against the loss's TD.
+        let vgg = Arc::new(Vgg::<f64>::random(VggArch::Vgg16, 3, [2, 4, 4, 4, 4]));
+        let (a, b) = (image(32, 32, 1), image(32, 32, 2));
+        let grams = |img: &Tensor<f64>| {
+            let mut pre = Tensor::zeros(0, 0, 0);
+            vgg.preprocess().apply(img, &mut pre);
+            let mut ws = VggWorkspace::new();
+            vgg.forward(&pre, &mut ws);
+            (0..ws.tap_count())
+                .map(|i| {
+                    let (f, (c, h, w)) = ws.tap(i);
+                    let mut g = vec![0.0; c * c];
+                    gram::forward(f, c, h * w, vgg.gram_scale(), &mut g);
+                    g
+                })
+                .collect::<Vec<_>>()
+        };
+        let (ga, gb) = (grams(&a), grams(&b));
+        let w = tap_weights(&ga.iter().map(Vec::len).collect::<Vec<_>>());
+        let n: usize = ga.iter().map(Vec::len).sum();
+        let want: f64 = ga
+            .iter()
+            .zip(&gb)
+            .zip(&w)
+            .map(|((x, y), wt)| wt * x.iter().zip(y).map(|(p, q)| (p - q).abs()).sum::<f64>())
+            .sum::<f64>()
+            / n as f64;
+        let mut loss = GramLoss::new(Arc::clone(&vgg), &b).unwrap();
+        let (_, td, _) = loss.value_only(&a).unwrap();
+        assert!((td - want).abs() <= 1e-12 * want.abs(), "{td} vs {want}");
+        assert!(w[0] > 1.0 && w[1] < 1.0, "{w:?}");
     }
 
     #[test]

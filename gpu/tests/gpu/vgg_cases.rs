@@ -427,18 +427,23 @@ fn cpu_vgg(vgg: &Vgg<f64>, img: &Tensor<f32>, dg: &[Vec<f64>]) -> (Vec<f64>, Vec
     vgg.preprocess().apply(&img, &mut pre);
     let mut ws = VggWorkspace::new();
     vgg.forward(&pre, &mut ws);
-    let s = vgg.gram_scale();
+    // Tap t's Gram carries the loss's tap weight, as GpuVgg's pass does.
+    let entries: Vec<usize> = (0..TAPS).map(|t| ws.tap(t).1.0.pow(2)).collect();
+    let scales: Vec<f64> = swatch_optim::loss::tap_weights(&entries)
+        .iter()
+        .map(|w| vgg.gram_scale() * w)
+        .collect();
     let mut grams = Vec::new();
-    for t in 0..TAPS {
+    for (t, &scale) in scales.iter().enumerate() {
         let (f, (c, h, w)) = ws.tap(t);
         let mut g = vec![0.0; c * c];
-        cpu_gram::forward(f, c, h * w, s, &mut g);
+        cpu_gram::forward(f, c, h * w, scale, &mut g);
         grams.extend(g);
     }
     let d_pre = vgg
         .backward(&pre, &mut ws, |t, f, grad| {
             let c = dg[t].len().isqrt();
-            cpu_gram::backward(f, c, f.len() / c, s, &dg[t], grad, true);
+            cpu_gram::backward(f, c, f.len() / c, scales[t], &dg[t], grad, true);
         })
         .clone();
     (grams, vgg.preprocess().backward(&d_pre).data)
