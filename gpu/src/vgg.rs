@@ -15,7 +15,7 @@
 
 use swatch_core::Tensor;
 use swatch_optim::loss::{
-    L1_WEIGHT, LossEval, MAX_SIDE, MIN_SIDE, TD_WEIGHT, THUMB_SIDE, tap_weights,
+    L1_WEIGHT, LossEval, MAX_SIDE, MIN_SIDE, TAP_BALANCE, TD_WEIGHT, THUMB_SIDE, tap_weights,
 };
 use swatch_optim::{Preprocess, Vgg, VggArch};
 
@@ -61,6 +61,8 @@ pub struct GpuVgg {
     arch: VggArch,
     preprocess: Preprocess,
     gram_scale: f32,
+    /// The loss's tap balance (`swatch_optim::loss::tap_weights`).
+    tap_balance: f64,
     convs: Vec<GpuConv3x3>,
     nodes: Vec<Node>,
     options: VggOptions,
@@ -110,10 +112,17 @@ impl GpuVgg {
             arch: vgg.arch(),
             preprocess: vgg.preprocess(),
             gram_scale: vgg.gram_scale() as f32,
+            tap_balance: TAP_BALANCE,
             convs,
             nodes,
             options,
         })
+    }
+
+    /// The same network with its taps weighted by `balance` (0 is the paper's TD).
+    pub fn with_tap_balance(mut self, balance: f64) -> Self {
+        self.tap_balance = balance;
+        self
     }
 
     /// The architecture.
@@ -263,7 +272,7 @@ impl VggPass {
         let sym = ctx.zeros(gram_c.iter().map(|c| c * c).max().unwrap_or(1))?;
         let precision = vgg.options.precision;
         // The loss's per-tap weights ride on the Gram scale, as on the CPU (loss::tap_weights).
-        let weights = tap_weights(&gram_c.map(|c| c * c));
+        let weights = tap_weights(&gram_c.map(|c| c * c), vgg.tap_balance);
         let scales: [f32; TAPS] =
             std::array::from_fn(|t| (f64::from(vgg.gram_scale) * weights[t]) as f32);
 

@@ -7,7 +7,7 @@
 //!   `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
 //! - The paper's TD has every w_t = 1, so the two deepest taps (512² entries each) hold 86% of
 //!   the entries and the first (64²) under 1%: fine texture barely counts and fits stay smooth
-//!   (issue 11). [`TAP_BALANCE`] moves part of the way towards every tap counting alike.
+//!   (issue 11). [`TAP_BALANCE`] can move part of the way towards every tap counting alike.
 //! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
 //!
 //! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
@@ -29,18 +29,28 @@ pub const L1_WEIGHT: f64 = 0.1;
 /// Side of the thumbnails compared by the L1 term.
 pub const THUMB_SIDE: usize = 32;
 /// How far the taps' weights move from the paper's (0: every entry alike, so deep taps
-/// dominate) towards every tap's mean counting alike (1); see [`tap_weights`].
-pub const TAP_BALANCE: f64 = 0.5;
+/// dominate) towards every tap's mean counting alike (1); see [`tap_weights`]. It stays at
+/// the paper's 0 for now. 0.5 fits photos better (metric.py at 256², 300 it.: granite_floor
+/// TD ×0.91 and psd ×0.66, bricks_red_2 ×0.84 and ×0.47), but an albedo guide's edit then
+/// moves the colour only 52–58% of the way instead of 95%: the photo term's shallow taps pull
+/// the colour back.
+pub const TAP_BALANCE: f64 = 0.0;
 
-/// Each tap's Gram weight, from the taps' entry counts: `w_t = (N / (T·N_t))^TAP_BALANCE`, with
+/// The balance measured better on photo fits, for tests and experiments (see [`TAP_BALANCE`]).
+pub const MEASURED_TAP_BALANCE: f64 = 0.5;
+
+/// The tap balance of guide terms: SPEC.md's λe is set for the paper's TD, so guides keep it.
+pub const GUIDE_TAP_BALANCE: f64 = 0.0;
+
+/// Each tap's Gram weight, from the taps' entry counts: `w_t = (N / (T·N_t))^balance`, with
 /// N_t the entries of tap t, N their sum and T the tap count. Scaling a tap's Gram by w_t
 /// weights its entries' part of the mean by w_t, so engines apply it as a per-tap Gram scale.
-pub fn tap_weights(entries: &[usize]) -> Vec<f64> {
+pub fn tap_weights(entries: &[usize], balance: f64) -> Vec<f64> {
     let n: usize = entries.iter().sum();
     let t = entries.len() as f64;
     entries
         .iter()
-        .map(|&e| (n as f64 / (t * e.max(1) as f64)).powf(TAP_BALANCE))
+        .map(|&e| (n as f64 / (t * e.max(1) as f64)).powf(balance))
         .collect()
 }
 
@@ -131,6 +141,15 @@ impl<T: Real> GramLoss<T> {
     /// Prepares the loss against `target` (3 × h × w in [0, 1]): runs it through the network
     /// once and keeps its Grams and 32×32 thumbnail.
     pub fn new(vgg: impl Into<Arc<Vgg<T>>>, target: &Tensor<T>) -> Result<Self, LossError> {
+        Self::with_balance(vgg, target, TAP_BALANCE)
+    }
+
+    /// The loss with the taps weighted by `balance` (see [`tap_weights`]; 0 is the paper's).
+    pub fn with_balance(
+        vgg: impl Into<Arc<Vgg<T>>>,
+        target: &Tensor<T>,
+        balance: f64,
+    ) -> Result<Self, LossError> {
         check_image(target)?;
         let mut me = Self {
             vgg: vgg.into(),
@@ -148,7 +167,7 @@ impl<T: Real> GramLoss<T> {
             .map(|i| me.ws.tap(i).1.0.pow(2))
             .collect();
         let scale = me.vgg.gram_scale();
-        me.tap_scales = tap_weights(&entries)
+        me.tap_scales = tap_weights(&entries, balance)
             .into_iter()
             .map(|w| T::c(scale * w))
             .collect();
@@ -322,7 +341,7 @@ mod tests {
     fn tap_weights_balance_taps_by_their_entry_counts() {
         // VGG16's taps: 64², 128², 256², 512², 512² entries.
         let e = [64 * 64, 128 * 128, 256 * 256, 512 * 512, 512 * 512];
-        let w = tap_weights(&e);
+        let w = tap_weights(&e, MEASURED_TAP_BALANCE);
         let n: f64 = e.iter().map(|&x| x as f64).sum();
         for (wi, &ei) in w.iter().zip(&e) {
             assert!((wi - (n / (5.0 * ei as f64)).sqrt()).abs() < 1e-12);
@@ -332,7 +351,8 @@ mod tests {
             "{w:?}"
         );
         // Equal taps keep the paper's weights.
-        assert_eq!(tap_weights(&[9, 9, 9]), vec![1.0; 3]);
+        assert_eq!(tap_weights(&[9, 9, 9], MEASURED_TAP_BALANCE), vec![1.0; 3]);
+        assert_eq!(tap_weights(&e, 0.0), vec![1.0; 5]);
     }
 
     #[test]
@@ -356,7 +376,10 @@ mod tests {
                 .collect::<Vec<_>>()
         };
         let (ga, gb) = (grams(&a), grams(&b));
-        let w = tap_weights(&ga.iter().map(Vec::len).collect::<Vec<_>>());
+        let w = tap_weights(
+            &ga.iter().map(Vec::len).collect::<Vec<_>>(),
+            MEASURED_TAP_BALANCE,
+        );
         let n: usize = ga.iter().map(Vec::len).sum();
         let want: f64 = ga
             .iter()
@@ -365,7 +388,7 @@ mod tests {
             .map(|((x, y), wt)| wt * x.iter().zip(y).map(|(p, q)| (p - q).abs()).sum::<f64>())
             .sum::<f64>()
             / n as f64;
-        let mut loss = GramLoss::new(Arc::clone(&vgg), &b).unwrap();
+        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, MEASURED_TAP_BALANCE).unwrap();
         let (_, td, _) = loss.value_only(&a).unwrap();
         assert!((td - want).abs() <= 1e-12 * want.abs(), "{td} vs {want}");
         assert!(w[0] > 1.0 && w[1] < 1.0, "{w:?}");

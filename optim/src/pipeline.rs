@@ -9,7 +9,7 @@ use swatch_core::prior::{self, Layout};
 use swatch_core::render::{self, RenderGrad};
 use swatch_core::{Architecture, Real, Tensor};
 
-use crate::loss::{GramLoss, LossError};
+use crate::loss::{GUIDE_TAP_BALANCE, GramLoss, LossError};
 use crate::vgg::Vgg;
 
 /// The loss terms of one evaluation.
@@ -48,7 +48,8 @@ pub struct GuideTerm<T> {
 impl<T: Real> GuideTerm<T> {
     /// Prepares the term of `guide` under `vgg`.
     pub fn new(vgg: Arc<Vgg<T>>, guide: &Guide) -> Result<Self, LossError> {
-        let loss = GramLoss::new(vgg, &guide.image.cast())?.with_weights(GUIDE_WEIGHT, 0.0);
+        let loss = GramLoss::with_balance(vgg, &guide.image.cast(), GUIDE_TAP_BALANCE)?
+            .with_weights(GUIDE_WEIGHT, 0.0);
         Ok(Self {
             map: guide.map,
             loss,

@@ -4,6 +4,7 @@
 
 use bytemuck::{Pod, Zeroable};
 use swatch_core::guide::{GUIDE_WEIGHT, Guide, GuideMap};
+use swatch_optim::loss::GUIDE_TAP_BALANCE;
 use swatch_optim::vgg::Vgg;
 
 use super::u32_of;
@@ -50,7 +51,7 @@ impl GpuGuide {
         let r = guide.image.h;
         let pixels = r * guide.image.w;
         super::need(d_maps, 5 * pixels, "map gradient")?;
-        let gpu_vgg = GpuVgg::new(ctx, vgg, options)?;
+        let gpu_vgg = GpuVgg::new(ctx, vgg, options)?.with_tap_balance(GUIDE_TAP_BALANCE);
         let loss = GpuLoss::new(ctx, gpu_vgg, &guide.image)?.with_weights(
             ctx,
             GUIDE_WEIGHT as f32,

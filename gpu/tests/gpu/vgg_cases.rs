@@ -429,10 +429,11 @@ fn cpu_vgg(vgg: &Vgg<f64>, img: &Tensor<f32>, dg: &[Vec<f64>]) -> (Vec<f64>, Vec
     vgg.forward(&pre, &mut ws);
     // Tap t's Gram carries the loss's tap weight, as GpuVgg's pass does.
     let entries: Vec<usize> = (0..TAPS).map(|t| ws.tap(t).1.0.pow(2)).collect();
-    let scales: Vec<f64> = swatch_optim::loss::tap_weights(&entries)
-        .iter()
-        .map(|w| vgg.gram_scale() * w)
-        .collect();
+    let scales: Vec<f64> =
+        swatch_optim::loss::tap_weights(&entries, swatch_optim::loss::MEASURED_TAP_BALANCE)
+            .iter()
+            .map(|w| vgg.gram_scale() * w)
+            .collect();
     let mut grams = Vec::new();
     for (t, &scale) in scales.iter().enumerate() {
         let (f, (c, h, w)) = ws.tap(t);
@@ -458,7 +459,9 @@ fn check_vgg(
     (h, w): (usize, usize),
     seed: u64,
 ) -> Result<VggPass, GpuError> {
-    let gv = GpuVgg::new(ctx, vgg, options)?;
+    // Unequal tap weights, so the per-tap Gram scales are checked too.
+    let gv =
+        GpuVgg::new(ctx, vgg, options)?.with_tap_balance(swatch_optim::loss::MEASURED_TAP_BALANCE);
     let pass = gv.pass(ctx, h, w)?;
     let img = image(h, w, seed);
     let chans = gv.tap_channels();
