@@ -41,14 +41,7 @@ pub fn measure(photo: &Tensor<f32>) -> Option<PhotoStructure> {
     if photo.c < 3 || h < 32 || w < 32 {
         return None;
     }
-    let lum: Vec<f64> = (0..h * w)
-        .map(|p| {
-            0.2126 * photo.data[p] as f64
-                + 0.7152 * photo.data[h * w + p] as f64
-                + 0.0722 * photo.data[2 * h * w + p] as f64
-        })
-        .collect();
-    let hp = high_pass(&lum, h, w, (h.min(w) / 16).max(2));
+    let (_, hp) = luminance_and_high_pass(photo);
     let (mut jxx, mut jyy, mut jxy) = (0.0, 0.0, 0.0);
     for y in 1..h - 1 {
         for x in 1..w - 1 {
@@ -166,6 +159,16 @@ pub fn adapt_to_photo(
 /// flash's highlight and fall-off leave it and the texture's contrast stays relative to the
 /// light it is seen under.
 fn detail(photo: &Tensor<f32>) -> Vec<f64> {
+    let (lum, hp) = luminance_and_high_pass(photo);
+    lum.iter()
+        .zip(&hp)
+        .map(|(l, d)| d / (l - d).max(0.02))
+        .collect()
+}
+
+/// The photo's Rec. 709 luminance and its high-pass (box radius R/16), which both the
+/// structure measurement and the detail fit work on.
+fn luminance_and_high_pass(photo: &Tensor<f32>) -> (Vec<f64>, Vec<f64>) {
     let (h, w) = (photo.h, photo.w);
     let lum: Vec<f64> = (0..h * w)
         .map(|p| {
@@ -175,10 +178,7 @@ fn detail(photo: &Tensor<f32>) -> Vec<f64> {
         })
         .collect();
     let hp = high_pass(&lum, h, w, (h.min(w) / 16).max(2));
-    lum.iter()
-        .zip(&hp)
-        .map(|(l, d)| d / (l - d).max(0.02))
-        .collect()
+    (lum, hp)
 }
 
 /// `x` minus its box blur of radius `r` (edges clamped): removes the flash fall-off.
