@@ -1087,6 +1087,51 @@ components:
           type: string
           pattern: '^[0-9a-fA-F]{64}$'
 
+    RaceRecord:
+      type: object
+      required: [plan, winner, entries, losers_work]
+      properties:
+        plan:
+          type: object
+          required: [rounds]
+          properties:
+            rounds:
+              type: array
+              description: Iterations every surviving candidate ran in each round; the better half (rounded up) went on after each.
+              items:
+                type: integer
+                minimum: 1
+        winner:
+          type: integer
+          minimum: 0
+          description: Index of the winner in `entries`.
+        entries:
+          type: array
+          items:
+            type: object
+            required: [name, patterns, notes, scores]
+            properties:
+              name:
+                type: string
+                description: '`class`, `detail` or `structure:KIND`.'
+              patterns:
+                type: string
+                description: The candidate's inputs in `--patterns` syntax.
+              notes:
+                type: array
+                items:
+                  type: string
+                description: What was fitted to the photo.
+              scores:
+                type: array
+                description: Mean loss over the last iterations of each round it ran (lower is better); null where not finite.
+                items:
+                  type: [number, 'null']
+        losers_work:
+          type: integer
+          minimum: 0
+          description: Iterations the losers ran, taken off the winner's own (beyond the start choice's usual share).
+
     CaptureOptions:
       type: object
       additionalProperties: false
@@ -1094,7 +1139,17 @@ components:
         class:
           $ref: '#/components/schemas/MaterialClass'
         patterns:
-          description: Explicit patterns, as a list or in `--patterns` syntax; without them, the class defaults fitted to the photo (grain direction, brick courses and joints).
+          description: >-
+            How the inputs are chosen. `"auto"` (the default, also when null or absent) proposes
+            candidate sets from the photo (the class defaults fitted to it, a detail set of
+            spectrum-fitted noises and flakes, and up to two structures whose autocorrelation
+            matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or
+            tread plate), races them with successive halving inside the iteration budget and
+            continues the winner (captures under 150 iterations take the class defaults);
+            `metadata.race` records the candidates, their scores and the winner. `"class"`
+            takes the class defaults fitted to the photo (grain direction, brick courses and
+            joints, the spectrum noise) without a race. Anything else is an explicit list, as
+            pattern objects or in `--patterns` syntax.
           oneOf:
             - type: string
               maxLength: 16384
@@ -1256,6 +1311,16 @@ components:
         metadata:
           type: object
           description: What was recorded with it (class, options...); the loss history is at `links.history`, the edit under `edit`.
+          properties:
+            patterns_choice:
+              type: string
+              enum: [auto, class, explicit]
+              description: How the capture chose its inputs (absent for imports).
+            race:
+              description: The race among candidate input sets of an `auto` capture; null or absent without one.
+              oneOf:
+                - type: 'null'
+                - $ref: '#/components/schemas/RaceRecord'
         created_at:
           type: string
           format: date-time

@@ -132,7 +132,7 @@ fn main() {
                 edits: vec![edit.clone()],
                 iterations: iters,
             };
-            let prepared = edit::prepare(
+            let mut prepared = edit::prepare(
                 &material,
                 PhotoSource::Bytes(&photo),
                 &spec,
@@ -146,7 +146,7 @@ fn main() {
                 ..EngineChoice::default()
             };
             let out = capture::run(
-                &prepared,
+                &mut prepared,
                 vgg.clone(),
                 &maker,
                 None,

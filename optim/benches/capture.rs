@@ -18,7 +18,9 @@ use std::sync::Arc;
 
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::{MapSet, synthesize};
-use swatch_core::patterns::{ImageInputs, MaterialClass, class_defaults, generate_inputs};
+use swatch_core::patterns::{
+    ImageInputs, MaterialClass, PatternChoice, class_defaults, generate_inputs,
+};
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Architecture, Tensor, export};
 use swatch_optim::capture::{CaptureSpec, Control, PhotoSource, Progress, Watch, prepare, run};
@@ -169,24 +171,31 @@ fn quality(vgg: &Vgg<f32>) {
             ..CaptureSpec::new(class)
         };
         if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
-            spec.patterns = Some(class_defaults(class, spec.seed));
+            spec.patterns = PatternChoice::Explicit(class_defaults(class, spec.seed));
         }
         if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
             spec.starts.count = 1;
         }
-        let prepared =
+        let mut prepared =
             prepare(PhotoSource::Bytes(&bytes), spec, &ImageInputs::new()).expect("prepare");
         if !prepared.adapted.is_empty() {
             println!("  {}: {}", path.display(), prepared.adapted.join(", "));
         }
-        let target = &prepared.photo;
+        let target = &prepared.photo.clone();
         let mut loss = GramLoss::new(vgg.clone(), target).expect("loss");
         let flat = blurred(target, res / 16);
         let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
         let t0 = Instant::now();
         let mut watch = Watch(|_: &Progress| Control::Continue);
-        let out =
-            run(&prepared, shared.clone(), &CpuMaker, None, 50, &mut watch).expect("optimise");
+        let out = run(
+            &mut prepared,
+            shared.clone(),
+            &CpuMaker,
+            None,
+            50,
+            &mut watch,
+        )
+        .expect("optimise");
         let per = t0.elapsed().as_secs_f64() / iters as f64;
         let image = render_image(&prepared.arch, &out.state.params, &prepared.inputs);
         let fitted = prepared.material(&out.state);

@@ -121,7 +121,7 @@ pub fn prepare(
     }
     let edited = patterns::apply_edits(&parent.patterns, &spec.edits)?;
     let capture_spec = CaptureSpec {
-        patterns: Some(edited),
+        patterns: patterns::PatternChoice::Explicit(edited),
         resolution: parent.r0,
         iterations: spec.iterations,
         seed: 0,

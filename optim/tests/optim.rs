@@ -108,7 +108,7 @@ mod edits {
 
     fn run(p: &Prepared, vgg: &Arc<Vgg<f32>>) -> Captured {
         capture::run(
-            p,
+            &mut p.clone(),
             vgg.clone(),
             &CpuMaker,
             None,
@@ -125,7 +125,9 @@ mod edits {
     /// The parent: `list`'s patterns fitted to `photo` for 500 iterations.
     fn parent(photo: &[u8], list: &str, vgg: &Arc<Vgg<f32>>) -> (Material, f64) {
         let spec = CaptureSpec {
-            patterns: Some(patterns::parse_list(list).expect("patterns")),
+            patterns: patterns::PatternChoice::Explicit(
+                patterns::parse_list(list).expect("patterns"),
+            ),
             resolution: R as u32,
             iterations: 500,
             seed: 3,

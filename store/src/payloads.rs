@@ -21,8 +21,9 @@ pub struct CaptureJob {
     pub photo_key: String,
     /// Material class (wood, leather, stone, metal, tiles, fabric): picks default patterns.
     pub class: String,
-    /// Explicit pattern list in the `--patterns` syntax (`image:sha256=…` for user images);
-    /// `None` means the class defaults.
+    /// How the inputs are chosen: `auto` (raced), `class`, or a pattern list in the
+    /// `--patterns` syntax (`image:sha256=…` for user images); `None` (jobs queued before the
+    /// race existed) means the class defaults.
     #[serde(default)]
     pub patterns: Option<String>,
     /// The user images the pattern list refers to.

@@ -8,10 +8,11 @@ use std::time::Instant;
 use serde_json::json;
 use swatch_core::blob;
 use swatch_core::limits::MAX_PHOTO_BYTES;
-use swatch_core::patterns::{self, ImageInputs, MaterialClass};
+use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternChoice};
 use swatch_gpu::engines::EngineChoice;
 use swatch_optim::capture::{
-    self, CaptureError, CaptureSpec, Captured, Control, Observer, PhotoSource, Prepared, Resume,
+    self, CaptureError, CaptureSpec, Captured, Control, Observer, PhotoSource, Prepared,
+    RaceRecord, RaceStep, Resume,
 };
 use swatch_optim::engine::{Engine, EngineError, LossRecord};
 use swatch_store::{
@@ -44,12 +45,12 @@ async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError>
         .class
         .parse()
         .map_err(|e: patterns::UnknownClass| JobError::permanent(e.to_string()))?;
+    // Jobs queued before the race carry no choice: they meant the class defaults.
     let patterns = match &job.patterns {
-        None => None,
-        Some(list) => Some(
-            patterns::parse_list(list)
-                .map_err(|e| JobError::permanent(format!("patterns: {e}")))?,
-        ),
+        None => PatternChoice::Class,
+        Some(text) => {
+            PatternChoice::parse(text).map_err(|e| JobError::permanent(format!("patterns: {e}")))?
+        }
     };
     let spec = CaptureSpec {
         class,
@@ -63,7 +64,7 @@ async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError>
         .map_err(|e| JobError::permanent(e.to_string()))?;
     let images = fetch_pattern_images(
         &inner.storage,
-        spec.patterns.as_deref().unwrap_or_default(),
+        spec.patterns.explicit().unwrap_or_default(),
         &job.pattern_images,
     )
     .await
@@ -143,6 +144,8 @@ struct CaptureObserver<'a> {
     /// Seconds spent by earlier attempts (a resumed checkpoint's).
     prior_seconds: f64,
     started: Instant,
+    /// The race's outcome, once decided, for the checkpoints.
+    race: Option<RaceRecord>,
 }
 
 impl CaptureObserver<'_> {
@@ -152,6 +155,37 @@ impl CaptureObserver<'_> {
 }
 
 impl Observer for CaptureObserver<'_> {
+    fn race_ran(&mut self, step: &RaceStep, name: &str) -> Control {
+        tracing::debug!(
+            round = step.round,
+            candidate = name,
+            score = step.score,
+            "race candidate ran"
+        );
+        // The race's work counts toward the capture's iterations, as the bar shows them.
+        let shown = step.work.min(self.total.saturating_sub(1));
+        self.shared.set_progress(Progress {
+            iteration: shown as u32,
+            total: self.total as u32,
+            loss: Some(step.score).filter(|l| l.is_finite()),
+            eta_seconds: None,
+        });
+        if self.stop_asked() {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    }
+
+    fn race_decided(&mut self, record: &RaceRecord) {
+        tracing::info!(
+            winner = record.winner_name(),
+            candidates = record.entries.len(),
+            "inputs chosen by the race"
+        );
+        self.race = Some(record.clone());
+    }
+
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         tracing::debug!(start = k, of = count, loss, "start tried");
         self.shared.set_progress(Progress {
@@ -203,6 +237,7 @@ impl Observer for CaptureObserver<'_> {
             state: engine.state()?,
             history: history.to_vec(),
             seconds: self.prior_seconds + self.started.elapsed().as_secs_f64(),
+            race: self.race.clone(),
         };
         let (reply, answer) = oneshot::channel();
         if self
@@ -229,7 +264,7 @@ pub(crate) struct Finished {
 fn optimise_blocking(
     inner: &Inner,
     id: swatch_store::JobId,
-    prepared: Prepared,
+    mut prepared: Prepared,
     resume: Option<Checkpoint>,
     shared: &Shared,
     checkpoints: mpsc::Sender<CheckpointMsg>,
@@ -238,6 +273,7 @@ fn optimise_blocking(
     let resume = resume.map(|c| Resume {
         state: c.state,
         history: c.history,
+        race: c.race,
     });
     let mut observer = CaptureObserver {
         inner,
@@ -249,6 +285,7 @@ fn optimise_blocking(
         last_checkpoint: 0,
         prior_seconds,
         started: Instant::now(),
+        race: None,
     };
     let maker = EngineChoice {
         device: inner.config.device,
@@ -256,7 +293,7 @@ fn optimise_blocking(
     };
     let report = capture::REPORT_EVERY.min(inner.config.checkpoint_every);
     let captured = capture::run(
-        &prepared,
+        &mut prepared,
         inner.vgg.clone(),
         &maker,
         resume,
@@ -329,12 +366,13 @@ pub(crate) async fn supervised(
     }
     if !finished.captured.complete {
         if inner.shutting_down() {
-            return Ok(Ran::Step(Step::Release(Some(Checkpoint {
+            return Ok(Ran::Step(Step::Release(Some(Box::new(Checkpoint {
                 job: claimed.id,
                 state: finished.captured.state,
                 history: finished.captured.history,
                 seconds: finished.seconds,
-            }))));
+                race: finished.captured.race,
+            })))));
         }
         return Err(JobError::transient("optimisation stopped early"));
     }
@@ -354,6 +392,12 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
         "attempt": attempt,
         "history": subsample(&f.captured.history, MAX_HISTORY_POINTS),
         "blob_bytes": blob_bytes,
+        "patterns_choice": match &f.prepared.spec.patterns {
+            PatternChoice::Auto => "auto",
+            PatternChoice::Class => "class",
+            PatternChoice::Explicit(_) => "explicit",
+        },
+        "race": f.captured.race,
     })
 }
 

@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 use swatch_optim::adam::{Adam, AdamConfig};
+use swatch_optim::capture::RaceRecord;
 use swatch_optim::engine::{LossRecord, OptimState};
 use swatch_store::JobId;
 
@@ -31,6 +32,9 @@ pub struct Checkpoint {
     pub history: Vec<LossRecord>,
     /// Optimisation seconds spent so far (over all attempts).
     pub seconds: f64,
+    /// The race's outcome, for a capture that raced its candidate inputs: a resumed job
+    /// keeps the winner instead of racing again.
+    pub race: Option<RaceRecord>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -45,6 +49,9 @@ struct Document {
     adam: [u64; 4],
     seconds: f64,
     history: Vec<LossRecord>,
+    /// Absent in checkpoints of captures that did not race (and of earlier versions).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    race: Option<RaceRecord>,
 }
 
 /// Why a stored checkpoint cannot be used (the job then starts over).
@@ -95,6 +102,7 @@ impl Checkpoint {
                 0.0
             },
             history: self.history.clone(),
+            race: self.race.clone(),
         };
         serde_json::to_vec(&doc).map_err(|e| CheckpointError::Malformed(e.to_string()))
     }
@@ -146,6 +154,7 @@ impl Checkpoint {
                 },
             },
             history: doc.history,
+            race: doc.race,
             seconds: if doc.seconds.is_finite() {
                 doc.seconds.max(0.0)
             } else {
@@ -179,6 +188,7 @@ mod tests {
                 .map(|iteration| LossRecord { iteration, terms })
                 .collect(),
             seconds: 1.5,
+            race: None,
         }
     }
 
@@ -194,6 +204,32 @@ mod tests {
         assert_eq!(back.state.adam.config, c.state.adam.config);
         assert_eq!(back.history.len(), 3);
         assert_eq!(back.seconds, 1.5);
+        assert_eq!(back.race, None);
+    }
+
+    #[test]
+    fn a_race_outcome_round_trips() {
+        use swatch_optim::capture::{RaceEntry, RacePlan};
+        let job = JobId::new();
+        let mut c = sample(job);
+        c.race = Some(RaceRecord {
+            plan: RacePlan {
+                rounds: vec![25, 25],
+            },
+            winner: 1,
+            entries: ["class", "structure:hexagons"]
+                .iter()
+                .map(|name| RaceEntry {
+                    name: name.to_string(),
+                    patterns: "fbm;hexagons:cells=8".into(),
+                    notes: vec!["hexagons cells=8".into()],
+                    scores: vec![Some(0.25), None],
+                })
+                .collect(),
+            losers_work: 25,
+        });
+        let back = Checkpoint::decode(&c.encode().unwrap(), job).unwrap();
+        assert_eq!(back.race, c.race);
     }
 
     #[test]

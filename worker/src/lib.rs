@@ -198,7 +198,7 @@ pub(crate) enum Step {
     /// Stopped from outside (cancelled, lease lost, crash simulation).
     Stopped(StopReason),
     /// Shutdown: write this checkpoint (captures) and hand the job back.
-    Release(Option<Checkpoint>),
+    Release(Option<Box<Checkpoint>>),
 }
 
 /// What the worker's tasks share.

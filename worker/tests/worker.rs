@@ -291,6 +291,77 @@ async fn resumes_bit_identical(starts: Option<capture::Starts>, first_checkpoint
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_raced_capture_records_its_race_and_resumes_with_the_same_winner() {
+    let env = env().await;
+    put_photo(&env, "uploads/photo.png").await;
+    let job = CaptureJob {
+        patterns: Some("auto".into()),
+        ..capture_job("uploads/photo.png", 160)
+    };
+    let reference = enqueue(&env, JobKind::Capture, &job).await;
+    let crashed = enqueue(&env, JobKind::Capture, &job).await;
+    let w0 = worker(&env).await;
+    let first = w0.try_execute_one().await.unwrap();
+    assert!(matches!(first, ExecutionOutcome::Succeeded { job, .. } if job == reference));
+    let a = env
+        .store
+        .get_material(material_of(&first), env.tenant)
+        .await
+        .unwrap();
+    drop(w0);
+    assert_eq!(a.metadata["patterns_choice"], "auto");
+    let race = &a.metadata["race"];
+    let entries = race["entries"].as_array().expect("race entries");
+    assert!(entries.len() >= 2, "{race}");
+    assert_eq!(entries[0]["name"], "class");
+    let winner = race["winner"].as_u64().unwrap() as usize;
+    assert_eq!(a.metadata["patterns"], entries[winner]["patterns"]);
+    // The stored material's inputs are the winner's.
+    let material = swatch_core::blob::decode(&a.blob).unwrap();
+    assert_eq!(
+        swatch_core::patterns::format_list(&material.patterns),
+        entries[winner]["patterns"].as_str().unwrap()
+    );
+
+    // Killed after its first checkpoint (past the race), resumed by another worker.
+    let w1 = Worker::new(config(&env)).await.unwrap();
+    w1.simulate_crash_after_checkpoints(1);
+    assert_eq!(
+        w1.try_execute_one().await.unwrap(),
+        ExecutionOutcome::Abandoned { job: crashed }
+    );
+    drop(w1);
+    let saved = env.storage.get(&checkpoint_key(crashed)).await.unwrap();
+    let checkpoint = Checkpoint::decode(&saved, crashed).unwrap();
+    assert_eq!(
+        checkpoint.race.as_ref().map(|r| r.winner),
+        Some(winner),
+        "the checkpoint carries the race's outcome"
+    );
+    let w2 = worker(&env).await;
+    let deadline = tokio::time::Instant::now() + Duration::from_secs(60);
+    let outcome = loop {
+        match w2.try_execute_one().await.unwrap() {
+            ExecutionOutcome::Idle => {
+                assert!(tokio::time::Instant::now() < deadline, "never reclaimed");
+                tokio::time::sleep(Duration::from_millis(100)).await;
+            }
+            other => break other,
+        }
+    };
+    let b = env
+        .store
+        .get_material(material_of(&outcome), env.tenant)
+        .await
+        .unwrap();
+    assert_eq!(b.metadata["attempt"], 2);
+    assert!(b.metadata["resumed_from"].as_u64().unwrap() > 0);
+    assert_eq!(b.metadata["race"]["winner"], race["winner"]);
+    assert_eq!(b.metadata["patterns"], a.metadata["patterns"]);
+    assert_eq!(a.blob, b.blob, "the resumed race's blob differs");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn cancelling_a_running_capture_stops_it_and_stores_nothing() {
     let env = env().await;
     put_photo(&env, "uploads/photo.png").await;

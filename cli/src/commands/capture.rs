@@ -7,9 +7,11 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use swatch_core::blob;
 use swatch_core::limits;
-use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternSpec};
+use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternChoice};
 use swatch_gpu::engines::EngineChoice;
-use swatch_optim::capture::{self, CaptureSpec, Control, Observer, PhotoSource, Progress};
+use swatch_optim::capture::{
+    self, CaptureSpec, Control, Observer, PhotoSource, Progress, RaceRecord, RaceStep,
+};
 use swatch_optim::engine::{Engine, EngineError, LossRecord};
 
 use super::weights::load_vgg;
@@ -23,10 +25,12 @@ pub struct Args {
     /// Material class, which picks the default patterns: wood, leather, stone, metal, tiles, fabric.
     #[arg(long, default_value = "wood")]
     class: String,
-    /// Input patterns instead of the class defaults, e.g. `fbm:octaves=5,seed=3;bricks:rows=8`.
-    /// An item `file:PATH` uses a grayscale image (8- or 16-bit PNG, or JPEG) as an input.
-    #[arg(long)]
-    patterns: Option<String>,
+    /// Input patterns: `auto` (candidate sets proposed from the photo, raced, the winner
+    /// kept), `class` (the class defaults fitted to the photo), or a list such as
+    /// `fbm:octaves=5,seed=3;bricks:rows=8`, where an item `file:PATH` uses a grayscale
+    /// image (8- or 16-bit PNG, or JPEG) as an input.
+    #[arg(long, default_value = "auto")]
+    patterns: String,
     /// Optimisation resolution R0: a multiple of 32 from 64 to 1024.
     #[arg(long, default_value_t = limits::DEFAULT_RESOLUTION)]
     res: u32,
@@ -54,13 +58,12 @@ pub struct Args {
     gpu_precision: String,
 }
 
-/// The explicit `--patterns`, with the images their `file:PATH` items name; `None` when
-/// none are given (the class defaults, fitted to the photo, are then used).
-pub fn resolve_patterns(list: Option<&str>) -> Result<(Option<Vec<PatternSpec>>, ImageInputs)> {
+/// The `--patterns` choice, with the images the `file:PATH` items of a list name.
+pub fn resolve_patterns(list: &str) -> Result<(PatternChoice, ImageInputs)> {
     let mut images = ImageInputs::new();
-    let Some(list) = list else {
-        return Ok((None, images));
-    };
+    if matches!(list.trim(), "auto" | "class") {
+        return Ok((PatternChoice::parse(list)?, images));
+    }
     // `file:PATH` items become `image:sha256=…` items whose pixels we load here.
     let mut items = Vec::new();
     for item in list.split(';') {
@@ -79,7 +82,7 @@ pub fn resolve_patterns(list: Option<&str>) -> Result<(Option<Vec<PatternSpec>>,
         }
     }
     let specs = patterns::parse_list(&items.join(";")).context("parsing --patterns")?;
-    Ok((Some(specs), images))
+    Ok((PatternChoice::Explicit(specs), images))
 }
 
 /// Reports the capture's progress on a terminal bar.
@@ -88,6 +91,22 @@ struct Bar {
 }
 
 impl Observer for Bar {
+    fn race_ran(&mut self, step: &RaceStep, name: &str) -> Control {
+        self.bar
+            .set_position(step.work.min(self.bar.length().unwrap_or(0)));
+        self.bar.set_message(format!(
+            "race round {} of {}: {name} reached {:.5}",
+            step.round + 1,
+            step.rounds,
+            step.score
+        ));
+        Control::Continue
+    }
+
+    fn race_decided(&mut self, record: &RaceRecord) {
+        self.bar.println(race_summary(record));
+    }
+
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         self.bar
             .set_message(format!("start {} of {count} reached {loss:.5}", k + 1));
@@ -112,19 +131,26 @@ impl Observer for Bar {
 /// Runs `swatch capture`.
 pub fn run(args: Args) -> Result<()> {
     let class: MaterialClass = args.class.parse()?;
-    let (explicit, images) = resolve_patterns(args.patterns.as_deref())?;
+    let (choice, images) = resolve_patterns(&args.patterns)?;
     let spec = CaptureSpec {
         class,
-        patterns: explicit,
+        patterns: choice,
         resolution: args.res,
         iterations: args.iters,
         seed: args.seed,
         starts: capture::Starts::default(),
     };
     spec.check()?;
-    let prepared = capture::prepare(PhotoSource::File(&args.photo), spec, &images)
+    let mut prepared = capture::prepare(PhotoSource::File(&args.photo), spec, &images)
         .with_context(|| format!("preparing the capture of {}", args.photo.display()))?;
-    if !prepared.adapted.is_empty() {
+    if prepared.candidates.len() > 1 {
+        let names: Vec<&str> = prepared
+            .candidates
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect();
+        println!("racing {} input sets: {}", names.len(), names.join(", "));
+    } else if !prepared.adapted.is_empty() {
         println!(
             "class defaults fitted to the photo: {}",
             prepared.adapted.join(", ")
@@ -137,8 +163,33 @@ pub fn run(args: Args) -> Result<()> {
         normal: args.normal,
         out: args.out,
     };
-    fit_and_write(&prepared, &engine)?;
+    fit_and_write(&mut prepared, &engine)?;
     Ok(())
+}
+
+/// One line per candidate of a race: its scores, the winner marked.
+fn race_summary(record: &RaceRecord) -> String {
+    let mut lines = vec![format!(
+        "race decided: {} ({} rounds of {:?} iterations)",
+        record.winner_name(),
+        record.plan.rounds.len(),
+        record.plan.rounds
+    )];
+    for (i, e) in record.entries.iter().enumerate() {
+        let scores: Vec<String> = e
+            .scores
+            .iter()
+            .map(|s| s.map_or("-".into(), |v| format!("{v:.5}")))
+            .collect();
+        let mark = if i == record.winner { "*" } else { " " };
+        lines.push(format!(
+            " {mark} {:<24} {}  {}",
+            e.name,
+            scores.join(" "),
+            e.patterns
+        ));
+    }
+    lines.join("\n")
 }
 
 /// How an optimisation runs and where it writes: what `swatch capture` and `swatch edit`
@@ -159,7 +210,7 @@ pub struct EngineArgs {
 /// Runs `prepared` with a progress bar and writes the material's blob, maps, previews and
 /// loss history into `engine.out`; returns the material and the run.
 pub fn fit_and_write(
-    prepared: &capture::Prepared,
+    prepared: &mut capture::Prepared,
     engine: &EngineArgs,
 ) -> Result<(swatch_core::Material, capture::Captured)> {
     let iters = prepared.spec.iterations;
@@ -178,7 +229,7 @@ pub fn fit_and_write(
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let starts = prepared.spec.starts;
-    let choosing = prepared.start.is_none() && starts.count > 1;
+    let choosing = prepared.start.is_none() && starts.count > 1 && prepared.candidates.is_empty();
     if choosing && u64::from(iters) >= starts.min_total {
         bar.set_message(format!(
             "trying {} starts for {} iterations each",
@@ -218,6 +269,10 @@ pub fn fit_and_write(
         &out.history,
         conv,
     )?;
+    if let Some(race) = &out.race {
+        let json = serde_json::to_vec_pretty(race).context("serialising the race")?;
+        write(&engine.out.join("race.json"), &json)?;
+    }
     let last = out
         .history
         .last()

@@ -103,7 +103,7 @@ pub fn run(args: Args) -> Result<()> {
         edits: edits.clone(),
         iterations: args.iters,
     };
-    let prepared = edit::prepare(
+    let mut prepared = edit::prepare(
         &parent,
         PhotoSource::File(&args.photo),
         &spec,
@@ -118,7 +118,7 @@ pub fn run(args: Args) -> Result<()> {
         normal: args.normal,
         out: args.out,
     };
-    let (_, run) = fit_and_write(&prepared, &engine)?;
+    let (_, run) = fit_and_write(&mut prepared, &engine)?;
     let last = run.history.last().map(|r| r.terms);
     let lineage = serde_json::json!({
         "parent": args.material.display().to_string(),

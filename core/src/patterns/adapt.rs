@@ -158,7 +158,7 @@ pub fn adapt_to_photo(
 /// The photo's detail: its luminance over its local mean (box radius R/16), minus 1, so the
 /// flash's highlight and fall-off leave it and the texture's contrast stays relative to the
 /// light it is seen under.
-fn detail(photo: &Tensor<f32>) -> Vec<f64> {
+pub(crate) fn detail(photo: &Tensor<f32>) -> Vec<f64> {
     let (lum, hp) = luminance_and_high_pass(photo);
     lum.iter()
         .zip(&hp)

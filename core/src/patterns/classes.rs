@@ -68,13 +68,7 @@ impl std::str::FromStr for MaterialClass {
 /// A spec of `kind` at its defaults with some parameters changed. Names and values are ours
 /// and valid (a test generates every class), so a mismatch would be a bug caught there.
 fn spec(kind: PatternKind, seed: u64, set: &[(&str, f32)]) -> PatternSpec {
-    let mut params = kind.default_params();
-    for &(name, v) in set {
-        if let Some(i) = kind.param_index(name) {
-            params[i] = v;
-        }
-    }
-    PatternSpec::Procedural { kind, params, seed }
+    PatternSpec::with_params(kind, seed, set)
 }
 
 /// The default input maps of `class`: three noises then the class's patterns. Every seed is

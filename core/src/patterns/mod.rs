@@ -44,6 +44,7 @@ mod adapt;
 mod bricks;
 mod catalogue;
 mod cellular;
+mod choice;
 mod classes;
 mod edit;
 mod error;
@@ -57,15 +58,18 @@ mod noise;
 mod parse;
 mod perforations;
 mod planks;
+mod proposals;
 mod spec;
 mod spectral;
 mod strokes;
+mod structure_fit;
 mod treadplate;
 mod weave;
 mod wood;
 
 pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
+pub use choice::PatternChoice;
 pub use classes::{MaterialClass, UnknownClass, class_defaults};
 pub use edit::{EditError, PatternEdit, apply_edits};
 pub use error::PatternError;
@@ -78,5 +82,7 @@ pub use image_input::{
     parse_hex, sha256,
 };
 pub use parse::{format_list, format_spec, parse_list};
+pub use proposals::{Proposal, STRUCTURE_CANDIDATES, propose};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
 pub use spectral::{BAND_CELLS, fit_amplitudes, radial_power};
+pub use structure_fit::{DetailSpectrum, FittedStructure, STRUCTURE_KINDS, fit_structure};

@@ -810,6 +810,18 @@ impl PatternSpec {
         }
     }
 
+    /// A procedural spec of `kind` at its defaults with the named parameters of `set` changed;
+    /// names the kind lacks are ignored (callers pass their own, tested, settings).
+    pub fn with_params(kind: PatternKind, seed: u64, set: &[(&str, f32)]) -> Self {
+        let mut params = kind.default_params();
+        for &(name, v) in set {
+            if let Some(i) = kind.param_index(name) {
+                params[i] = v;
+            }
+        }
+        PatternSpec::Procedural { kind, params, seed }
+    }
+
     /// Sets the parameter called `name` of a procedural spec; returns `None` for an image
     /// spec or a name the kind does not have. Ranges are checked when generating.
     pub fn set(mut self, name: &str, value: f32) -> Option<Self> {

@@ -11,8 +11,8 @@
 
 use std::sync::OnceLock;
 
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
+use rustfft::{FftDirection, FftPlanner};
 
 use super::hash::to_unit;
 use super::noise::{Basis, gradient_noise};
@@ -54,12 +54,18 @@ impl Spectral {
     }
 }
 
-/// Radially averaged power spectrum of a square `r × r` plane (mean removed), one value per
-/// integer radius `1..=r/2`.
-pub fn radial_power(plane: &[f64], r: usize) -> Vec<f64> {
+/// The 2-D power spectrum `|F(fx, fy)|²` of a square `r × r` plane with its mean removed,
+/// row-major in FFT order (index `y·r + x` holds frequency `(x, y)` modulo `r`).
+pub(crate) fn power_2d(plane: &[f64], r: usize) -> Vec<f64> {
     let mean = plane.iter().sum::<f64>() / plane.len().max(1) as f64;
     let mut data: Vec<Complex<f64>> = plane.iter().map(|v| Complex::new(v - mean, 0.0)).collect();
-    let fft = FftPlanner::new().plan_fft_forward(r);
+    fft_2d(&mut data, r, FftDirection::Forward);
+    data.iter().map(|c| c.norm_sqr()).collect()
+}
+
+/// An in-place 2-D FFT of a square `r × r` grid (unnormalised).
+fn fft_2d(data: &mut [Complex<f64>], r: usize, direction: FftDirection) {
+    let fft = FftPlanner::new().plan_fft(r, direction);
     for row in data.chunks_mut(r) {
         fft.process(row);
     }
@@ -73,23 +79,45 @@ pub fn radial_power(plane: &[f64], r: usize) -> Vec<f64> {
             data[y * r + x] = col[y];
         }
     }
+}
+
+/// The circular autocorrelation of a square `r × r` plane with its mean removed, over its
+/// value at lag 0 (all zeros for a flat plane); lag `(x, y)` at `y·r + x`, modulo `r`.
+pub(crate) fn autocorrelation(plane: &[f64], r: usize) -> Vec<f64> {
+    let mut data: Vec<Complex<f64>> = power_2d(plane, r)
+        .into_iter()
+        .map(|p| Complex::new(p, 0.0))
+        .collect();
+    fft_2d(&mut data, r, FftDirection::Inverse);
+    let zero = data.first().map_or(0.0, |c| c.re);
+    if zero.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        return vec![0.0; data.len()];
+    }
+    data.iter().map(|c| c.re / zero).collect()
+}
+
+/// The signed frequency of FFT index `i` on an `r`-point axis.
+pub(crate) fn signed_frequency(i: usize, r: usize) -> f64 {
+    if i <= r / 2 {
+        i as f64
+    } else {
+        i as f64 - r as f64
+    }
+}
+
+/// Radially averaged power spectrum of a square `r × r` plane (mean removed), one value per
+/// integer radius `1..=r/2`.
+pub fn radial_power(plane: &[f64], r: usize) -> Vec<f64> {
+    let power = power_2d(plane, r);
     let bins = r / 2;
     let (mut sum, mut count) = (vec![0.0; bins + 1], vec![0usize; bins + 1]);
     for y in 0..r {
-        let fy = if y <= r / 2 {
-            y as f64
-        } else {
-            y as f64 - r as f64
-        };
+        let fy = signed_frequency(y, r);
         for x in 0..r {
-            let fx = if x <= r / 2 {
-                x as f64
-            } else {
-                x as f64 - r as f64
-            };
+            let fx = signed_frequency(x, r);
             let k = (fx * fx + fy * fy).sqrt().round() as usize;
             if (1..=bins).contains(&k) {
-                sum[k] += data[y * r + x].norm_sqr();
+                sum[k] += power[y * r + x];
                 count[k] += 1;
             }
         }

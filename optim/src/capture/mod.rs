@@ -2,19 +2,23 @@
 //! capture jobs and the capture benchmark all run.
 //!
 //! 1. [`prepare`]: check the request against [`swatch_core::limits`], decode the photo at R0,
-//!    take the explicit patterns as given or the class defaults fitted to the photo
-//!    ([`swatch_core::patterns::adapt_to_photo`]), and generate the inputs.
+//!    take the explicit patterns as given, the class defaults fitted to the photo
+//!    ([`swatch_core::patterns::adapt_to_photo`]), or (`auto`) the candidate sets proposed
+//!    from the photo ([`swatch_core::patterns::propose`]), and generate the inputs.
 //! 2. [`run`]: make the engine (any [`EngineMaker`]), resume a checkpoint's state if one is
-//!    given, [`choose_start`] among seeded initialisations, then [`optimise_into`] with
-//!    progress, checkpoints and a stop between chunks, all through one [`Observer`].
+//!    given; else [`race`] the candidate sets or [`choose_start`] among seeded
+//!    initialisations; then [`optimise_into`] with progress, checkpoints and a stop between
+//!    chunks, all through one [`Observer`].
 //! 3. [`Prepared::material`]: the material the final state describes.
 
 mod drive;
+mod race;
 mod starts;
 #[cfg(test)]
 pub(crate) mod test_engines;
 
 pub use drive::{Control, Progress, optimise, optimise_into};
+pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use starts::{Starts, choose_start, start_state};
 
 use std::path::Path;
@@ -24,7 +28,9 @@ use std::time::Instant;
 use swatch_core::guide::Guide;
 use swatch_core::image_io::{ImageIoError, load_photo, load_photo_file};
 use swatch_core::limits::{self, LimitError};
-use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternError, PatternSpec};
+use swatch_core::patterns::{
+    self, ImageInputs, MaterialClass, PatternChoice, PatternError, PatternSpec,
+};
 use swatch_core::{Architecture, Material, Tensor};
 
 use crate::adam::{Adam, AdamConfig};
@@ -42,8 +48,8 @@ pub const REPORT_EVERY: u32 = 10;
 pub struct CaptureSpec {
     /// The material class: its default patterns, when none are given.
     pub class: MaterialClass,
-    /// Explicit patterns, used as given; `None` takes the class defaults fitted to the photo.
-    pub patterns: Option<Vec<PatternSpec>>,
+    /// How the input maps are chosen: raced (`Auto`), the class defaults, or as given.
+    pub patterns: PatternChoice,
     /// Optimisation resolution R0.
     pub resolution: u32,
     /// Adam iterations in all (the start choice's warm-up included).
@@ -56,11 +62,11 @@ pub struct CaptureSpec {
 
 impl CaptureSpec {
     /// The defaults of `swatch capture` and the API for `class`: 2000 iterations at 256²,
-    /// seed 0, class patterns, three starts.
+    /// seed 0, raced patterns, three starts (where there is no race).
     pub fn new(class: MaterialClass) -> Self {
         Self {
             class,
-            patterns: None,
+            patterns: PatternChoice::Auto,
             resolution: limits::DEFAULT_RESOLUTION,
             iterations: limits::DEFAULT_ITERATIONS,
             seed: 0,
@@ -72,7 +78,7 @@ impl CaptureSpec {
     pub fn check(&self) -> Result<(), LimitError> {
         limits::check_resolution(self.resolution)?;
         limits::check_iterations(self.iterations)?;
-        if let Some(p) = &self.patterns {
+        if let Some(p) = self.patterns.explicit() {
             limits::check_pattern_count(p.len())?;
         }
         Ok(())
@@ -117,15 +123,35 @@ impl CaptureError {
     }
 }
 
+/// One candidate input set of a race, ready to optimise.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// Its name (`class`, `detail`, `structure:hexagons`...).
+    pub name: String,
+    /// Its maps.
+    pub patterns: Vec<PatternSpec>,
+    /// What was fitted to the photo.
+    pub notes: Vec<String>,
+    /// The prior's architecture for it.
+    pub arch: Architecture,
+    /// Its inputs at R0.
+    pub inputs: Tensor<f32>,
+}
+
 /// A capture ready to optimise: everything derived from the photo and the request.
 #[derive(Clone, Debug)]
 pub struct Prepared {
     /// The request.
     pub spec: CaptureSpec,
-    /// The patterns optimised against: the explicit ones, or the class defaults as fitted.
+    /// The patterns optimised against: the explicit ones, the class defaults as fitted, or
+    /// the race's winner (the first candidate until the race has run).
     pub patterns: Vec<PatternSpec>,
-    /// What fitting the class defaults to the photo changed (empty for explicit patterns).
+    /// What fitting the patterns to the photo changed (empty for explicit patterns).
     pub adapted: Vec<String>,
+    /// The candidate sets a race chooses among (none without a race).
+    pub candidates: Vec<Candidate>,
+    /// The race's outcome, once it has run (or was read back from a checkpoint).
+    pub race: Option<RaceRecord>,
     /// The prior's architecture.
     pub arch: Architecture,
     /// The inputs at R0, `N × R0 × R0`.
@@ -152,24 +178,49 @@ pub fn prepare(
         PhotoSource::Bytes(b) => load_photo(b, spec.resolution, &limits)?,
         PhotoSource::File(p) => load_photo_file(p, spec.resolution, &limits)?,
     };
+    let res = spec.resolution as usize;
+    let raced = matches!(spec.patterns, PatternChoice::Auto)
+        && u64::from(spec.iterations) >= MIN_RACE_TOTAL;
+    let mut candidates = Vec::new();
     let (patterns, adapted) = match &spec.patterns {
-        Some(p) => (p.clone(), Vec::new()),
-        None => {
+        PatternChoice::Explicit(p) => (p.clone(), Vec::new()),
+        _ if raced => {
+            for p in patterns::propose(
+                spec.class,
+                spec.seed,
+                &photo,
+                patterns::STRUCTURE_CANDIDATES,
+            ) {
+                candidates.push(Candidate {
+                    inputs: patterns::generate_inputs(&p.patterns, res, images)?,
+                    arch: arch_for(&p.patterns),
+                    name: p.name,
+                    patterns: p.patterns,
+                    notes: p.notes,
+                });
+            }
+            (candidates[0].patterns.clone(), candidates[0].notes.clone())
+        }
+        _ => {
             let mut p = patterns::class_defaults(spec.class, spec.seed);
             let (_, changes) = patterns::adapt_to_photo(&mut p, &photo);
             (p, changes)
         }
     };
-    let inputs = patterns::generate_inputs(&patterns, spec.resolution as usize, images)?;
-    let arch = Architecture {
-        inputs: patterns.len() as u16,
-        ..Architecture::default()
+    let inputs = match candidates.first() {
+        Some(c) => c.inputs.clone(),
+        None => patterns::generate_inputs(&patterns, res, images)?,
     };
+    if candidates.len() < 2 {
+        candidates.clear();
+    }
     Ok(Prepared {
         spec,
+        arch: arch_for(&patterns),
         patterns,
         adapted,
-        arch,
+        candidates,
+        race: None,
         inputs,
         photo,
         start: None,
@@ -177,7 +228,68 @@ pub fn prepare(
     })
 }
 
+/// The prior's architecture for `patterns`.
+fn arch_for(patterns: &[PatternSpec]) -> Architecture {
+    Architecture {
+        inputs: patterns.len() as u16,
+        ..Architecture::default()
+    }
+}
+
 impl Prepared {
+    /// The race's plan for this capture (`None` when it has no candidates to race).
+    pub fn race_plan(&self) -> Option<RacePlan> {
+        RacePlan::for_capture(u64::from(self.spec.iterations), self.candidates.len())
+    }
+
+    /// Iterations taken off the winner's for the race: the losers' beyond what the start
+    /// choice the race replaces would have spent (0 without a race).
+    pub fn race_offset(&self) -> u64 {
+        let Some(plan) = self.race_plan() else {
+            return 0;
+        };
+        let s = self.spec.starts;
+        let total = u64::from(self.spec.iterations);
+        let starts = if s.count > 1 && total >= s.min_total.max(u64::from(s.warmup)) {
+            u64::from(s.count - 1) * u64::from(s.warmup)
+        } else {
+            0
+        };
+        plan.losers_work(self.candidates.len())
+            .saturating_sub(starts)
+            .min(total.saturating_sub(plan.winner_iterations() + 1))
+    }
+
+    /// Makes candidate `index` the capture's patterns and inputs; `false` (nothing changed)
+    /// when there is no such candidate.
+    fn choose(&mut self, index: usize) -> bool {
+        let Some(c) = self.candidates.get(index) else {
+            return false;
+        };
+        self.patterns = c.patterns.clone();
+        self.adapted = c.notes.clone();
+        self.arch = c.arch;
+        self.inputs = c.inputs.clone();
+        true
+    }
+
+    /// Takes a checkpoint's race outcome: the winner it names must be this capture's
+    /// candidate of that name and patterns (a resumed job prepares the same candidates).
+    fn adopt(&mut self, record: &RaceRecord) -> Result<(), EngineError> {
+        let fits =
+            record.entries.len() == self.candidates.len()
+                && record.entries.iter().zip(&self.candidates).all(|(e, c)| {
+                    e.name == c.name && e.patterns == patterns::format_list(&c.patterns)
+                });
+        if !fits || !self.choose(record.winner) {
+            return Err(EngineError::Invalid(
+                "the checkpoint's race names other candidates than this capture's".into(),
+            ));
+        }
+        self.race = Some(record.clone());
+        Ok(())
+    }
+
     /// The state a run starts from: the given start's parameters, or the seed's own
     /// initialisation; Adam's moments fresh either way.
     pub fn fresh_state(&self) -> OptimState {
@@ -187,6 +299,19 @@ impl Prepared {
                 params: params.clone(),
             },
             None => initial_state(&self.arch, self.spec.seed),
+        }
+    }
+
+    /// The engine's problem for candidate `index` of the race, starting from `state`.
+    fn candidate_problem(&self, index: usize, vgg: Arc<Vgg<f32>>, state: OptimState) -> Problem {
+        let c = &self.candidates[index];
+        Problem {
+            arch: c.arch,
+            inputs: c.inputs.clone(),
+            photo: self.photo.clone(),
+            vgg,
+            state,
+            guides: self.guides.clone(),
         }
     }
 
@@ -233,6 +358,15 @@ pub fn material(
 
 /// What a running capture tells its caller, and how the caller stops it.
 pub trait Observer {
+    /// Candidate `name` finished its run in a round of the race.
+    fn race_ran(&mut self, _step: &RaceStep, _name: &str) -> Control {
+        Control::Continue
+    }
+
+    /// The race is decided (or its outcome was read back from a checkpoint): checkpoints
+    /// from now on must carry it.
+    fn race_decided(&mut self, _record: &RaceRecord) {}
+
     /// Start `k` of `count` finished its warm-up with `loss`.
     fn start_tried(&mut self, _k: u32, _count: u32, _loss: f64) -> Control {
         Control::Continue
@@ -273,6 +407,8 @@ pub struct Resume {
     pub state: OptimState,
     /// The loss history up to it.
     pub history: Vec<LossRecord>,
+    /// The race's outcome, when the capture raced its candidates.
+    pub race: Option<RaceRecord>,
 }
 
 /// How a run of [`run`] ended.
@@ -286,6 +422,8 @@ pub struct Captured {
     pub complete: bool,
     /// The start the choice picked, when there was one.
     pub chosen_start: Option<u32>,
+    /// The race's outcome, when there was one (also in [`Prepared::race`]).
+    pub race: Option<RaceRecord>,
     /// The iteration the run went on from, when a resume state was taken.
     pub resumed_from: Option<u64>,
     /// Why a resume state was refused (the run then started over).
@@ -297,11 +435,13 @@ pub struct Captured {
 }
 
 /// Runs `prepared` on an engine from `maker`: from `resume` when its state fits, else a fresh
-/// start chosen among [`CaptureSpec::starts`]; progress every `report_every` iterations.
-/// A stop during the start choice hands back the seed's fresh state (so a resumed job chooses
-/// again), a stop later the state reached.
+/// start: the race among its candidates (after which `prepared` holds the winner), or the
+/// choice among [`CaptureSpec::starts`]; progress every `report_every` iterations, counted
+/// in the capture's iterations (the race's included). A stop during the race or the start
+/// choice hands back the seed's fresh state (so a resumed job chooses again), a stop later
+/// the state reached.
 pub fn run(
-    prepared: &Prepared,
+    prepared: &mut Prepared,
     vgg: Arc<Vgg<f32>>,
     maker: &dyn EngineMaker,
     resume: Option<Resume>,
@@ -309,56 +449,159 @@ pub fn run(
     observer: &mut dyn Observer,
 ) -> Result<Captured, CaptureError> {
     let started = Instant::now();
-    let spec = &prepared.spec;
-    let total = u64::from(spec.iterations);
-    let mut engine = maker.make(prepared.problem(vgg, prepared.fresh_state()))?;
-    let mut history = Vec::new();
+    let total = u64::from(prepared.spec.iterations);
     let (mut resumed_from, mut resume_refused) = (None, None);
+    let mut history = Vec::new();
+    let mut resume_state = None;
     if let Some(r) = resume {
-        let step = r.state.iteration();
-        match engine.set_state(r.state) {
-            Ok(()) => {
-                history = r.history;
-                resumed_from = Some(step);
-            }
+        let adopted = match (&r.race, prepared.candidates.is_empty()) {
+            (Some(record), false) => prepared.adopt(record),
+            (None, true) => Ok(()),
+            (Some(_), true) => Err(EngineError::Invalid(
+                "the checkpoint raced candidates this capture does not have".into(),
+            )),
+            // Stopped before the race ended: the race runs again, to the same result.
+            (None, false) => Err(EngineError::Invalid(
+                "the checkpoint has no race outcome".into(),
+            )),
+        };
+        match adopted {
+            Ok(()) => resume_state = Some((r.state, r.history)),
             Err(e) => resume_refused = Some(e),
         }
     }
+    if let Some(record) = &prepared.race {
+        observer.race_decided(record);
+    }
+    let offset = prepared.race_offset();
+    // One engine at a time: the race makes its own, so the capture's is made only when used.
+    let fresh = |p: &Prepared| maker.make(p.problem(vgg.clone(), p.fresh_state()));
+    let mut engine = None;
+    if let Some((state, h)) = resume_state {
+        let mut e = fresh(prepared)?;
+        let step = state.iteration();
+        match e.set_state(state) {
+            Ok(()) => {
+                history = h;
+                resumed_from = Some(step + offset);
+                engine = Some(e);
+            }
+            Err(err) => {
+                if prepared.race.take().is_some() {
+                    prepared.choose(0);
+                } else {
+                    engine = Some(e);
+                }
+                resume_refused = Some(err);
+            }
+        }
+    }
     let mut stopped = false;
-    // A given start (an edit's parent) is kept, never replaced by a seeded one.
-    let starts = match prepared.start {
-        Some(_) => Starts {
-            count: 1,
-            ..spec.starts
-        },
-        None => spec.starts,
+    let mut chosen_start = None;
+    if resumed_from.is_none() {
+        if let Some(plan) = prepared.race_plan() {
+            let won = {
+                let p = &*prepared;
+                race::race(
+                    p.candidates.len(),
+                    &plan,
+                    |i, state| {
+                        let state = state.unwrap_or_else(|| {
+                            start_state(&p.candidates[i].arch, p.spec.seed, i as u32)
+                        });
+                        maker.make(p.candidate_problem(i, vgg.clone(), state))
+                    },
+                    |step| {
+                        let c = observer.race_ran(step, &p.candidates[step.candidate].name);
+                        stopped = c == Control::Stop;
+                        c
+                    },
+                )?
+            };
+            if let Some(won) = won {
+                let record = RaceRecord {
+                    losers_work: plan.losers_work(prepared.candidates.len()),
+                    entries: prepared
+                        .candidates
+                        .iter()
+                        .zip(won.scores)
+                        .map(|(c, scores)| RaceEntry {
+                            name: c.name.clone(),
+                            patterns: patterns::format_list(&c.patterns),
+                            notes: c.notes.clone(),
+                            scores,
+                        })
+                        .collect(),
+                    winner: won.index,
+                    plan,
+                };
+                prepared.choose(won.index);
+                observer.race_decided(&record);
+                prepared.race = Some(record);
+                engine = Some(maker.make(prepared.problem(vgg.clone(), won.state))?);
+                history = won.history;
+            } else {
+                stopped = true;
+            }
+        } else {
+            let e = match engine.take() {
+                Some(e) => e,
+                None => fresh(prepared)?,
+            };
+            let engine = engine.insert(e);
+            // A given start (an edit's parent) is kept, never replaced by a seeded one.
+            let starts = match prepared.start {
+                Some(_) => Starts {
+                    count: 1,
+                    ..prepared.spec.starts
+                },
+                None => prepared.spec.starts,
+            };
+            chosen_start = choose_start(
+                engine.as_mut(),
+                &prepared.arch,
+                prepared.spec.seed,
+                total,
+                starts,
+                &mut history,
+                |k, loss| {
+                    let c = observer.start_tried(k, starts.count, loss);
+                    stopped = c == Control::Stop;
+                    c
+                },
+            )?;
+        }
+    }
+    // A stop in the race leaves the seed's fresh state: the race runs again on resume.
+    let mut engine = match engine {
+        Some(e) => e,
+        None => fresh(prepared)?,
     };
-    let chosen_start = choose_start(
-        engine.as_mut(),
-        &prepared.arch,
-        spec.seed,
-        total,
-        starts,
-        &mut history,
-        |k, loss| {
-            let c = observer.start_tried(k, starts.count, loss);
-            stopped = c == Control::Stop;
-            c
-        },
-    )?;
+    // The winner's own iterations: the capture's, less the race's cost.
+    let own_total = total - offset;
     if !stopped {
-        observer.optimise_from(engine.iteration(), history.last().map(|r| r.terms.total));
+        observer.optimise_from(
+            engine.iteration() + offset,
+            history.last().map(|r| r.terms.total),
+        );
         let mut failure = None;
         optimise_into(
             engine.as_mut(),
-            total,
+            own_total,
             report_every,
             &mut history,
-            |p, e, h| match observer.progress(p, e, h) {
-                Ok(c) => c,
-                Err(err) => {
-                    failure = Some(err);
-                    Control::Stop
+            |p, e, h| {
+                let shown = Progress {
+                    iteration: p.iteration + offset,
+                    total,
+                    ..*p
+                };
+                match observer.progress(&shown, e, h) {
+                    Ok(c) => c,
+                    Err(err) => {
+                        failure = Some(err);
+                        Control::Stop
+                    }
                 }
             },
         )?;
@@ -368,10 +611,11 @@ pub fn run(
     }
     let state = engine.state()?;
     Ok(Captured {
-        complete: state.iteration() >= total,
+        complete: !stopped && state.iteration() >= own_total,
         state,
         history,
         chosen_start,
+        race: prepared.race.clone(),
         resumed_from,
         resume_refused,
         engine: engine.name(),
@@ -421,7 +665,8 @@ mod tests {
             _: &[LossRecord],
         ) -> Result<Control, EngineError> {
             self.seen.push(p.iteration);
-            assert_eq!(engine.iteration(), p.iteration);
+            // Progress counts the capture's iterations; a race's winner ran fewer of its own.
+            assert!(engine.iteration() <= p.iteration);
             if self.seen.len() >= self.after {
                 if self.fail {
                     return Err(EngineError::Device("read-back failed".into()));
@@ -450,7 +695,7 @@ mod tests {
                 ..spec(5)
             },
             CaptureSpec {
-                patterns: Some(Vec::new()),
+                patterns: PatternChoice::Explicit(Vec::new()),
                 ..spec(5)
             },
         ] {
@@ -475,7 +720,7 @@ mod tests {
         assert_eq!((p.inputs.c, p.inputs.h, p.photo.h), (5, 64, 64));
         let one = vec![PatternSpec::with_defaults(patterns::PatternKind::Value, 4)];
         let q = CaptureSpec {
-            patterns: Some(one.clone()),
+            patterns: PatternChoice::Explicit(one.clone()),
             ..spec(5)
         };
         let p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
@@ -486,13 +731,13 @@ mod tests {
     #[test]
     fn a_run_goes_to_its_end_and_its_material_is_the_final_state() {
         let png = photo_png();
-        let p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
         let mut seen = Vec::new();
         let mut watch = Watch(|pr: &Progress| {
             seen.push(pr.iteration);
             Control::Continue
         });
-        let out = run(&p, vgg(), &CpuMaker, None, 5, &mut watch).unwrap();
+        let out = run(&mut p, vgg(), &CpuMaker, None, 5, &mut watch).unwrap();
         assert!(out.complete);
         assert_eq!(out.state.iteration(), 12);
         assert_eq!(out.history.len(), 12);
@@ -506,9 +751,9 @@ mod tests {
     #[test]
     fn a_stopped_run_resumes_to_the_same_result() {
         let png = photo_png();
-        let p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
         let whole = run(
-            &p,
+            &mut p,
             vgg(),
             &CpuMaker,
             None,
@@ -521,15 +766,16 @@ mod tests {
             seen: Vec::new(),
             fail: false,
         };
-        let half = run(&p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
+        let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
         assert!(!half.complete);
         assert_eq!(half.state.iteration(), 4);
         let resume = Resume {
             state: half.state,
             history: half.history,
+            race: half.race,
         };
         let rest = run(
-            &p,
+            &mut p,
             vgg(),
             &CpuMaker,
             Some(resume),
@@ -545,15 +791,16 @@ mod tests {
     #[test]
     fn a_resume_state_that_does_not_fit_is_refused_and_the_run_starts_over() {
         let png = photo_png();
-        let p = prepare(PhotoSource::Bytes(&png), spec(3), &ImageInputs::new()).unwrap();
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(3), &ImageInputs::new()).unwrap();
         let mut bad = p.fresh_state();
         bad.adam.v.pop();
         let resume = Resume {
             state: bad,
             history: Vec::new(),
+            race: None,
         };
         let out = run(
-            &p,
+            &mut p,
             vgg(),
             &CpuMaker,
             Some(resume),
@@ -571,13 +818,13 @@ mod tests {
     #[test]
     fn an_observer_error_ends_the_run_with_that_error() {
         let png = photo_png();
-        let p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(12), &ImageInputs::new()).unwrap();
         let mut failing = StopAfter {
             after: 2,
             seen: Vec::new(),
             fail: true,
         };
-        let e = run(&p, vgg(), &CpuMaker, None, 4, &mut failing).unwrap_err();
+        let e = run(&mut p, vgg(), &CpuMaker, None, 4, &mut failing).unwrap_err();
         assert!(
             matches!(e, CaptureError::Engine(EngineError::Device(_))),
             "{e}"
@@ -608,15 +855,216 @@ mod tests {
             warmup: 2,
             min_total: 4,
         };
-        let p = prepare(
+        let mut p = prepare(
             PhotoSource::Bytes(&png),
             CaptureSpec { starts, ..spec(6) },
             &ImageInputs::new(),
         )
         .unwrap();
-        let out = run(&p, vgg(), &CpuMaker, None, 2, &mut StopAtStart).unwrap();
+        let out = run(&mut p, vgg(), &CpuMaker, None, 2, &mut StopAtStart).unwrap();
         assert!(!out.complete);
         assert_eq!(out.state, p.fresh_state());
         assert!(out.history.is_empty());
+    }
+
+    /// An auto capture long enough to race, on the 64² test photo.
+    fn raced(iterations: u32) -> Prepared {
+        let png = photo_png();
+        prepare(
+            PhotoSource::Bytes(&png),
+            spec(iterations),
+            &ImageInputs::new(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn only_auto_captures_long_enough_have_candidates() {
+        let p = raced(200);
+        assert!(p.candidates.len() >= 2, "{}", p.candidates.len());
+        assert_eq!(p.candidates[0].name, "class");
+        assert_eq!(p.patterns, p.candidates[0].patterns);
+        assert_eq!(p.inputs, p.candidates[0].inputs);
+        assert!(raced(MIN_RACE_TOTAL as u32 - 1).candidates.is_empty());
+        let png = photo_png();
+        for choice in [
+            PatternChoice::Class,
+            PatternChoice::Explicit(vec![PatternSpec::with_defaults(
+                patterns::PatternKind::Fbm,
+                1,
+            )]),
+        ] {
+            let q = CaptureSpec {
+                patterns: choice,
+                ..spec(200)
+            };
+            let p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+            assert!(p.candidates.is_empty());
+            assert!(p.race_plan().is_none());
+        }
+    }
+
+    #[test]
+    fn a_race_keeps_the_best_candidate_and_its_cost_comes_out_of_the_iterations() {
+        let mut p = raced(200);
+        let plan = p.race_plan().unwrap();
+        let count = p.candidates.len();
+        let offset = p.race_offset();
+        // 200 iterations race no start choice: the losers' whole work is taken off.
+        assert_eq!(offset, plan.losers_work(count));
+        let mut ran = Vec::new();
+        struct Record<'a>(&'a mut Vec<(usize, String, u64)>, Vec<u64>);
+        impl Observer for Record<'_> {
+            fn race_ran(&mut self, step: &RaceStep, name: &str) -> Control {
+                self.0.push((step.round, name.to_string(), step.work));
+                Control::Continue
+            }
+            fn progress(
+                &mut self,
+                p: &Progress,
+                _: &dyn Engine,
+                _: &[LossRecord],
+            ) -> Result<Control, EngineError> {
+                assert_eq!(p.total, 200);
+                self.1.push(p.iteration);
+                Ok(Control::Continue)
+            }
+        }
+        let mut obs = Record(&mut ran, Vec::new());
+        let out = run(&mut p, vgg(), &CpuMaker, None, 20, &mut obs).unwrap();
+        let shown = obs.1;
+        assert!(out.complete);
+        assert_eq!(
+            shown.last(),
+            Some(&200),
+            "progress ends at the capture's iterations"
+        );
+        let record = out.race.clone().unwrap();
+        assert_eq!(Some(&record), p.race.as_ref());
+        assert_eq!(record.entries.len(), count);
+        assert_eq!(p.patterns, p.candidates[record.winner].patterns);
+        assert_eq!(p.arch.inputs as usize, p.patterns.len());
+        assert_eq!(out.state.iteration(), 200 - offset);
+        assert_eq!(out.history.len() as u64, 200 - offset);
+        // Every candidate ran the first round; the winner every round, best in the last.
+        assert_eq!(
+            ran.len() as u64,
+            (0..plan.rounds.len())
+                .map(|r| plan.running(count, r) as u64)
+                .sum::<u64>()
+        );
+        assert!(record.entries.iter().all(|e| !e.scores.is_empty()));
+        let w = &record.entries[record.winner];
+        assert_eq!(w.scores.len(), plan.rounds.len());
+        let last = plan.rounds.len() - 1;
+        for e in &record.entries {
+            if e.scores.len() == plan.rounds.len() {
+                assert!(w.scores[last].unwrap() <= e.scores[last].unwrap());
+            }
+        }
+        assert_eq!(ran.last().map(|r| r.2), Some(plan.work(count)));
+        let m = p.material(&out.state);
+        assert_eq!(m.patterns, p.patterns);
+    }
+
+    #[test]
+    fn a_raced_capture_stopped_after_the_race_resumes_to_the_same_result() {
+        let whole = {
+            let mut p = raced(200);
+            run(
+                &mut p,
+                vgg(),
+                &CpuMaker,
+                None,
+                20,
+                &mut Watch(|_: &Progress| Control::Continue),
+            )
+            .unwrap()
+        };
+        let mut first = raced(200);
+        let mut stop = StopAfter {
+            after: 1,
+            seen: Vec::new(),
+            fail: false,
+        };
+        let half = run(&mut first, vgg(), &CpuMaker, None, 20, &mut stop).unwrap();
+        assert!(!half.complete);
+        assert!(half.race.is_some());
+        // A new process prepares the same candidates and takes the recorded winner.
+        let mut again = raced(200);
+        let resume = Resume {
+            state: half.state,
+            history: half.history,
+            race: half.race,
+        };
+        let rest = run(
+            &mut again,
+            vgg(),
+            &CpuMaker,
+            Some(resume),
+            20,
+            &mut Watch(|_: &Progress| Control::Continue),
+        )
+        .unwrap();
+        assert!(rest.resume_refused.is_none());
+        assert_eq!(rest.state, whole.state);
+        assert_eq!(rest.history, whole.history);
+        assert_eq!(rest.race, whole.race);
+        assert_eq!(again.patterns, first.patterns);
+    }
+
+    #[test]
+    fn a_stop_in_the_race_hands_back_the_fresh_state_and_a_foreign_race_is_refused() {
+        struct StopInRace;
+        impl Observer for StopInRace {
+            fn race_ran(&mut self, _: &RaceStep, _: &str) -> Control {
+                Control::Stop
+            }
+            fn progress(
+                &mut self,
+                _: &Progress,
+                _: &dyn Engine,
+                _: &[LossRecord],
+            ) -> Result<Control, EngineError> {
+                panic!("no progress after a stop in the race");
+            }
+        }
+        let mut p = raced(200);
+        let out = run(&mut p, vgg(), &CpuMaker, None, 20, &mut StopInRace).unwrap();
+        assert!(!out.complete && out.race.is_none() && out.history.is_empty());
+        assert_eq!(out.state, p.fresh_state());
+        // A checkpoint whose race names other candidates starts the capture over.
+        let mut q = raced(200);
+        let mut record = {
+            let mut r = raced(200);
+            run(
+                &mut r,
+                vgg(),
+                &CpuMaker,
+                None,
+                20,
+                &mut Watch(|_: &Progress| Control::Continue),
+            )
+            .unwrap()
+            .race
+            .unwrap()
+        };
+        record.entries[0].name = "other".into();
+        let resume = Resume {
+            state: q.fresh_state(),
+            history: Vec::new(),
+            race: Some(record),
+        };
+        let out = run(
+            &mut q,
+            vgg(),
+            &CpuMaker,
+            Some(resume),
+            20,
+            &mut Watch(|_: &Progress| Control::Continue),
+        )
+        .unwrap();
+        assert!(matches!(out.resume_refused, Some(EngineError::Invalid(_))));
+        assert!(out.complete && out.race.is_some() && out.resumed_from.is_none());
     }
 }

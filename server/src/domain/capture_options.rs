@@ -1,9 +1,10 @@
-//! The `options` part of a capture submission, validated: class, patterns (a list of
-//! [`PatternView`] objects or a `--patterns` string), resolution, iterations and seed.
+//! The `options` part of a capture submission, validated: class, patterns (`"auto"`, the
+//! default, `"class"`, a list of [`PatternView`] objects or a `--patterns` string),
+//! resolution, iterations and seed.
 
 use serde::Deserialize;
 use swatch_core::limits::{self, LimitError, MAX_PATTERNS};
-use swatch_core::patterns::{self, MaterialClass, PatternSpec};
+use swatch_core::patterns::{self, MaterialClass, PatternChoice, PatternSpec};
 
 use super::PatternView;
 
@@ -21,8 +22,8 @@ pub const DEFAULT_ITERATIONS: u32 = limits::DEFAULT_ITERATIONS;
 pub struct CaptureOptions {
     /// The material class.
     pub class: MaterialClass,
-    /// Explicit patterns, or `None` for the class defaults.
-    pub patterns: Option<Vec<PatternSpec>>,
+    /// How the input maps are chosen (raced by default).
+    pub patterns: PatternChoice,
     /// Optimisation resolution R0.
     pub resolution: u32,
     /// Adam iterations.
@@ -87,8 +88,8 @@ impl CaptureOptions {
         let iterations = raw.iterations.unwrap_or(DEFAULT_ITERATIONS);
         limits::check_iterations(iterations)?;
         let patterns = match raw.patterns {
-            None | Some(serde_json::Value::Null) => None,
-            Some(v) => Some(parse_patterns(v)?),
+            None | Some(serde_json::Value::Null) => PatternChoice::Auto,
+            Some(v) => parse_patterns(v)?,
         };
         Ok(Self {
             class,
@@ -99,22 +100,23 @@ impl CaptureOptions {
         })
     }
 
-    /// The patterns in canonical `--patterns` syntax (what the job payload carries).
-    pub fn pattern_list(&self) -> Option<String> {
-        self.patterns.as_deref().map(patterns::format_list)
+    /// The choice in canonical syntax (what the job payload carries): `auto`, `class` or a
+    /// `--patterns` list.
+    pub fn pattern_list(&self) -> String {
+        self.patterns.format()
     }
 
     /// The SHA-256 digests of the user images the patterns refer to, in order, deduplicated.
     pub fn image_digests(&self) -> Vec<[u8; 32]> {
-        patterns::image_digests(self.patterns.as_deref().unwrap_or_default())
+        patterns::image_digests(self.patterns.explicit().unwrap_or_default())
     }
 }
 
-/// A `--patterns` string, or an array of pattern objects.
-fn parse_patterns(v: serde_json::Value) -> Result<Vec<PatternSpec>, OptionsError> {
+/// `"auto"`, `"class"`, a `--patterns` string, or an array of pattern objects.
+fn parse_patterns(v: serde_json::Value) -> Result<PatternChoice, OptionsError> {
     let bad = |s: String| OptionsError::Patterns(s);
     match v {
-        serde_json::Value::String(s) => patterns::parse_list(&s).map_err(|e| bad(e.to_string())),
+        serde_json::Value::String(s) => PatternChoice::parse(&s).map_err(|e| bad(e.to_string())),
         serde_json::Value::Array(items) => {
             if items.is_empty() || items.len() > MAX_PATTERNS {
                 return Err(bad(format!(
@@ -131,7 +133,8 @@ fn parse_patterns(v: serde_json::Value) -> Result<Vec<PatternSpec>, OptionsError
                     view.to_spec(i as u64)
                         .map_err(|e| bad(format!("item {}: {e}", i + 1)))
                 })
-                .collect()
+                .collect::<Result<Vec<PatternSpec>, _>>()
+                .map(PatternChoice::Explicit)
         }
         _ => Err(bad(
             "must be a pattern list string or an array of pattern objects".into(),
@@ -152,7 +155,22 @@ mod tests {
         let o = parse("").unwrap();
         assert_eq!(o.class, MaterialClass::Wood);
         assert_eq!((o.resolution, o.iterations, o.seed), (256, 2000, 0));
-        assert!(o.patterns.is_none());
+        assert_eq!(o.patterns, PatternChoice::Auto);
+        assert_eq!(o.pattern_list(), "auto");
+    }
+
+    #[test]
+    fn the_race_and_the_class_defaults_are_asked_for_by_name() {
+        for (json, want) in [
+            (r#"{"patterns":"auto"}"#, PatternChoice::Auto),
+            (r#"{"patterns":"class"}"#, PatternChoice::Class),
+            (r#"{"patterns":null}"#, PatternChoice::Auto),
+        ] {
+            let o = parse(json).unwrap();
+            assert_eq!(o.patterns, want, "{json}");
+            assert_eq!(PatternChoice::parse(&o.pattern_list()).unwrap(), want);
+            assert!(o.image_digests().is_empty());
+        }
     }
 
     #[test]
@@ -190,8 +208,11 @@ mod tests {
         .unwrap();
         let b = parse(r#"{"patterns":"fbm:octaves=3,seed=5;bricks"}"#).unwrap();
         assert_eq!(a.patterns, b.patterns);
-        let list = a.pattern_list().unwrap();
-        assert_eq!(patterns::parse_list(&list).unwrap(), a.patterns.unwrap());
+        let list = a.pattern_list();
+        assert_eq!(
+            PatternChoice::Explicit(patterns::parse_list(&list).unwrap()),
+            a.patterns
+        );
     }
 
     #[test]

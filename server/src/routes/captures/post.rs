@@ -337,7 +337,7 @@ async fn store_files(
     Ok(CaptureJob {
         photo_key,
         class: options.class.name().to_owned(),
-        patterns: options.pattern_list(),
+        patterns: Some(options.pattern_list()),
         pattern_images: refs,
         resolution: options.resolution,
         iterations: options.iterations,

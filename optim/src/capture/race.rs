@@ -1,0 +1,324 @@
+//! The race among candidate input sets (`patterns: auto`): every candidate runs a short
+//! budget from its own start, the better half by loss goes on for another, until one is
+//! left (successive halving), and the winner's run continues as the capture.
+//!
+//! The race's work comes out of the capture's iterations: the losers' iterations are taken
+//! off the winner's, beyond what the start choice it replaces already spent, so a capture
+//! costs what it did before the race.
+
+use serde::{Deserialize, Serialize};
+
+use super::Control;
+use crate::engine::{Engine, EngineError, LossRecord, OptimState};
+
+/// Captures shorter than this take the class defaults without a race.
+pub const MIN_RACE_TOTAL: u64 = 150;
+
+/// Iterations at the end of a round whose mean loss ranks a candidate: one iteration's loss
+/// wobbles with Adam's steps.
+const SCORE_TAIL: u32 = 5;
+
+/// The race's schedule: iterations every surviving candidate runs in each round; after each
+/// round the better half (rounded up) goes on.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RacePlan {
+    /// Iterations per candidate, round by round.
+    pub rounds: Vec<u32>,
+}
+
+impl RacePlan {
+    /// The default plan for `candidates` sets in a capture of `total` iterations: as many
+    /// rounds as halvings leave one, each `total / 12` iterations (10 to 50) long; `None`
+    /// when there is nothing to race or the capture is too short.
+    pub fn for_capture(total: u64, candidates: usize) -> Option<Self> {
+        if candidates < 2 || total < MIN_RACE_TOTAL {
+            return None;
+        }
+        let mut rounds = Vec::new();
+        let mut left = candidates;
+        let per = (total / 12).clamp(10, 50) as u32;
+        while left > 1 {
+            rounds.push(per);
+            left = left.div_ceil(2);
+        }
+        Some(Self { rounds })
+    }
+
+    /// How many candidates run in round `r` of a race of `candidates`.
+    pub(crate) fn running(&self, candidates: usize, r: usize) -> usize {
+        (0..r).fold(candidates, |n, _| n.div_ceil(2))
+    }
+
+    /// Iterations the winner runs in the race.
+    pub fn winner_iterations(&self) -> u64 {
+        self.rounds.iter().map(|&n| u64::from(n)).sum()
+    }
+
+    /// Iterations every candidate runs in all.
+    pub fn work(&self, candidates: usize) -> u64 {
+        self.rounds
+            .iter()
+            .enumerate()
+            .map(|(r, &n)| u64::from(n) * self.running(candidates, r) as u64)
+            .sum()
+    }
+
+    /// Iterations the losers run: the race's cost beyond the winner's own.
+    pub fn losers_work(&self, candidates: usize) -> u64 {
+        self.work(candidates) - self.winner_iterations()
+    }
+}
+
+/// One candidate's part in a race, for the material's metadata.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RaceEntry {
+    /// The candidate's name (`class`, `detail`, `structure:hexagons`...).
+    pub name: String,
+    /// Its pattern list.
+    pub patterns: String,
+    /// What was fitted to the photo.
+    pub notes: Vec<String>,
+    /// Its score (mean loss at the end of the round) in each round it ran; `None` where the
+    /// loss was not finite.
+    pub scores: Vec<Option<f64>>,
+}
+
+/// What a race decided.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RaceRecord {
+    /// The plan it ran.
+    pub plan: RacePlan,
+    /// Index of the winner in `entries`.
+    pub winner: usize,
+    /// Every candidate, in the order proposed.
+    pub entries: Vec<RaceEntry>,
+    /// Iterations the losers ran, taken off the winner's.
+    pub losers_work: u64,
+}
+
+impl RaceRecord {
+    /// The winner's name.
+    pub fn winner_name(&self) -> &str {
+        self.entries
+            .get(self.winner)
+            .map_or("", |e| e.name.as_str())
+    }
+}
+
+/// A race's report after each candidate's run in a round.
+#[derive(Clone, Copy, Debug)]
+pub struct RaceStep {
+    /// The round, from 0.
+    pub round: usize,
+    /// Rounds planned.
+    pub rounds: usize,
+    /// Index of the candidate that just ran.
+    pub candidate: usize,
+    /// Its score.
+    pub score: f64,
+    /// Iterations the race has run so far (every candidate's).
+    pub work: u64,
+    /// Iterations the race will run in all.
+    pub work_total: u64,
+}
+
+/// The winner of a finished race.
+pub(crate) struct Won {
+    /// Its index.
+    pub index: usize,
+    /// Its state after the race.
+    pub state: OptimState,
+    /// Its loss records in the race.
+    pub history: Vec<LossRecord>,
+    /// Every candidate's scores, by index.
+    pub scores: Vec<Vec<Option<f64>>>,
+}
+
+/// Runs `plan` over `count` candidates. `make(i, state)` gives the engine of candidate `i`
+/// set to `state` (its own fresh start when `None`); only one engine lives at a time, so a
+/// race needs no more memory than a capture. `on_step` hears of every run and may stop the
+/// race (then `None`). Deterministic: ties keep the earlier candidate, and a candidate whose
+/// loss is not finite never goes on while another's is.
+pub(crate) fn race(
+    count: usize,
+    plan: &RacePlan,
+    mut make: impl FnMut(usize, Option<OptimState>) -> Result<Box<dyn Engine>, EngineError>,
+    mut on_step: impl FnMut(&RaceStep) -> Control,
+) -> Result<Option<Won>, EngineError> {
+    let mut states: Vec<Option<OptimState>> = vec![None; count];
+    let mut histories: Vec<Vec<LossRecord>> = vec![Vec::new(); count];
+    let mut scores: Vec<Vec<Option<f64>>> = vec![Vec::new(); count];
+    let mut alive: Vec<usize> = (0..count).collect();
+    let work_total = plan.work(count);
+    let mut work = 0;
+    for (round, &n) in plan.rounds.iter().enumerate() {
+        if alive.len() < 2 {
+            break;
+        }
+        let mut ranked = Vec::with_capacity(alive.len());
+        for &i in &alive {
+            let mut engine = make(i, states[i].take())?;
+            let tail = SCORE_TAIL.min(n);
+            engine.run(n - tail, &mut histories[i])?;
+            let mut sum = 0.0;
+            for _ in 0..tail {
+                sum += engine.run(1, &mut histories[i])?.total;
+            }
+            let score = sum / f64::from(tail.max(1));
+            states[i] = Some(engine.state()?);
+            scores[i].push(Some(score).filter(|s| s.is_finite()));
+            work += u64::from(n);
+            let step = RaceStep {
+                round,
+                rounds: plan.rounds.len(),
+                candidate: i,
+                score,
+                work,
+                work_total,
+            };
+            if on_step(&step) == Control::Stop {
+                return Ok(None);
+            }
+            ranked.push((
+                if score.is_finite() {
+                    score
+                } else {
+                    f64::INFINITY
+                },
+                i,
+            ));
+        }
+        // Stable: equal scores keep the proposal order.
+        ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let keep = ranked.len().div_ceil(2);
+        alive = ranked[..keep].iter().map(|&(_, i)| i).collect();
+        alive.sort_unstable();
+    }
+    // Past the planned rounds (or with one left): the best of the last round wins.
+    let index = alive
+        .iter()
+        .copied()
+        .min_by(|&a, &b| {
+            let s = |i: usize| scores[i].last().copied().flatten().unwrap_or(f64::INFINITY);
+            s(a).total_cmp(&s(b)).then(a.cmp(&b))
+        })
+        .unwrap_or(0);
+    let Some(state) = states[index].take() else {
+        return Ok(None);
+    };
+    Ok(Some(Won {
+        index,
+        state,
+        history: std::mem::take(&mut histories[index]),
+        scores,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::adam::{Adam, AdamConfig};
+    use crate::capture::test_engines::Bowl;
+
+    fn state(p: f32) -> OptimState {
+        OptimState {
+            params: vec![p; 4],
+            adam: Adam::new(4, AdamConfig::default()),
+        }
+    }
+
+    #[test]
+    fn plans_halve_to_one_and_count_their_work() {
+        assert_eq!(RacePlan::for_capture(2000, 1), None);
+        assert_eq!(RacePlan::for_capture(100, 4), None);
+        let p = RacePlan::for_capture(300, 4).unwrap();
+        assert_eq!(p.rounds, vec![25, 25]);
+        assert_eq!(p.work(4), 4 * 25 + 2 * 25);
+        assert_eq!(p.winner_iterations(), 50);
+        assert_eq!(p.losers_work(4), 100);
+        let p = RacePlan::for_capture(2000, 5).unwrap();
+        assert_eq!(p.rounds, vec![50, 50, 50]);
+        assert_eq!(p.work(5), 50 * (5 + 3 + 2));
+        assert_eq!(RacePlan::for_capture(150, 2).unwrap().rounds, vec![12]);
+    }
+
+    #[test]
+    fn the_best_half_goes_on_and_the_best_of_the_last_round_wins() {
+        // Bowls starting nearer 1 stay ahead: candidate 2 is nearest, then 0, 3, 1.
+        let starts = [1.5f32, 3.0, 1.1, 2.0];
+        let plan = RacePlan { rounds: vec![6, 6] };
+        let mut made = Vec::new();
+        let mut stepped = Vec::new();
+        let won = race(
+            4,
+            &plan,
+            |i, s| {
+                made.push((i, s.as_ref().map(|s| s.iteration())));
+                Ok(Box::new(Bowl(s.unwrap_or_else(|| state(starts[i])))))
+            },
+            |step| {
+                stepped.push((step.round, step.candidate, step.work));
+                Control::Continue
+            },
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(won.index, 2);
+        // Round 0 runs all four from fresh; round 1 the better two from their states.
+        assert_eq!(
+            made,
+            vec![
+                (0, None),
+                (1, None),
+                (2, None),
+                (3, None),
+                (0, Some(6)),
+                (2, Some(6))
+            ]
+        );
+        assert_eq!(stepped.last(), Some(&(1, 2, plan.work(4))));
+        assert_eq!(won.state.iteration(), 12);
+        let its: Vec<u64> = won.history.iter().map(|r| r.iteration).collect();
+        assert_eq!(its, (1..=12).collect::<Vec<_>>());
+        assert_eq!(won.scores[1].len(), 1);
+        assert_eq!(won.scores[2].len(), 2);
+        assert!(won.scores[2][1].unwrap() < won.scores[0][1].unwrap());
+    }
+
+    #[test]
+    fn a_stop_ends_the_race_without_a_winner() {
+        let plan = RacePlan { rounds: vec![3] };
+        let out = race(
+            3,
+            &plan,
+            |_, s| Ok(Box::new(Bowl(s.unwrap_or_else(|| state(2.0))))),
+            |step| {
+                if step.candidate == 1 {
+                    Control::Stop
+                } else {
+                    Control::Continue
+                }
+            },
+        )
+        .unwrap();
+        assert!(out.is_none());
+    }
+
+    #[test]
+    fn a_diverging_candidate_never_wins() {
+        let plan = RacePlan { rounds: vec![4] };
+        let won = race(
+            2,
+            &plan,
+            |i, s| {
+                let p = if i == 0 { f32::NAN } else { 5.0 };
+                Ok(Box::new(Bowl(s.unwrap_or_else(|| state(p)))))
+            },
+            |_| Control::Continue,
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(won.index, 1);
+        assert_eq!(won.scores[0], vec![None]);
+    }
+}
