@@ -412,9 +412,29 @@ export interface components {
             seed?: number;
             sha256?: string;
         };
+        RaceRecord: {
+            plan: {
+                /** @description Iterations every surviving candidate ran in each round; the better half (rounded up) went on after each. */
+                rounds: number[];
+            };
+            /** @description Index of the winner in `entries`. */
+            winner: number;
+            entries: {
+                /** @description `class`, `detail` or `structure:KIND`. */
+                name: string;
+                /** @description The candidate's inputs in `--patterns` syntax. */
+                patterns: string;
+                /** @description What was fitted to the photo. */
+                notes: string[];
+                /** @description Mean loss over the last iterations of each round it ran (lower is better); null where not finite. */
+                scores: (number | null)[];
+            }[];
+            /** @description Iterations the losers ran, taken off the winner's own (beyond the start choice's usual share). */
+            losers_work: number;
+        };
         CaptureOptions: {
             class?: components["schemas"]["MaterialClass"];
-            /** @description Explicit patterns, as a list or in `--patterns` syntax; without them, the class defaults fitted to the photo (grain direction, brick courses and joints). */
+            /** @description How the inputs are chosen. `"auto"` (the default, also when null or absent) proposes candidate sets from the photo (the class defaults fitted to it, a detail set of spectrum-fitted noises and flakes, and up to two structures whose autocorrelation matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or tread plate), races them with successive halving inside the iteration budget and continues the winner (captures under 150 iterations take the class defaults); `metadata.race` records the candidates, their scores and the winner. `"class"` takes the class defaults fitted to the photo (grain direction, brick courses and joints, the spectrum noise) without a race. Anything else is an explicit list, as pattern objects or in `--patterns` syntax. */
             patterns?: string | components["schemas"]["Pattern"][] | null;
             /**
              * @description Optimisation resolution R0.
@@ -496,7 +516,15 @@ export interface components {
             /** @description The edit that made it; null for captures and imports. */
             edit: null | components["schemas"]["EditRecord"];
             /** @description What was recorded with it (class, options...); the loss history is at `links.history`, the edit under `edit`. */
-            metadata: Record<string, never>;
+            metadata: {
+                /**
+                 * @description How the capture chose its inputs (absent for imports).
+                 * @enum {string}
+                 */
+                patterns_choice?: "auto" | "class" | "explicit";
+                /** @description The race among candidate input sets of an `auto` capture; null or absent without one. */
+                race?: null | components["schemas"]["RaceRecord"];
+            };
             /** Format: date-time */
             created_at: string;
             links: components["schemas"]["MaterialLinks"];
