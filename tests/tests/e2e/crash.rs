@@ -5,8 +5,11 @@ use std::time::{Duration, Instant};
 use sqlx::Connection;
 use swatch_e2e::*;
 
-/// A longer capture: 200 iterations at resolution 64.
-const LONG: &str = r#"{"class":"wood","resolution":64,"iterations":200,"seed":5}"#;
+/// A longer capture: 200 iterations at resolution 64, on the class defaults: a race's first
+/// iterations are its candidates' (checkpoints start after it), and this test kills the worker
+/// a dozen iterations in, past a checkpoint. The worker's own tests kill a raced capture.
+const LONG: &str =
+    r#"{"class":"wood","patterns":"class","resolution":64,"iterations":200,"seed":5}"#;
 
 /// Checkpoints every 5 iterations and a short lease, so a dead worker's job comes back fast.
 const CRASHY: &[&str] = &[
