@@ -59,6 +59,8 @@ async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError>
         iterations: job.iterations,
         seed: job.seed,
         starts: inner.config.starts,
+        // The paper's schedule until early stopping is measured against it (issue 12).
+        stop: None,
     };
     spec.check()
         .map_err(|e| JobError::permanent(e.to_string()))?;

@@ -40,6 +40,10 @@ pub struct Args {
     /// Seeds the prior's initialisation and the default noises.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Iteration schedule: `paper` runs every iteration; `plateau` stops once the smoothed
+    /// loss has fallen by under 1% over 200 iterations (never before 400).
+    #[arg(long, default_value = "paper", value_parser = ["paper", "plateau"])]
+    schedule: String,
     /// VGG weights (safetensors); imported on first use when absent.
     #[arg(long)]
     weights: Option<PathBuf>,
@@ -139,6 +143,7 @@ pub fn run(args: Args) -> Result<()> {
         iterations: args.iters,
         seed: args.seed,
         starts: capture::Starts::default(),
+        stop: (args.schedule == "plateau").then(capture::PlateauRule::default),
     };
     spec.check()?;
     let mut prepared = capture::prepare(PhotoSource::File(&args.photo), spec, &images)
@@ -278,6 +283,12 @@ pub fn fit_and_write(
         .last()
         .map(|h| h.terms.total)
         .unwrap_or(f64::NAN);
+    if let Some(capture::StopReason::Plateau { iteration, gain }) = out.stop {
+        println!(
+            "stopped on a plateau at iteration {iteration} (smoothed loss fell {:.2}% over the last window)",
+            100.0 * gain
+        );
+    }
     println!(
         "{iters} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
         seconds / f64::from(iters),

@@ -12,12 +12,14 @@
 //! 3. [`Prepared::material`]: the material the final state describes.
 
 mod drive;
+mod plateau;
 mod race;
 mod starts;
 #[cfg(test)]
 pub(crate) mod test_engines;
 
 pub use drive::{Control, Progress, optimise, optimise_into};
+pub use plateau::{Plateau, PlateauRule, StopReason};
 pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use starts::{Starts, choose_start, start_state};
 
@@ -58,6 +60,8 @@ pub struct CaptureSpec {
     pub seed: u64,
     /// How a fresh capture chooses its initialisation.
     pub starts: Starts,
+    /// Early stopping: `None` runs every iteration (the paper's schedule).
+    pub stop: Option<PlateauRule>,
 }
 
 impl CaptureSpec {
@@ -71,6 +75,7 @@ impl CaptureSpec {
             iterations: limits::DEFAULT_ITERATIONS,
             seed: 0,
             starts: Starts::default(),
+            stop: None,
         }
     }
 
@@ -418,8 +423,11 @@ pub struct Captured {
     pub state: OptimState,
     /// The loss history, a resumed checkpoint's included.
     pub history: Vec<LossRecord>,
-    /// True when every iteration asked for is done; false when the observer stopped it.
+    /// True when every iteration asked for is done, or the loss reached a plateau; false
+    /// when the observer stopped it.
     pub complete: bool,
+    /// Why it ended, when it is complete.
+    pub stop: Option<StopReason>,
     /// The start the choice picked, when there was one.
     pub chosen_start: Option<u32>,
     /// The race's outcome, when there was one (also in [`Prepared::race`]).
@@ -579,12 +587,19 @@ pub fn run(
     };
     // The winner's own iterations: the capture's, less the race's cost.
     let own_total = total - offset;
+    let mut plateaued = None;
     if !stopped {
         observer.optimise_from(
             engine.iteration() + offset,
             history.last().map(|r| r.terms.total),
         );
         let mut failure = None;
+        // The detector replays the history so far, so a resumed capture stops where an
+        // uninterrupted one does.
+        let mut plateau = prepared
+            .spec
+            .stop
+            .map(|rule| (Plateau::new(rule, &history), history.len()));
         optimise_into(
             engine.as_mut(),
             own_total,
@@ -597,12 +612,22 @@ pub fn run(
                     ..*p
                 };
                 match observer.progress(&shown, e, h) {
-                    Ok(c) => c,
+                    Ok(Control::Continue) => {}
+                    Ok(Control::Stop) => return Control::Stop,
                     Err(err) => {
                         failure = Some(err);
-                        Control::Stop
+                        return Control::Stop;
                     }
                 }
+                if let Some((detector, seen)) = &mut plateau {
+                    h[*seen..].iter().for_each(|r| detector.push(r));
+                    *seen = h.len();
+                    if let Some(reason) = detector.reached() {
+                        plateaued = Some(reason);
+                        return Control::Stop;
+                    }
+                }
+                Control::Continue
             },
         )?;
         if let Some(e) = failure {
@@ -610,8 +635,18 @@ pub fn run(
         }
     }
     let state = engine.state()?;
+    let stop = if plateaued.is_some() {
+        plateaued
+    } else if !stopped && state.iteration() >= own_total {
+        Some(StopReason::Budget {
+            iteration: state.iteration(),
+        })
+    } else {
+        None
+    };
     Ok(Captured {
-        complete: !stopped && state.iteration() >= own_total,
+        complete: stop.is_some(),
+        stop,
         state,
         history,
         chosen_start,
@@ -1066,5 +1101,74 @@ mod tests {
         .unwrap();
         assert!(matches!(out.resume_refused, Some(EngineError::Invalid(_))));
         assert!(out.complete && out.race.is_some() && out.resumed_from.is_none());
+    }
+
+    #[test]
+    fn a_plateau_ends_a_run_complete_and_a_resumed_run_stops_at_the_same_iteration() {
+        let png = photo_png();
+        // Any gain under 1000% is a plateau: the run stops at the floor's report.
+        let rule = PlateauRule {
+            floor: 12,
+            half_life: 2.0,
+            window: 4,
+            min_gain: 10.0,
+        };
+        let q = CaptureSpec {
+            stop: Some(rule),
+            ..spec(40)
+        };
+        let mut p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+        let whole = run(
+            &mut p,
+            vgg(),
+            &CpuMaker,
+            None,
+            4,
+            &mut Watch(|_: &Progress| Control::Continue),
+        )
+        .unwrap();
+        assert!(whole.complete);
+        assert!(
+            matches!(whole.stop, Some(StopReason::Plateau { iteration: 12, .. })),
+            "{:?}",
+            whole.stop
+        );
+        assert_eq!(whole.state.iteration(), 12);
+        // Stopped by its observer at 8, resumed: the replayed history stops it at 12 again.
+        let mut stop = StopAfter {
+            after: 2,
+            seen: Vec::new(),
+            fail: false,
+        };
+        let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
+        assert!(!half.complete && half.stop.is_none());
+        let resume = Resume {
+            state: half.state,
+            history: half.history,
+            race: None,
+        };
+        let rest = run(
+            &mut p,
+            vgg(),
+            &CpuMaker,
+            Some(resume),
+            4,
+            &mut Watch(|_: &Progress| Control::Continue),
+        )
+        .unwrap();
+        assert_eq!(rest.stop, whole.stop);
+        assert_eq!(rest.state, whole.state);
+        // Without a rule every iteration runs.
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(16), &ImageInputs::new()).unwrap();
+        let out = run(
+            &mut p,
+            vgg(),
+            &CpuMaker,
+            None,
+            4,
+            &mut Watch(|_: &Progress| Control::Continue),
+        )
+        .unwrap();
+        assert_eq!(out.stop, Some(StopReason::Budget { iteration: 16 }));
     }
 }
