@@ -1144,7 +1144,8 @@ components:
             candidate sets from the photo (the class defaults fitted to it, a detail set of
             spectrum-fitted noises and flakes, and up to two structures whose autocorrelation
             matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or
-            tread plate), races them with successive halving inside the iteration budget and
+            tread plate), races them with successive halving inside the iteration budget (the
+            class defaults always reach the last round and keep the win unless beaten by 5%) and
             continues the winner (captures under 150 iterations take the class defaults);
             `metadata.race` records the candidates, their scores and the winner. `"class"`
             takes the class defaults fitted to the photo (grain direction, brick courses and

@@ -248,11 +248,12 @@ impl Prepared {
     }
 
     /// Iterations taken off the winner's for the race: the losers' beyond what the start
-    /// choice the race replaces would have spent (0 without a race).
+    /// choice the race replaces would have spent (0 until a race is decided, and without one).
     pub fn race_offset(&self) -> u64 {
-        let Some(plan) = self.race_plan() else {
+        let Some(record) = &self.race else {
             return 0;
         };
+        let plan = &record.plan;
         let s = self.spec.starts;
         let total = u64::from(self.spec.iterations);
         let starts = if s.count > 1 && total >= s.min_total.max(u64::from(s.warmup)) {
@@ -260,7 +261,8 @@ impl Prepared {
         } else {
             0
         };
-        plan.losers_work(self.candidates.len())
+        record
+            .losers_work
             .saturating_sub(starts)
             .min(total.saturating_sub(plan.winner_iterations() + 1))
     }
@@ -481,7 +483,6 @@ pub fn run(
     if let Some(record) = &prepared.race {
         observer.race_decided(record);
     }
-    let offset = prepared.race_offset();
     // One engine at a time: the race makes its own, so the capture's is made only when used.
     let fresh = |p: &Prepared| maker.make(p.problem(vgg.clone(), p.fresh_state()));
     let mut engine = None;
@@ -491,7 +492,7 @@ pub fn run(
         match e.set_state(state) {
             Ok(()) => {
                 history = h;
-                resumed_from = Some(step + offset);
+                resumed_from = Some(step + prepared.race_offset());
                 engine = Some(e);
             }
             Err(err) => {
@@ -528,7 +529,7 @@ pub fn run(
             };
             if let Some(won) = won {
                 let record = RaceRecord {
-                    losers_work: plan.losers_work(prepared.candidates.len()),
+                    losers_work: won.work - plan.winner_iterations(),
                     entries: prepared
                         .candidates
                         .iter()
@@ -586,6 +587,7 @@ pub fn run(
         None => fresh(prepared)?,
     };
     // The winner's own iterations: the capture's, less the race's cost.
+    let offset = prepared.race_offset();
     let own_total = total - offset;
     let mut plateaued = None;
     if !stopped {
@@ -944,9 +946,6 @@ mod tests {
         let mut p = raced(200);
         let plan = p.race_plan().unwrap();
         let count = p.candidates.len();
-        let offset = p.race_offset();
-        // 200 iterations race no start choice: the losers' whole work is taken off.
-        assert_eq!(offset, plan.losers_work(count));
         let mut ran = Vec::new();
         struct Record<'a>(&'a mut Vec<(usize, String, u64)>, Vec<u64>);
         impl Observer for Record<'_> {
@@ -976,17 +975,23 @@ mod tests {
         );
         let record = out.race.clone().unwrap();
         assert_eq!(Some(&record), p.race.as_ref());
+        // 200 iterations race no start choice: the losers' whole work is taken off.
+        let offset = p.race_offset();
+        assert_eq!(offset, record.losers_work);
+        assert!(offset >= plan.losers_work(count));
         assert_eq!(record.entries.len(), count);
         assert_eq!(p.patterns, p.candidates[record.winner].patterns);
         assert_eq!(p.arch.inputs as usize, p.patterns.len());
         assert_eq!(out.state.iteration(), 200 - offset);
         assert_eq!(out.history.len() as u64, 200 - offset);
         // Every candidate ran the first round; the winner every round, best in the last.
-        assert_eq!(
-            ran.len() as u64,
-            (0..plan.rounds.len())
-                .map(|r| plan.running(count, r) as u64)
-                .sum::<u64>()
+        let runs: usize = record.entries.iter().map(|e| e.scores.len()).sum();
+        assert_eq!(ran.len(), runs);
+        assert!(
+            runs as u64
+                >= (0..plan.rounds.len())
+                    .map(|r| plan.running(count, r) as u64)
+                    .sum::<u64>()
         );
         assert!(record.entries.iter().all(|e| !e.scores.is_empty()));
         let w = &record.entries[record.winner];
@@ -994,7 +999,13 @@ mod tests {
         let last = plan.rounds.len() - 1;
         for e in &record.entries {
             if e.scores.len() == plan.rounds.len() {
-                assert!(w.scores[last].unwrap() <= e.scores[last].unwrap());
+                // The class defaults keep the win unless beaten by the margin.
+                let bar = if record.winner == 0 {
+                    1.0 - race::CHALLENGE_MARGIN
+                } else {
+                    1.0
+                };
+                assert!(bar * w.scores[last].unwrap() <= e.scores[last].unwrap());
             }
         }
         assert_eq!(ran.last().map(|r| r.2), Some(plan.work(count)));

@@ -18,6 +18,14 @@ pub const MIN_RACE_TOTAL: u64 = 150;
 /// wobbles with Adam's steps.
 const SCORE_TAIL: u32 = 5;
 
+/// How much lower a challenger's final score must be to win over the first candidate (the
+/// class defaults). A few dozen iterations' loss says more about how fast a start finds the
+/// colour and the highlight than about where it ends: measured on the ten photos, challengers
+/// that led the class defaults by a quarter after 25 iterations (bricks on a wooden desk) still
+/// ended worse, so the class defaults, best on average, always reach the last round and keep
+/// the win unless clearly beaten there.
+pub const CHALLENGE_MARGIN: f64 = 0.05;
+
 /// The race's schedule: iterations every surviving candidate runs in each round; after each
 /// round the better half (rounded up) goes on.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -54,7 +62,8 @@ impl RacePlan {
         self.rounds.iter().map(|&n| u64::from(n)).sum()
     }
 
-    /// Iterations every candidate runs in all.
+    /// Iterations every candidate runs in all, when the first candidate goes on by its own
+    /// merit (one more run per round where it is carried beside the better half).
     pub fn work(&self, candidates: usize) -> u64 {
         self.rounds
             .iter()
@@ -132,6 +141,8 @@ pub(crate) struct Won {
     pub history: Vec<LossRecord>,
     /// Every candidate's scores, by index.
     pub scores: Vec<Vec<Option<f64>>>,
+    /// Iterations every candidate ran, in all.
+    pub work: u64,
 }
 
 /// Runs `plan` over `count` candidates. `make(i, state)` gives the engine of candidate `i`
@@ -191,18 +202,34 @@ pub(crate) fn race(
         // Stable: equal scores keep the proposal order.
         ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
         let keep = ranked.len().div_ceil(2);
+        if keep == 1 || round + 1 == plan.rounds.len() {
+            // The last round: its runners are judged below, with the margin.
+            alive = ranked.iter().map(|&(_, i)| i).collect();
+            break;
+        }
         alive = ranked[..keep].iter().map(|&(_, i)| i).collect();
+        // The first candidate goes on beside the kept ones (one more run in the round).
+        if !alive.contains(&0) && ranked.iter().any(|&(_, i)| i == 0) {
+            alive.push(0);
+        }
         alive.sort_unstable();
     }
-    // Past the planned rounds (or with one left): the best of the last round wins.
-    let index = alive
+    // The best of the last round, where the first candidate keeps the win unless beaten by
+    // CHALLENGE_MARGIN.
+    let last = |i: usize| scores[i].last().copied().flatten().unwrap_or(f64::INFINITY);
+    let best = alive
         .iter()
         .copied()
-        .min_by(|&a, &b| {
-            let s = |i: usize| scores[i].last().copied().flatten().unwrap_or(f64::INFINITY);
-            s(a).total_cmp(&s(b)).then(a.cmp(&b))
-        })
+        .min_by(|&a, &b| last(a).total_cmp(&last(b)).then(a.cmp(&b)))
         .unwrap_or(0);
+    let index = if alive.contains(&0)
+        && last(0).is_finite()
+        && last(best) >= last(0) * (1.0 - CHALLENGE_MARGIN)
+    {
+        0
+    } else {
+        best
+    };
     let Some(state) = states[index].take() else {
         return Ok(None);
     };
@@ -211,6 +238,7 @@ pub(crate) fn race(
         state,
         history: std::mem::take(&mut histories[index]),
         scores,
+        work,
     }))
 }
 
@@ -264,7 +292,8 @@ mod tests {
         .unwrap()
         .unwrap();
         assert_eq!(won.index, 2);
-        // Round 0 runs all four from fresh; round 1 the better two from their states.
+        // Round 0 runs all four from fresh; round 1 the better two (candidate 0 among them
+        // on its own merit) from their states.
         assert_eq!(
             made,
             vec![
@@ -320,5 +349,41 @@ mod tests {
         .unwrap();
         assert_eq!(won.index, 1);
         assert_eq!(won.scores[0], vec![None]);
+    }
+
+    #[test]
+    fn the_first_candidate_reaches_the_last_round_and_wins_unless_clearly_beaten() {
+        // Bowls from 3.0 (candidate 0), 1.1, 1.2, 1.3: candidate 0 is last after round 0 but
+        // goes on beside the two kept, and loses the final by far.
+        let plan = RacePlan { rounds: vec![4, 4] };
+        let starts = [3.0f32, 1.1, 1.2, 1.3];
+        let mut made = Vec::new();
+        let won = race(
+            4,
+            &plan,
+            |i, s| {
+                made.push(i);
+                Ok(Box::new(Bowl(s.unwrap_or_else(|| state(starts[i])))))
+            },
+            |_| Control::Continue,
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(made, vec![0, 1, 2, 3, 0, 1, 2]);
+        assert_eq!(won.work, 7 * 4);
+        assert_eq!(won.index, 1);
+        // A challenger within the margin does not take the win.
+        let near = [1.1f32, 1.098, 3.0];
+        let won = race(
+            3,
+            &RacePlan { rounds: vec![4, 4] },
+            |i, s| Ok(Box::new(Bowl(s.unwrap_or_else(|| state(near[i]))))),
+            |_| Control::Continue,
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(won.index, 0);
+        let (a, b) = (won.scores[0][1].unwrap(), won.scores[1][1].unwrap());
+        assert!(b < a && b > a * (1.0 - CHALLENGE_MARGIN), "{a} {b}");
     }
 }
