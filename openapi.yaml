@@ -1087,6 +1087,55 @@ components:
           type: string
           pattern: '^[0-9a-fA-F]{64}$'
 
+    ScheduleKind:
+      type: string
+      enum: [paper, plateau, pyramid]
+      default: paper
+      description: >-
+        How a capture spreads its iterations. `paper` (the default): every iteration at R0.
+        `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200
+        iterations (never before 400). `pyramid`: coarse to fine, 15% of the iterations at
+        R0/4 and 15% at R0/2 (where those are valid resolutions), then R0 until a plateau
+        (never before 200 iterations there); the weights and Adam's moments carry over
+        between levels.
+
+    Schedule:
+      type: object
+      required: [kind, levels]
+      properties:
+        kind:
+          $ref: '#/components/schemas/ScheduleKind'
+        levels:
+          type: array
+          description: The levels, coarsest first; the last is at R0.
+          items:
+            type: object
+            required: [resolution, iterations, lr]
+            properties:
+              resolution:
+                type: integer
+              iterations:
+                type: integer
+                minimum: 0
+              lr:
+                type: number
+                description: Adam's learning rate at this level.
+        stop:
+          description: Early stopping on the last level; null when every iteration runs.
+          oneOf:
+            - type: 'null'
+            - type: object
+              required: [floor, half_life, window, min_gain]
+              properties:
+                floor:
+                  type: integer
+                half_life:
+                  type: number
+                window:
+                  type: integer
+                min_gain:
+                  type: number
+
     RaceRecord:
       type: object
       required: [plan, winner, entries, losers_work]
@@ -1140,16 +1189,17 @@ components:
           $ref: '#/components/schemas/MaterialClass'
         patterns:
           description: >-
-            How the inputs are chosen. `"auto"` (the default, also when null or absent) proposes
+            How the inputs are chosen. `"class"` (the default, also when null or absent) takes
+            the class defaults fitted to the photo (grain direction, brick courses and joints,
+            the spectrum noise). `"auto"` proposes
             candidate sets from the photo (the class defaults fitted to it, a detail set of
             spectrum-fitted noises and flakes, and up to two structures whose autocorrelation
             matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or
             tread plate), races them with successive halving inside the iteration budget (the
             class defaults always reach the last round and keep the win unless beaten by 5%) and
             continues the winner (captures under 150 iterations take the class defaults);
-            `metadata.race` records the candidates, their scores and the winner. `"class"`
-            takes the class defaults fitted to the photo (grain direction, brick courses and
-            joints, the spectrum noise) without a race. Anything else is an explicit list, as
+            `metadata.race` records the candidates, their scores and the winner. Anything else
+            is an explicit list, as
             pattern objects or in `--patterns` syntax.
           oneOf:
             - type: string
@@ -1160,6 +1210,8 @@ components:
               items:
                 $ref: '#/components/schemas/Pattern'
             - type: 'null'
+        schedule:
+          $ref: '#/components/schemas/ScheduleKind'
         resolution:
           type: integer
           description: Optimisation resolution R0.
@@ -1322,6 +1374,24 @@ components:
               oneOf:
                 - type: 'null'
                 - $ref: '#/components/schemas/RaceRecord'
+            schedule:
+              description: The levels the capture climbed through (absent for imports and older captures).
+              $ref: '#/components/schemas/Schedule'
+            stop:
+              description: Why the optimisation ended; null when it was stopped from outside.
+              oneOf:
+                - type: 'null'
+                - type: object
+                  required: [reason, iteration]
+                  properties:
+                    reason:
+                      type: string
+                      enum: [budget, plateau]
+                    iteration:
+                      type: integer
+                    gain:
+                      type: number
+                      description: The smoothed loss's relative fall over the last window (plateau only).
         created_at:
           type: string
           format: date-time

@@ -25,6 +25,7 @@ pub mod patterns;
 pub mod prior;
 mod real;
 pub mod render;
+pub mod schedule;
 mod tensor;
 
 pub use material::{Architecture, Material};

@@ -5,7 +5,10 @@
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
 //! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
 //! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONE_START` (no choice between
-//! initialisations), `SWATCH_BENCH_ONLY` (photos
+//! initialisations), `SWATCH_BENCH_SCHEDULES` (comma-separated schedules run on every photo,
+//! side by side, e.g. `paper,pyramid`; default `paper`: wall time, time to the first level's
+//! end, the metrics, and per schedule the geometric means of its ratios to the first one's),
+//! `SWATCH_BENCH_ONLY` (photos
 //! whose path contains one of these comma-separated texts), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
 //! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
@@ -23,8 +26,10 @@ use swatch_core::patterns::{
 };
 use swatch_core::render::{NormalConvention, render};
 use swatch_core::{Architecture, Tensor, export};
-use swatch_optim::capture::{CaptureSpec, Control, PhotoSource, Progress, Watch, prepare, run};
-use swatch_optim::engine::{CpuEngine, CpuMaker, Engine, initial_state};
+use swatch_optim::capture::{
+    CaptureSpec, Control, Level, Observer, PhotoSource, Progress, ScheduleKind, prepare, run,
+};
+use swatch_optim::engine::{CpuEngine, CpuMaker, Engine, EngineError, LossRecord, initial_state};
 use swatch_optim::metrics::spectrum_distance;
 use swatch_optim::pipeline::render_image;
 use swatch_optim::{GramLoss, Vgg, VggArch};
@@ -149,79 +154,158 @@ fn timing(vgg16: &Vgg<f32>, photo: &Path) {
     }
 }
 
+/// Notes when the first level ended (where a preview would be published).
+struct FirstLevel {
+    started: Instant,
+    at: Option<f64>,
+}
+
+impl Observer for FirstLevel {
+    fn level_started(&mut self, _: usize, _: &Level) {
+        self.at.get_or_insert(self.started.elapsed().as_secs_f64());
+    }
+
+    fn progress(
+        &mut self,
+        _: &Progress,
+        _: &dyn Engine,
+        _: &[LossRecord],
+    ) -> Result<Control, EngineError> {
+        Ok(Control::Continue)
+    }
+}
+
+/// The schedules `SWATCH_BENCH_SCHEDULES` names (the paper's alone by default).
+fn schedules() -> Vec<ScheduleKind> {
+    let named = std::env::var("SWATCH_BENCH_SCHEDULES").unwrap_or_else(|_| "paper".into());
+    let kinds: Vec<ScheduleKind> = named
+        .split(',')
+        .filter_map(|n| {
+            let k = ScheduleKind::parse(n);
+            if k.is_none() {
+                println!("unknown schedule {n:?}, skipped");
+            }
+            k
+        })
+        .collect();
+    if kinds.is_empty() {
+        vec![ScheduleKind::Paper]
+    } else {
+        kinds
+    }
+}
+
 fn quality(vgg: &Vgg<f32>) {
     let iters = env_usize("SWATCH_BENCH_ITERS", 200) as u64;
     let res = env_usize("SWATCH_BENCH_RES", 256);
+    let kinds = schedules();
     println!(
         "== quality after {iters} iterations at {res}x{res} (VGG16, class default patterns, seed 0)"
     );
     println!(
-        "{:<28} {:>9} {:>8} {:>9} | flat reference: {:>9} {:>9} | {:>6}",
-        "photo", "TD", "L1_32", "spectrum", "TD", "spectrum", "s/it"
+        "{:<28} {:<8} {:>9} {:>8} {:>9} | flat reference: {:>9} {:>9} | {:>6} {:>7} {:>7} {:>6}",
+        "photo",
+        "schedule",
+        "TD",
+        "L1_32",
+        "spectrum",
+        "TD",
+        "spectrum",
+        "s/it",
+        "wall s",
+        "first s",
+        "iters"
     );
     let mut sums = [0f64; 5];
     let mut n = 0;
+    // Per schedule: log-ratios to the first schedule's TD, L1, spectrum and wall time.
+    let mut logs = vec![[0f64; 4]; kinds.len()];
+    let mut wall = vec![0f64; kinds.len()];
     let shared = Arc::new(vgg.clone());
     for (class_name, path) in photos() {
-        let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
-        let bytes = std::fs::read(&path).expect("photo");
-        let mut spec = CaptureSpec {
-            resolution: res as u32,
-            iterations: iters as u32,
-            ..CaptureSpec::new(class)
-        };
-        if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
-            spec.patterns = PatternChoice::Explicit(class_defaults(class, spec.seed));
+        let mut first_row = None;
+        for (ki, &kind) in kinds.iter().enumerate() {
+            let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
+            let bytes = std::fs::read(&path).expect("photo");
+            let mut spec = CaptureSpec {
+                resolution: res as u32,
+                iterations: iters as u32,
+                schedule: kind,
+                ..CaptureSpec::new(class)
+            };
+            if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
+                spec.patterns = PatternChoice::Explicit(class_defaults(class, spec.seed));
+            }
+            if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
+                spec.starts.count = 1;
+            }
+            let mut prepared =
+                prepare(PhotoSource::Bytes(&bytes), spec, &ImageInputs::new()).expect("prepare");
+            if !prepared.adapted.is_empty() {
+                println!("  {}: {}", path.display(), prepared.adapted.join(", "));
+            }
+            let target = &prepared.photo.clone();
+            let mut loss = GramLoss::new(vgg.clone(), target).expect("loss");
+            let flat = blurred(target, res / 16);
+            let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
+            let t0 = Instant::now();
+            let mut watch = FirstLevel {
+                started: t0,
+                at: None,
+            };
+            let out = run(
+                &mut prepared,
+                shared.clone(),
+                &CpuMaker,
+                None,
+                50,
+                &mut watch,
+            )
+            .expect("optimise");
+            let seconds = t0.elapsed().as_secs_f64();
+            let done = out.state.iteration();
+            let per = seconds / done.max(1) as f64;
+            let image = render_image(&prepared.arch, &out.state.params, &prepared.inputs);
+            let fitted = prepared.material(&out.state);
+            let mut eval = GramLoss::new(vgg.clone(), target).expect("loss");
+            let (_, td, l1) = eval.value_only(&image).expect("loss");
+            let spec = spectrum_distance(&image, target);
+            let flat_spec = spectrum_distance(&flat, target);
+            let name = format!(
+                "{class_name}/{}",
+                path.file_name().unwrap_or_default().to_string_lossy()
+            );
+            let shown = if kinds.len() > 1 {
+                format!("{name}-{}", kind.name())
+            } else {
+                name.clone()
+            };
+            write_preview(&shown, &fitted, &prepared.inputs, target);
+            if let Some(k) = out.chosen_start {
+                println!("  {name}: start {k} of {}", prepared.spec.starts.count);
+            }
+            let first_s = watch.at.map_or("-".into(), |s| format!("{s:.1}"));
+            println!(
+                "{name:<28} {:<8} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3} {seconds:>7.1} {first_s:>7} {done:>6}",
+                kind.name(),
+                flat_td
+            );
+            let row = [td as f64, l1 as f64, spec, seconds];
+            let base = *first_row.get_or_insert(row);
+            for (l, (v, b)) in logs[ki].iter_mut().zip(row.iter().zip(base)) {
+                *l += (v / b).ln();
+            }
+            wall[ki] += seconds;
+            if ki == 0 {
+                for (s, v) in
+                    sums.iter_mut()
+                        .zip([td as f64, l1 as f64, spec, flat_td as f64, flat_spec])
+                {
+                    *s += v;
+                }
+                n += 1;
+            }
         }
-        if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
-            spec.starts.count = 1;
-        }
-        let mut prepared =
-            prepare(PhotoSource::Bytes(&bytes), spec, &ImageInputs::new()).expect("prepare");
-        if !prepared.adapted.is_empty() {
-            println!("  {}: {}", path.display(), prepared.adapted.join(", "));
-        }
-        let target = &prepared.photo.clone();
-        let mut loss = GramLoss::new(vgg.clone(), target).expect("loss");
-        let flat = blurred(target, res / 16);
-        let (_, flat_td, _) = loss.value_only(&flat).expect("loss");
-        let t0 = Instant::now();
-        let mut watch = Watch(|_: &Progress| Control::Continue);
-        let out = run(
-            &mut prepared,
-            shared.clone(),
-            &CpuMaker,
-            None,
-            50,
-            &mut watch,
-        )
-        .expect("optimise");
-        let per = t0.elapsed().as_secs_f64() / iters as f64;
-        let image = render_image(&prepared.arch, &out.state.params, &prepared.inputs);
-        let fitted = prepared.material(&out.state);
-        let mut eval = GramLoss::new(vgg.clone(), target).expect("loss");
-        let (_, td, l1) = eval.value_only(&image).expect("loss");
-        let spec = spectrum_distance(&image, target);
-        let flat_spec = spectrum_distance(&flat, target);
-        let name = format!(
-            "{class_name}/{}",
-            path.file_name().unwrap_or_default().to_string_lossy()
-        );
-        write_preview(&name, &fitted, &prepared.inputs, target);
-        if let Some(k) = out.chosen_start {
-            println!("  {name}: start {k} of {}", prepared.spec.starts.count);
-        }
-        println!(
-            "{name:<28} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3}",
-            flat_td
-        );
-        for (s, v) in sums
-            .iter_mut()
-            .zip([td as f64, l1 as f64, spec, flat_td as f64, flat_spec])
-        {
-            *s += v;
-        }
-        n += 1;
     }
     if n > 0 {
         let m: Vec<f64> = sums.iter().map(|s| s / n as f64).collect();
@@ -229,6 +313,20 @@ fn quality(vgg: &Vgg<f32>) {
             "{:<28} {:>9.5} {:>8.4} {:>9.4} | {:>25.5} {:>9.4}",
             "mean", m[0], m[1], m[2], m[3], m[4]
         );
+        for (ki, kind) in kinds.iter().enumerate().skip(1) {
+            let g: Vec<f64> = logs[ki].iter().map(|l| (l / n as f64).exp()).collect();
+            println!(
+                "{} / {}: geometric means TD x{:.3}, L1_32 x{:.3}, spectrum x{:.3}, wall time x{:.3}; {:.0} s against {:.0} s in all",
+                kind.name(),
+                kinds[0].name(),
+                g[0],
+                g[1],
+                g[2],
+                g[3],
+                wall[ki],
+                wall[0]
+            );
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 //! workers that run them. Versioned by field presence: add fields with defaults, never rename.
 
 use serde::{Deserialize, Serialize};
+use swatch_core::schedule::ScheduleKind;
 
 use crate::MaterialId;
 
@@ -29,6 +30,10 @@ pub struct CaptureJob {
     /// The user images the pattern list refers to.
     #[serde(default)]
     pub pattern_images: Vec<PatternImageRef>,
+    /// How the iterations are spread over resolutions; `None` (jobs queued before there was
+    /// a choice) means the paper's schedule.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub schedule: Option<ScheduleKind>,
     /// Optimisation resolution R0.
     pub resolution: u32,
     /// Adam iterations.

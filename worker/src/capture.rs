@@ -12,7 +12,7 @@ use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternChoice};
 use swatch_gpu::engines::EngineChoice;
 use swatch_optim::capture::{
     self, CaptureError, CaptureSpec, Captured, Control, Observer, PhotoSource, Prepared,
-    RaceRecord, RaceStep, Resume,
+    RaceRecord, RaceStep, Resume, ScheduleKind,
 };
 use swatch_optim::engine::{Engine, EngineError, LossRecord};
 use swatch_store::{
@@ -59,8 +59,7 @@ async fn fetch(inner: &Inner, claimed: &ClaimedJob) -> Result<Fetched, JobError>
         iterations: job.iterations,
         seed: job.seed,
         starts: inner.config.starts,
-        // The paper's schedule until early stopping is measured against it (issue 12).
-        stop: None,
+        schedule: job.schedule.unwrap_or(ScheduleKind::Paper),
     };
     spec.check()
         .map_err(|e| JobError::permanent(e.to_string()))?;
@@ -400,6 +399,8 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
             PatternChoice::Explicit(_) => "explicit",
         },
         "race": f.captured.race,
+        "schedule": f.prepared.schedule,
+        "stop": f.captured.stop,
     })
 }
 

@@ -6,6 +6,7 @@ use std::time::Duration;
 use swatch_core::limits::MAX_ITERATIONS;
 use swatch_core::maps::strong_etag;
 use swatch_core::patterns::{self, PatternSpec};
+use swatch_core::schedule::ScheduleKind;
 use swatch_core::{Architecture, Tensor, blob, export};
 use swatch_optim::capture;
 use swatch_optim::engine::initial_state;
@@ -104,6 +105,7 @@ fn capture_job(photo_key: &str, iterations: u32) -> CaptureJob {
         class: "wood".into(),
         patterns: None,
         pattern_images: Vec::new(),
+        schedule: None,
         resolution: 64,
         iterations,
         seed: 3,
@@ -194,7 +196,24 @@ async fn a_small_capture_runs_end_to_end_and_stores_a_decodable_material() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrupted_run() {
-    resumes_bit_identical(None, 10).await;
+    resumes_bit_identical(None, capture_job("uploads/photo.png", 40), 10).await;
+}
+
+/// A coarse-to-fine capture at 128²: 64² first, then 128².
+fn pyramid_job(iterations: u32) -> CaptureJob {
+    CaptureJob {
+        schedule: Some(ScheduleKind::Pyramid),
+        resolution: 128,
+        ..capture_job("uploads/photo.png", iterations)
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_pyramid_capture_resumes_bit_identical_from_either_level() {
+    // 40 iterations: 6 at 64², then reports at 16, 26...: the first checkpoint is at 128².
+    resumes_bit_identical(None, pyramid_job(40), 16).await;
+    // 80 iterations: 12 at 64², the first checkpoint (10) falls inside them.
+    resumes_bit_identical(None, pyramid_job(80), 10).await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -206,12 +225,16 @@ async fn a_capture_that_chose_among_starts_resumes_bit_identical_too() {
         warmup: 5,
         min_total: 30,
     };
-    resumes_bit_identical(Some(starts), 15).await;
+    resumes_bit_identical(Some(starts), capture_job("uploads/photo.png", 40), 15).await;
 }
 
-/// Runs one 40-iteration capture uninterrupted and one that dies after its first checkpoint
-/// and is resumed by another worker; both must store the same blob.
-async fn resumes_bit_identical(starts: Option<capture::Starts>, first_checkpoint: u64) {
+/// Runs `job` uninterrupted and once more dying after its first checkpoint and resumed by
+/// another worker; both must store the same blob.
+async fn resumes_bit_identical(
+    starts: Option<capture::Starts>,
+    job: CaptureJob,
+    first_checkpoint: u64,
+) {
     let env = env().await;
     let config = |env: &Env| {
         let mut c = config(env);
@@ -226,8 +249,8 @@ async fn resumes_bit_identical(starts: Option<capture::Starts>, first_checkpoint
         async move { Worker::with_store(c, store, storage).await.unwrap() }
     };
     put_photo(&env, "uploads/photo.png").await;
-    let reference = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 40)).await;
-    let crashed = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 40)).await;
+    let reference = enqueue(&env, JobKind::Capture, &job).await;
+    let crashed = enqueue(&env, JobKind::Capture, &job).await;
 
     // The uninterrupted run (the older job is claimed first).
     let w0 = worker(&env).await;
@@ -280,7 +303,13 @@ async fn resumes_bit_identical(starts: Option<capture::Starts>, first_checkpoint
     let b = env.store.get_material(resumed, env.tenant).await.unwrap();
     assert_eq!(b.metadata["resumed_from"], first_checkpoint);
     assert_eq!(b.metadata["attempt"], 2);
-    assert_eq!(b.metadata["history"].as_array().unwrap().len(), 40);
+    assert_eq!(
+        b.metadata["history"].as_array().unwrap().len(),
+        job.iterations as usize
+    );
+    assert_eq!(b.metadata["schedule"], a.metadata["schedule"]);
+    let levels = b.metadata["schedule"]["levels"].as_array().unwrap().len();
+    assert_eq!(levels, if job.resolution == 128 { 2 } else { 1 });
     assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);
     assert_eq!(
         a.blob, b.blob,

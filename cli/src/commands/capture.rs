@@ -25,11 +25,11 @@ pub struct Args {
     /// Material class, which picks the default patterns: wood, leather, stone, metal, tiles, fabric.
     #[arg(long, default_value = "wood")]
     class: String,
-    /// Input patterns: `auto` (candidate sets proposed from the photo, raced, the winner
-    /// kept), `class` (the class defaults fitted to the photo), or a list such as
+    /// Input patterns: `class` (the class defaults fitted to the photo), `auto` (candidate
+    /// sets proposed from the photo, raced, the winner kept), or a list such as
     /// `fbm:octaves=5,seed=3;bricks:rows=8`, where an item `file:PATH` uses a grayscale
     /// image (8- or 16-bit PNG, or JPEG) as an input.
-    #[arg(long, default_value = "auto")]
+    #[arg(long, default_value = "class")]
     patterns: String,
     /// Optimisation resolution R0: a multiple of 32 from 64 to 1024.
     #[arg(long, default_value_t = limits::DEFAULT_RESOLUTION)]
@@ -40,9 +40,11 @@ pub struct Args {
     /// Seeds the prior's initialisation and the default noises.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Iteration schedule: `paper` runs every iteration; `plateau` stops once the smoothed
-    /// loss has fallen by under 1% over 200 iterations (never before 400).
-    #[arg(long, default_value = "paper", value_parser = ["paper", "plateau"])]
+    /// Iteration schedule: `paper` runs every iteration at R0; `plateau` stops once the
+    /// smoothed loss has fallen by under 1% over 200 iterations (never before 400);
+    /// `pyramid` runs 15% of the iterations at R0/4 and 15% at R0/2 first, then R0 until a
+    /// plateau (never before 200 there).
+    #[arg(long, default_value = "paper", value_parser = ["paper", "plateau", "pyramid"])]
     schedule: String,
     /// VGG weights (safetensors); imported on first use when absent.
     #[arg(long)]
@@ -111,6 +113,14 @@ impl Observer for Bar {
         self.bar.println(race_summary(record));
     }
 
+    fn level_started(&mut self, index: usize, level: &capture::Level) {
+        self.bar.println(format!(
+            "level {index}: {r}² for {} iterations",
+            level.iterations,
+            r = level.resolution
+        ));
+    }
+
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         self.bar
             .set_message(format!("start {} of {count} reached {loss:.5}", k + 1));
@@ -143,7 +153,8 @@ pub fn run(args: Args) -> Result<()> {
         iterations: args.iters,
         seed: args.seed,
         starts: capture::Starts::default(),
-        stop: (args.schedule == "plateau").then(capture::PlateauRule::default),
+        schedule: capture::ScheduleKind::parse(&args.schedule)
+            .with_context(|| format!("unknown schedule {:?}", args.schedule))?,
     };
     spec.check()?;
     let mut prepared = capture::prepare(PhotoSource::File(&args.photo), spec, &images)
@@ -289,9 +300,11 @@ pub fn fit_and_write(
             100.0 * gain
         );
     }
+    // In the capture's iterations (a race's included), fewer than asked after a plateau.
+    let done = out.state.iteration() + prepared.race_offset();
     println!(
-        "{iters} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
-        seconds / f64::from(iters),
+        "{done} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
+        seconds / done.max(1) as f64,
         out.engine,
         bytes.len(),
         engine.out.display()

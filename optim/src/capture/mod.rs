@@ -14,6 +14,7 @@
 mod drive;
 mod plateau;
 mod race;
+mod schedule;
 mod starts;
 #[cfg(test)]
 pub(crate) mod test_engines;
@@ -21,6 +22,7 @@ pub(crate) mod test_engines;
 pub use drive::{Control, Progress, optimise, optimise_into};
 pub use plateau::{Plateau, PlateauRule, StopReason};
 pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
+pub use schedule::{Level, Schedule, ScheduleKind};
 pub use starts::{Starts, choose_start, start_state};
 
 use std::path::Path;
@@ -30,6 +32,7 @@ use std::time::Instant;
 use swatch_core::guide::Guide;
 use swatch_core::image_io::{ImageIoError, load_photo, load_photo_file};
 use swatch_core::limits::{self, LimitError};
+use swatch_core::maps::downsample;
 use swatch_core::patterns::{
     self, ImageInputs, MaterialClass, PatternChoice, PatternError, PatternSpec,
 };
@@ -60,22 +63,23 @@ pub struct CaptureSpec {
     pub seed: u64,
     /// How a fresh capture chooses its initialisation.
     pub starts: Starts,
-    /// Early stopping: `None` runs every iteration (the paper's schedule).
-    pub stop: Option<PlateauRule>,
+    /// How the iterations are spread over resolutions, and whether the last level may
+    /// stop early.
+    pub schedule: ScheduleKind,
 }
 
 impl CaptureSpec {
     /// The defaults of `swatch capture` and the API for `class`: 2000 iterations at 256²,
-    /// seed 0, raced patterns, three starts (where there is no race).
+    /// seed 0, the class's patterns, three starts.
     pub fn new(class: MaterialClass) -> Self {
         Self {
             class,
-            patterns: PatternChoice::Auto,
+            patterns: PatternChoice::default(),
             resolution: limits::DEFAULT_RESOLUTION,
             iterations: limits::DEFAULT_ITERATIONS,
             seed: 0,
             starts: Starts::default(),
-            stop: None,
+            schedule: ScheduleKind::default(),
         }
     }
 
@@ -141,6 +145,8 @@ pub struct Candidate {
     pub arch: Architecture,
     /// Its inputs at R0.
     pub inputs: Tensor<f32>,
+    /// Its inputs at each level of the schedule below the last.
+    pub coarse: Vec<Tensor<f32>>,
 }
 
 /// A capture ready to optimise: everything derived from the photo and the request.
@@ -161,8 +167,14 @@ pub struct Prepared {
     pub arch: Architecture,
     /// The inputs at R0, `N × R0 × R0`.
     pub inputs: Tensor<f32>,
+    /// The inputs at each level of the schedule below the last.
+    pub coarse: Vec<Tensor<f32>>,
     /// The photo at R0, `3 × R0 × R0` in [0, 1].
     pub photo: Tensor<f32>,
+    /// The photo at each level of the schedule below the last (area-averaged from R0).
+    pub coarse_photos: Vec<Tensor<f32>>,
+    /// The levels the optimisation climbs through.
+    pub schedule: Schedule,
     /// The parameters to start from instead of a seeded initialisation (an edit starts from
     /// its parent's weights, H and S), with fresh Adam moments.
     pub start: Option<Vec<f32>>,
@@ -184,8 +196,19 @@ pub fn prepare(
         PhotoSource::File(p) => load_photo_file(p, spec.resolution, &limits)?,
     };
     let res = spec.resolution as usize;
+    let schedule = Schedule::plan(spec.schedule, spec.resolution, u64::from(spec.iterations));
+    let coarse_res: Vec<usize> = schedule.levels[..schedule.levels.len() - 1]
+        .iter()
+        .map(|l| l.resolution as usize)
+        .collect();
+    let at_levels = |p: &[PatternSpec]| -> Result<Vec<Tensor<f32>>, PatternError> {
+        coarse_res
+            .iter()
+            .map(|&r| patterns::generate_inputs(p, r, images))
+            .collect()
+    };
     let raced = matches!(spec.patterns, PatternChoice::Auto)
-        && u64::from(spec.iterations) >= MIN_RACE_TOTAL;
+        && schedule.first_iterations() >= MIN_RACE_TOTAL;
     let mut candidates = Vec::new();
     let (patterns, adapted) = match &spec.patterns {
         PatternChoice::Explicit(p) => (p.clone(), Vec::new()),
@@ -198,6 +221,7 @@ pub fn prepare(
             ) {
                 candidates.push(Candidate {
                     inputs: patterns::generate_inputs(&p.patterns, res, images)?,
+                    coarse: at_levels(&p.patterns)?,
                     arch: arch_for(&p.patterns),
                     name: p.name,
                     patterns: p.patterns,
@@ -212,10 +236,14 @@ pub fn prepare(
             (p, changes)
         }
     };
-    let inputs = match candidates.first() {
-        Some(c) => c.inputs.clone(),
-        None => patterns::generate_inputs(&patterns, res, images)?,
+    let (inputs, coarse) = match candidates.first() {
+        Some(c) => (c.inputs.clone(), c.coarse.clone()),
+        None => (
+            patterns::generate_inputs(&patterns, res, images)?,
+            at_levels(&patterns)?,
+        ),
     };
+    let coarse_photos = coarse_res.iter().map(|&r| downsample(&photo, r)).collect();
     if candidates.len() < 2 {
         candidates.clear();
     }
@@ -227,7 +255,10 @@ pub fn prepare(
         candidates,
         race: None,
         inputs,
+        coarse,
         photo,
+        coarse_photos,
+        schedule,
         start: None,
         guides: Vec::new(),
     })
@@ -244,7 +275,7 @@ fn arch_for(patterns: &[PatternSpec]) -> Architecture {
 impl Prepared {
     /// The race's plan for this capture (`None` when it has no candidates to race).
     pub fn race_plan(&self) -> Option<RacePlan> {
-        RacePlan::for_capture(u64::from(self.spec.iterations), self.candidates.len())
+        RacePlan::for_capture(self.schedule.first_iterations(), self.candidates.len())
     }
 
     /// Iterations taken off the winner's for the race: the losers' beyond what the start
@@ -261,10 +292,11 @@ impl Prepared {
         } else {
             0
         };
-        record
-            .losers_work
-            .saturating_sub(starts)
-            .min(total.saturating_sub(plan.winner_iterations() + 1))
+        record.losers_work.saturating_sub(starts).min(
+            self.schedule
+                .first_iterations()
+                .saturating_sub(plan.winner_iterations() + 1),
+        )
     }
 
     /// Makes candidate `index` the capture's patterns and inputs; `false` (nothing changed)
@@ -277,6 +309,7 @@ impl Prepared {
         self.adapted = c.notes.clone();
         self.arch = c.arch;
         self.inputs = c.inputs.clone();
+        self.coarse = c.coarse.clone();
         true
     }
 
@@ -309,16 +342,43 @@ impl Prepared {
         }
     }
 
-    /// The engine's problem for candidate `index` of the race, starting from `state`.
+    /// The engine's problem for candidate `index` of the race (which runs at the schedule's
+    /// first level), starting from `state`.
     fn candidate_problem(&self, index: usize, vgg: Arc<Vgg<f32>>, state: OptimState) -> Problem {
         let c = &self.candidates[index];
         Problem {
             arch: c.arch,
-            inputs: c.inputs.clone(),
-            photo: self.photo.clone(),
+            inputs: c.coarse.first().unwrap_or(&c.inputs).clone(),
+            photo: self.coarse_photos.first().unwrap_or(&self.photo).clone(),
             vgg,
             state,
             guides: self.guides.clone(),
+        }
+    }
+
+    /// The engine's problem at level `level` of the schedule (R0 at the last), starting from
+    /// `state` with that level's learning rate.
+    pub fn level_problem(
+        &self,
+        level: usize,
+        vgg: Arc<Vgg<f32>>,
+        mut state: OptimState,
+    ) -> Problem {
+        if let Some(l) = self.schedule.levels.get(level) {
+            state.adam.config.lr = l.lr;
+        }
+        Problem {
+            arch: self.arch,
+            inputs: self.coarse.get(level).unwrap_or(&self.inputs).clone(),
+            photo: self.coarse_photos.get(level).unwrap_or(&self.photo).clone(),
+            vgg,
+            state,
+            // Guides are maps at R0; edits, the only users, run one level.
+            guides: if level + 1 >= self.schedule.levels.len() {
+                self.guides.clone()
+            } else {
+                Vec::new()
+            },
         }
     }
 
@@ -382,6 +442,9 @@ pub trait Observer {
     /// The optimisation proper starts (after the start choice, or from a resumed state) at
     /// `iteration`, where the last recorded loss was `loss`.
     fn optimise_from(&mut self, _iteration: u64, _loss: Option<f64>) {}
+
+    /// The optimisation moved up to level `index` of the schedule.
+    fn level_started(&mut self, _index: usize, _level: &Level) {}
 
     /// Called every report interval with the engine and the history so far (to checkpoint).
     /// An error (a state that could not be read back) ends the capture with that error.
@@ -484,11 +547,14 @@ pub fn run(
         observer.race_decided(record);
     }
     // One engine at a time: the race makes its own, so the capture's is made only when used.
-    let fresh = |p: &Prepared| maker.make(p.problem(vgg.clone(), p.fresh_state()));
+    let at_level = |p: &Prepared, level: usize, state: OptimState| {
+        maker.make(p.level_problem(level, vgg.clone(), state))
+    };
     let mut engine = None;
     if let Some((state, h)) = resume_state {
-        let mut e = fresh(prepared)?;
         let step = state.iteration();
+        let level = prepared.schedule.level_at(step, prepared.race_offset());
+        let mut e = at_level(prepared, level, prepared.fresh_state())?;
         match e.set_state(state) {
             Ok(()) => {
                 history = h;
@@ -498,7 +564,7 @@ pub fn run(
             Err(err) => {
                 if prepared.race.take().is_some() {
                     prepared.choose(0);
-                } else {
+                } else if level == 0 {
                     engine = Some(e);
                 }
                 resume_refused = Some(err);
@@ -547,7 +613,7 @@ pub fn run(
                 prepared.choose(won.index);
                 observer.race_decided(&record);
                 prepared.race = Some(record);
-                engine = Some(maker.make(prepared.problem(vgg.clone(), won.state))?);
+                engine = Some(at_level(prepared, 0, won.state)?);
                 history = won.history;
             } else {
                 stopped = true;
@@ -555,7 +621,7 @@ pub fn run(
         } else {
             let e = match engine.take() {
                 Some(e) => e,
-                None => fresh(prepared)?,
+                None => at_level(prepared, 0, prepared.fresh_state())?,
             };
             let engine = engine.insert(e);
             // A given start (an edit's parent) is kept, never replaced by a seeded one.
@@ -584,11 +650,14 @@ pub fn run(
     // A stop in the race leaves the seed's fresh state: the race runs again on resume.
     let mut engine = match engine {
         Some(e) => e,
-        None => fresh(prepared)?,
+        None => at_level(prepared, 0, prepared.fresh_state())?,
     };
-    // The winner's own iterations: the capture's, less the race's cost.
+    // The winner's own iterations: the capture's, less the race's cost (taken off the first
+    // level, where the race ran).
     let offset = prepared.race_offset();
-    let own_total = total - offset;
+    let ends = prepared.schedule.ends(offset);
+    let last = ends.len() - 1;
+    let own_total = ends[last];
     let mut plateaued = None;
     if !stopped {
         observer.optimise_from(
@@ -596,44 +665,73 @@ pub fn run(
             history.last().map(|r| r.terms.total),
         );
         let mut failure = None;
-        // The detector replays the history so far, so a resumed capture stops where an
-        // uninterrupted one does.
+        // The detector watches the last level and replays the history so far, so a resumed
+        // capture stops where an uninterrupted one does.
+        let origin = if last > 0 { ends[last - 1] } else { 0 };
         let mut plateau = prepared
-            .spec
+            .schedule
             .stop
-            .map(|rule| (Plateau::new(rule, &history), history.len()));
-        optimise_into(
-            engine.as_mut(),
-            own_total,
-            report_every,
-            &mut history,
-            |p, e, h| {
-                let shown = Progress {
-                    iteration: p.iteration + offset,
-                    total,
-                    ..*p
-                };
-                match observer.progress(&shown, e, h) {
-                    Ok(Control::Continue) => {}
-                    Ok(Control::Stop) => return Control::Stop,
-                    Err(err) => {
-                        failure = Some(err);
-                        return Control::Stop;
+            .map(|rule| (Plateau::new(rule, origin, &history), history.len()));
+        let mut level = prepared.schedule.level_at(engine.iteration(), offset);
+        // The start choice and the race ran at SPEC.md's rate; the level's own goes on.
+        let mut state = engine.state()?;
+        let lr = prepared.schedule.levels[level].lr;
+        if state.adam.config.lr != lr {
+            state.adam.config.lr = lr;
+            engine.set_state(state)?;
+        }
+        loop {
+            // The levels still to come, in iterations of this one (cost grows with pixels).
+            let here = f64::from(prepared.schedule.levels[level].resolution);
+            let later: f64 = prepared.schedule.levels[level + 1..]
+                .iter()
+                .map(|l| l.iterations as f64 * (f64::from(l.resolution) / here).powi(2))
+                .sum();
+            let first = engine.iteration();
+            optimise_into(
+                engine.as_mut(),
+                ends[level],
+                report_every,
+                &mut history,
+                |p, e, h| {
+                    let per = p.elapsed.as_secs_f64() / (p.iteration - first).max(1) as f64;
+                    let shown = Progress {
+                        iteration: p.iteration + offset,
+                        total,
+                        eta: p.eta + std::time::Duration::from_secs_f64(per * later),
+                        ..*p
+                    };
+                    match observer.progress(&shown, e, h) {
+                        Ok(Control::Continue) => {}
+                        Ok(Control::Stop) => return Control::Stop,
+                        Err(err) => {
+                            failure = Some(err);
+                            return Control::Stop;
+                        }
                     }
-                }
-                if let Some((detector, seen)) = &mut plateau {
-                    h[*seen..].iter().for_each(|r| detector.push(r));
-                    *seen = h.len();
-                    if let Some(reason) = detector.reached() {
-                        plateaued = Some(reason);
-                        return Control::Stop;
+                    if let Some((detector, seen)) = &mut plateau {
+                        h[*seen..].iter().for_each(|r| detector.push(r));
+                        *seen = h.len();
+                        if let Some(reason) = detector.reached() {
+                            plateaued = Some(reason);
+                            return Control::Stop;
+                        }
                     }
-                }
-                Control::Continue
-            },
-        )?;
-        if let Some(e) = failure {
-            return Err(e.into());
+                    Control::Continue
+                },
+            )?;
+            if let Some(e) = failure {
+                return Err(e.into());
+            }
+            if plateaued.is_some() || level == last || engine.iteration() < ends[level] {
+                break;
+            }
+            // Up a level: the weights and Adam's moments carry over; the new engine
+            // computes the photo's Gram matrices at its resolution.
+            level += 1;
+            let state = engine.state()?;
+            engine = at_level(prepared, level, state)?;
+            observer.level_started(level, &prepared.schedule.levels[level]);
         }
     }
     let state = engine.state()?;
@@ -907,12 +1005,11 @@ mod tests {
     /// An auto capture long enough to race, on the 64² test photo.
     fn raced(iterations: u32) -> Prepared {
         let png = photo_png();
-        prepare(
-            PhotoSource::Bytes(&png),
-            spec(iterations),
-            &ImageInputs::new(),
-        )
-        .unwrap()
+        let q = CaptureSpec {
+            patterns: PatternChoice::Auto,
+            ..spec(iterations)
+        };
+        prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap()
     }
 
     #[test]
@@ -1124,11 +1221,8 @@ mod tests {
             window: 4,
             min_gain: 10.0,
         };
-        let q = CaptureSpec {
-            stop: Some(rule),
-            ..spec(40)
-        };
-        let mut p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+        let mut p = prepare(PhotoSource::Bytes(&png), spec(40), &ImageInputs::new()).unwrap();
+        p.schedule.stop = Some(rule);
         let whole = run(
             &mut p,
             vgg(),
@@ -1181,5 +1275,79 @@ mod tests {
         )
         .unwrap();
         assert_eq!(out.stop, Some(StopReason::Budget { iteration: 16 }));
+    }
+
+    /// Records the levels a run climbs to and the iterations it reports.
+    #[derive(Default)]
+    struct Climb {
+        levels: Vec<(usize, u32)>,
+        seen: Vec<u64>,
+        stop_after: Option<usize>,
+    }
+
+    impl Observer for Climb {
+        fn level_started(&mut self, index: usize, level: &Level) {
+            self.levels.push((index, level.resolution));
+        }
+
+        fn progress(
+            &mut self,
+            p: &Progress,
+            _: &dyn Engine,
+            _: &[LossRecord],
+        ) -> Result<Control, EngineError> {
+            self.seen.push(p.iteration);
+            Ok(match self.stop_after {
+                Some(n) if self.seen.len() >= n => Control::Stop,
+                _ => Control::Continue,
+            })
+        }
+    }
+
+    #[test]
+    fn a_pyramid_climbs_its_levels_and_resumes_at_any_level_to_the_same_state() {
+        let png = photo_png();
+        let q = CaptureSpec {
+            resolution: 128,
+            schedule: ScheduleKind::Pyramid,
+            ..spec(40)
+        };
+        let mut p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+        let res: Vec<u32> = p.schedule.levels.iter().map(|l| l.resolution).collect();
+        assert_eq!(res, [64, 128]);
+        assert_eq!((p.coarse.len(), p.coarse[0].h, p.coarse[0].c), (1, 64, 5));
+        assert_eq!(
+            (p.coarse_photos[0].h, p.inputs.h, p.photo.h),
+            (64, 128, 128)
+        );
+        p.schedule.stop = None;
+        let mut climb = Climb::default();
+        let whole = run(&mut p, vgg(), &CpuMaker, None, 4, &mut climb).unwrap();
+        assert!(whole.complete);
+        assert_eq!(whole.state.iteration(), 40);
+        assert_eq!(climb.levels, [(1, 128)]);
+        // Level 0 ends at 6: its last report comes there, then every 4 from it.
+        assert_eq!(climb.seen[..4], [4, 6, 10, 14]);
+        assert_eq!(p.material(&whole.state).r0, 128);
+        // Stopped in the first level (at 4) or the second (at 10), resumed: the same state.
+        for reports in [1, 3] {
+            let mut stop = Climb {
+                stop_after: Some(reports),
+                ..Climb::default()
+            };
+            let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
+            assert!(!half.complete);
+            let resume = Resume {
+                state: half.state,
+                history: half.history,
+                race: None,
+            };
+            let mut rest = Climb::default();
+            let out = run(&mut p, vgg(), &CpuMaker, Some(resume), 4, &mut rest).unwrap();
+            assert!(out.resume_refused.is_none());
+            assert_eq!(out.state, whole.state, "stopped after {reports} reports");
+            assert_eq!(out.history, whole.history);
+            assert_eq!(rest.levels.len(), usize::from(reports == 1));
+        }
     }
 }

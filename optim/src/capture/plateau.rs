@@ -59,15 +59,20 @@ pub enum StopReason {
 #[derive(Clone, Debug)]
 pub struct Plateau {
     rule: PlateauRule,
+    /// The iteration the watched stretch starts after (a schedule's last level starts there):
+    /// earlier records are ignored and the floor counts from it.
+    origin: u64,
     /// `(iteration, average)` after each record, oldest first (at most a window's worth kept).
     averages: std::collections::VecDeque<(u64, f64)>,
 }
 
 impl Plateau {
-    /// A detector for `rule`, fed with `history` so far.
-    pub fn new(rule: PlateauRule, history: &[LossRecord]) -> Self {
+    /// A detector for `rule` watching the iterations after `origin`, fed with `history` so
+    /// far.
+    pub fn new(rule: PlateauRule, origin: u64, history: &[LossRecord]) -> Self {
         let mut p = Self {
             rule,
+            origin,
             averages: Default::default(),
         };
         for r in history {
@@ -79,7 +84,7 @@ impl Plateau {
     /// Takes one more record (records may skip iterations, as a GPU engine's do).
     pub fn push(&mut self, record: &LossRecord) {
         let loss = record.terms.total;
-        if !loss.is_finite() {
+        if !loss.is_finite() || record.iteration <= self.origin {
             return;
         }
         let average = match self.averages.back() {
@@ -103,7 +108,7 @@ impl Plateau {
     pub fn reached(&self) -> Option<StopReason> {
         let &(now, avg) = self.averages.back()?;
         let &(then, old) = self.averages.front()?;
-        if now < self.rule.floor || now < then + self.rule.window || old <= 0.0 {
+        if now < self.origin + self.rule.floor || now < then + self.rule.window || old <= 0.0 {
             return None;
         }
         let gain = (old - avg) / old;
@@ -136,7 +141,7 @@ mod tests {
     }
 
     fn first_stop(rule: PlateauRule, loss: impl Fn(u64) -> f64, upto: u64) -> Option<StopReason> {
-        let mut p = Plateau::new(rule, &[]);
+        let mut p = Plateau::new(rule, 0, &[]);
         (1..=upto).find_map(|i| {
             p.push(&record(i, loss(i)));
             p.reached()
@@ -165,8 +170,8 @@ mod tests {
     fn the_detector_is_a_function_of_the_history_however_it_is_fed() {
         let rule = PlateauRule::default();
         let history: Vec<LossRecord> = (1..=1500).map(|i| record(i, falling(i))).collect();
-        let whole = Plateau::new(rule, &history);
-        let mut fed = Plateau::new(rule, &history[..700]);
+        let whole = Plateau::new(rule, 0, &history);
+        let mut fed = Plateau::new(rule, 0, &history[..700]);
         for r in &history[700..] {
             fed.push(r);
         }
@@ -175,10 +180,27 @@ mod tests {
     }
 
     #[test]
+    fn a_later_origin_ignores_what_came_before_and_moves_the_floor() {
+        let rule = PlateauRule::default();
+        // A coarse level's losses (here ten times larger, still falling) do not count.
+        let history: Vec<LossRecord> = (1..=300).map(|i| record(i, 10.0 * falling(i))).collect();
+        let mut p = Plateau::new(rule, 300, &history);
+        assert!(p.averages.is_empty());
+        let stop = (301..=3000).find_map(|i| {
+            p.push(&record(i, 1.0 + 0.01 * ((i % 3) as f64)));
+            p.reached()
+        });
+        assert!(
+            matches!(stop, Some(StopReason::Plateau { iteration, .. }) if iteration == 300 + rule.floor),
+            "{stop:?}"
+        );
+    }
+
+    #[test]
     fn sparse_records_and_bad_values_are_taken_in_stride() {
         let rule = PlateauRule::default();
         // Every 10th iteration only (a GPU engine's read-backs) stops near the dense run.
-        let mut p = Plateau::new(rule, &[]);
+        let mut p = Plateau::new(rule, 0, &[]);
         let sparse = (1..=500)
             .map(|k| k * 10)
             .find_map(|i| {
@@ -192,10 +214,10 @@ mod tests {
         };
         assert!(it(sparse).abs_diff(it(dense)) <= 60, "{sparse:?} {dense:?}");
         // Non-finite losses and repeated iterations are ignored.
-        let mut q = Plateau::new(rule, &[record(1, 2.0)]);
+        let mut q = Plateau::new(rule, 0, &[record(1, 2.0)]);
         q.push(&record(2, f64::NAN));
         q.push(&record(1, 5.0));
         assert_eq!(q.averages.len(), 1);
-        assert_eq!(Plateau::new(rule, &[]).reached(), None);
+        assert_eq!(Plateau::new(rule, 0, &[]).reached(), None);
     }
 }

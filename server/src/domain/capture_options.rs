@@ -1,10 +1,11 @@
-//! The `options` part of a capture submission, validated: class, patterns (`"auto"`, the
-//! default, `"class"`, a list of [`PatternView`] objects or a `--patterns` string),
-//! resolution, iterations and seed.
+//! The `options` part of a capture submission, validated: class, patterns (`"class"`, the
+//! default, `"auto"`, a list of [`PatternView`] objects or a `--patterns` string),
+//! schedule, resolution, iterations and seed.
 
 use serde::Deserialize;
 use swatch_core::limits::{self, LimitError, MAX_PATTERNS};
 use swatch_core::patterns::{self, MaterialClass, PatternChoice, PatternSpec};
+use swatch_core::schedule::{ScheduleKind, UnknownSchedule};
 
 use super::PatternView;
 
@@ -22,8 +23,10 @@ pub const DEFAULT_ITERATIONS: u32 = limits::DEFAULT_ITERATIONS;
 pub struct CaptureOptions {
     /// The material class.
     pub class: MaterialClass,
-    /// How the input maps are chosen (raced by default).
+    /// How the input maps are chosen (the class defaults unless asked otherwise).
     pub patterns: PatternChoice,
+    /// How the iterations are spread over resolutions (`paper` unless asked otherwise).
+    pub schedule: ScheduleKind,
     /// Optimisation resolution R0.
     pub resolution: u32,
     /// Adam iterations.
@@ -50,6 +53,9 @@ pub enum OptionsError {
     /// The pattern list is not valid.
     #[error("patterns: {0}")]
     Patterns(String),
+    /// No such schedule.
+    #[error(transparent)]
+    Schedule(#[from] UnknownSchedule),
 }
 
 #[derive(Deserialize)]
@@ -57,6 +63,7 @@ pub enum OptionsError {
 struct Raw {
     class: Option<String>,
     patterns: Option<serde_json::Value>,
+    schedule: Option<String>,
     resolution: Option<u32>,
     iterations: Option<u32>,
     seed: Option<u64>,
@@ -72,6 +79,7 @@ impl CaptureOptions {
             Raw {
                 class: None,
                 patterns: None,
+                schedule: None,
                 resolution: None,
                 iterations: None,
                 seed: None,
@@ -88,12 +96,17 @@ impl CaptureOptions {
         let iterations = raw.iterations.unwrap_or(DEFAULT_ITERATIONS);
         limits::check_iterations(iterations)?;
         let patterns = match raw.patterns {
-            None | Some(serde_json::Value::Null) => PatternChoice::Auto,
+            None | Some(serde_json::Value::Null) => PatternChoice::default(),
             Some(v) => parse_patterns(v)?,
+        };
+        let schedule = match raw.schedule {
+            None => ScheduleKind::default(),
+            Some(s) => s.parse()?,
         };
         Ok(Self {
             class,
             patterns,
+            schedule,
             resolution,
             iterations,
             seed: raw.seed.unwrap_or(0),
@@ -155,8 +168,8 @@ mod tests {
         let o = parse("").unwrap();
         assert_eq!(o.class, MaterialClass::Wood);
         assert_eq!((o.resolution, o.iterations, o.seed), (256, 2000, 0));
-        assert_eq!(o.patterns, PatternChoice::Auto);
-        assert_eq!(o.pattern_list(), "auto");
+        assert_eq!(o.patterns, PatternChoice::Class);
+        assert_eq!(o.pattern_list(), "class");
     }
 
     #[test]
@@ -164,7 +177,7 @@ mod tests {
         for (json, want) in [
             (r#"{"patterns":"auto"}"#, PatternChoice::Auto),
             (r#"{"patterns":"class"}"#, PatternChoice::Class),
-            (r#"{"patterns":null}"#, PatternChoice::Auto),
+            (r#"{"patterns":null}"#, PatternChoice::Class),
         ] {
             let o = parse(json).unwrap();
             assert_eq!(o.patterns, want, "{json}");

@@ -412,6 +412,29 @@ export interface components {
             seed?: number;
             sha256?: string;
         };
+        /**
+         * @description How a capture spreads its iterations. `paper` (the default): every iteration at R0. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400). `pyramid`: coarse to fine, 15% of the iterations at R0/4 and 15% at R0/2 (where those are valid resolutions), then R0 until a plateau (never before 200 iterations there); the weights and Adam's moments carry over between levels.
+         * @default paper
+         * @enum {string}
+         */
+        ScheduleKind: "paper" | "plateau" | "pyramid";
+        Schedule: {
+            kind: components["schemas"]["ScheduleKind"];
+            /** @description The levels, coarsest first; the last is at R0. */
+            levels: {
+                resolution: number;
+                iterations: number;
+                /** @description Adam's learning rate at this level. */
+                lr: number;
+            }[];
+            /** @description Early stopping on the last level; null when every iteration runs. */
+            stop?: null | {
+                floor: number;
+                half_life: number;
+                window: number;
+                min_gain: number;
+            };
+        };
         RaceRecord: {
             plan: {
                 /** @description Iterations every surviving candidate ran in each round; the better half (rounded up) went on after each. */
@@ -434,8 +457,9 @@ export interface components {
         };
         CaptureOptions: {
             class?: components["schemas"]["MaterialClass"];
-            /** @description How the inputs are chosen. `"auto"` (the default, also when null or absent) proposes candidate sets from the photo (the class defaults fitted to it, a detail set of spectrum-fitted noises and flakes, and up to two structures whose autocorrelation matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or tread plate), races them with successive halving inside the iteration budget (the class defaults always reach the last round and keep the win unless beaten by 5%) and continues the winner (captures under 150 iterations take the class defaults); `metadata.race` records the candidates, their scores and the winner. `"class"` takes the class defaults fitted to the photo (grain direction, brick courses and joints, the spectrum noise) without a race. Anything else is an explicit list, as pattern objects or in `--patterns` syntax. */
+            /** @description How the inputs are chosen. `"class"` (the default, also when null or absent) takes the class defaults fitted to the photo (grain direction, brick courses and joints, the spectrum noise). `"auto"` proposes candidate sets from the photo (the class defaults fitted to it, a detail set of spectrum-fitted noises and flakes, and up to two structures whose autocorrelation matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or tread plate), races them with successive halving inside the iteration budget (the class defaults always reach the last round and keep the win unless beaten by 5%) and continues the winner (captures under 150 iterations take the class defaults); `metadata.race` records the candidates, their scores and the winner. Anything else is an explicit list, as pattern objects or in `--patterns` syntax. */
             patterns?: string | components["schemas"]["Pattern"][] | null;
+            schedule?: components["schemas"]["ScheduleKind"];
             /**
              * @description Optimisation resolution R0.
              * @default 256
@@ -524,6 +548,16 @@ export interface components {
                 patterns_choice?: "auto" | "class" | "explicit";
                 /** @description The race among candidate input sets of an `auto` capture; null or absent without one. */
                 race?: null | components["schemas"]["RaceRecord"];
+                /** @description The levels the capture climbed through (absent for imports and older captures). */
+                schedule?: components["schemas"]["Schedule"];
+                /** @description Why the optimisation ended; null when it was stopped from outside. */
+                stop?: null | {
+                    /** @enum {string} */
+                    reason: "budget" | "plateau";
+                    iteration: number;
+                    /** @description The smoothed loss's relative fall over the last window (plateau only). */
+                    gain?: number;
+                };
             };
             /** Format: date-time */
             created_at: string;

@@ -339,6 +339,7 @@ async fn store_files(
         class: options.class.name().to_owned(),
         patterns: Some(options.pattern_list()),
         pattern_images: refs,
+        schedule: Some(options.schedule),
         resolution: options.resolution,
         iterations: options.iterations,
         seed: options.seed,

@@ -1,0 +1,202 @@
+//! The optimisation schedule: levels of increasing resolution, each with its iterations and
+//! learning rate, and when the last one may stop early.
+//!
+//! The prior is resolution independent (procedural inputs are regenerated at each level's
+//! resolution, the slope factor `s = H·R/768` keeps normals the same), so a capture can start
+//! small, where an iteration costs a sixteenth of one at 256², and carry its weights and
+//! Adam's moments up level by level; the engine of each level computes its own target Gram
+//! matrices once. Level boundaries are fixed iteration counts, so the level of any
+//! checkpoint follows from its iteration and a resumed capture takes the path an
+//! uninterrupted one does.
+
+use serde::{Deserialize, Serialize};
+use swatch_core::limits;
+pub use swatch_core::schedule::ScheduleKind;
+
+use super::plateau::PlateauRule;
+use crate::adam::AdamConfig;
+
+/// One level of a schedule.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Level {
+    /// The optimisation resolution of this level.
+    pub resolution: u32,
+    /// Adam iterations at this level.
+    pub iterations: u64,
+    /// Adam's learning rate at this level.
+    pub lr: f64,
+}
+
+/// A capture's levels, coarsest first (the last one at R0), and its early stop.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Schedule {
+    /// The kind this schedule was planned from.
+    pub kind: ScheduleKind,
+    /// The levels, coarsest first; their iterations add up to the capture's.
+    pub levels: Vec<Level>,
+    /// Early stopping on the last level (`None`: every iteration runs).
+    pub stop: Option<PlateauRule>,
+}
+
+/// Share of a pyramid's iterations given to each coarser level.
+const COARSE_SHARE: f64 = 0.15;
+/// A pyramid's levels below R0, at most.
+const COARSE_LEVELS: u32 = 2;
+/// Iterations of R0 a pyramid runs at least before it may stop: the coarse levels have
+/// done most of the work by then.
+const PYRAMID_FLOOR: u64 = 200;
+
+impl Schedule {
+    /// The schedule of `kind` for a capture of `iterations` at `resolution` (R0).
+    pub fn plan(kind: ScheduleKind, resolution: u32, iterations: u64) -> Self {
+        let lr = AdamConfig::default().lr;
+        let single = || {
+            vec![Level {
+                resolution,
+                iterations,
+                lr,
+            }]
+        };
+        match kind {
+            ScheduleKind::Paper => Self {
+                kind,
+                levels: single(),
+                stop: None,
+            },
+            ScheduleKind::Plateau => Self {
+                kind,
+                levels: single(),
+                stop: Some(PlateauRule::default()),
+            },
+            ScheduleKind::Pyramid => {
+                let coarse: Vec<u32> = (1..=COARSE_LEVELS)
+                    .rev()
+                    .filter(|&k| resolution.is_multiple_of(1 << k))
+                    .map(|k| resolution >> k)
+                    .filter(|&r| limits::check_resolution(r).is_ok())
+                    .collect();
+                let each = (iterations as f64 * COARSE_SHARE).round() as u64;
+                let mut levels: Vec<Level> = coarse
+                    .iter()
+                    .map(|&r| Level {
+                        resolution: r,
+                        iterations: each,
+                        lr,
+                    })
+                    .collect();
+                let used = each * levels.len() as u64;
+                if each == 0 || used >= iterations {
+                    levels.clear();
+                }
+                let rest = iterations - levels.iter().map(|l| l.iterations).sum::<u64>();
+                levels.push(Level {
+                    resolution,
+                    iterations: rest,
+                    lr,
+                });
+                Self {
+                    kind,
+                    levels,
+                    stop: Some(PlateauRule {
+                        floor: PYRAMID_FLOOR,
+                        ..PlateauRule::default()
+                    }),
+                }
+            }
+        }
+    }
+
+    /// Iterations in all.
+    pub fn total(&self) -> u64 {
+        self.levels.iter().map(|l| l.iterations).sum()
+    }
+
+    /// The engine step at which each level ends, when `offset` of the first level's
+    /// iterations went to a race instead (the race runs at the first level).
+    pub fn ends(&self, offset: u64) -> Vec<u64> {
+        self.levels
+            .iter()
+            .scan(0u64, |end, l| {
+                *end += l.iterations;
+                Some(end.saturating_sub(offset))
+            })
+            .collect()
+    }
+
+    /// The level an engine at `step` works on (the last one once every level is done).
+    pub fn level_at(&self, step: u64, offset: u64) -> usize {
+        let ends = self.ends(offset);
+        ends.iter()
+            .position(|&end| step < end)
+            .unwrap_or(ends.len().saturating_sub(1))
+    }
+
+    /// The first level's iterations: the budget a race or the start choice works within.
+    pub fn first_iterations(&self) -> u64 {
+        self.levels.first().map_or(0, |l| l.iterations)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_papers_schedule_is_one_level_without_a_stop() {
+        let s = Schedule::plan(ScheduleKind::Paper, 256, 2000);
+        assert_eq!(s.levels.len(), 1);
+        assert_eq!(
+            (s.levels[0].resolution, s.levels[0].iterations),
+            (256, 2000)
+        );
+        assert_eq!(s.levels[0].lr, AdamConfig::default().lr);
+        assert!(s.stop.is_none());
+        assert!(
+            Schedule::plan(ScheduleKind::Plateau, 256, 2000)
+                .stop
+                .is_some()
+        );
+    }
+
+    #[test]
+    fn a_pyramid_climbs_by_halves_through_valid_resolutions() {
+        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
+        let res: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
+        assert_eq!(res, [64, 128, 256]);
+        let its: Vec<u64> = s.levels.iter().map(|l| l.iterations).collect();
+        assert_eq!(its, [300, 300, 1400]);
+        assert_eq!(s.total(), 2000);
+        assert_eq!(s.stop.unwrap().floor, PYRAMID_FLOOR);
+        // 64 is the smallest resolution; 96 has no valid half.
+        for (r0, want) in [
+            (64u32, vec![64u32]),
+            (96, vec![96]),
+            (128, vec![64, 128]),
+            (192, vec![96, 192]),
+            (512, vec![128, 256, 512]),
+        ] {
+            let s = Schedule::plan(ScheduleKind::Pyramid, r0, 1000);
+            let got: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
+            assert_eq!(got, want, "R0 {r0}");
+            assert_eq!(s.total(), 1000);
+        }
+        // Too few iterations to share: one level.
+        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 3);
+        assert_eq!(s.levels.len(), 1);
+        assert_eq!(s.total(), 3);
+    }
+
+    #[test]
+    fn levels_follow_from_the_step_and_a_race_comes_off_the_first() {
+        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
+        assert_eq!(s.ends(0), [300, 600, 2000]);
+        assert_eq!(s.ends(100), [200, 500, 1900]);
+        assert_eq!(s.level_at(0, 0), 0);
+        assert_eq!(s.level_at(299, 0), 0);
+        assert_eq!(s.level_at(300, 0), 1);
+        assert_eq!(s.level_at(600, 0), 2);
+        assert_eq!(s.level_at(2000, 0), 2);
+        assert_eq!(s.level_at(250, 100), 1);
+        assert_eq!(s.first_iterations(), 300);
+    }
+}
