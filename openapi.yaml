@@ -1094,10 +1094,11 @@ components:
       description: >-
         How a capture spreads its iterations. `paper` (the default): every iteration at R0.
         `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200
-        iterations (never before 400). `pyramid`: coarse to fine, 15% of the iterations at
-        R0/4 and 15% at R0/2 (where those are valid resolutions), then R0 until a plateau
-        (never before 200 iterations there); the weights and Adam's moments carry over
-        between levels.
+        iterations (never before 400). `pyramid`: coarse to fine, a quarter of the iterations
+        at R0/4, a quarter at R0/2 (where those are valid resolutions), then at most a quarter
+        at R0, stopping earlier on a plateau (never before 200 iterations there); the weights
+        and Adam's moments carry over between levels, and each finished level is published
+        as a preview (`preview` of the capture).
 
     Schedule:
       type: object
@@ -1262,7 +1263,7 @@ components:
       type: object
       description: A capture, or an edit of a material (both are jobs of the optimiser).
       required: [id, url, kind, state, iteration, total, loss, eta_seconds, attempts, result,
-        error, created_at, updated_at, finished_at, signed]
+        preview, error, created_at, updated_at, finished_at, signed]
       properties:
         id:
           type: string
@@ -1299,6 +1300,33 @@ components:
                   format: uuid
                 url:
                   type: string
+        preview:
+          description: >-
+            The latest preview material while the capture runs: its state at the first progress
+            report, every few hundred iterations after, and at the end of each level of a
+            `pyramid` schedule (at that level's resolution). It is
+            a material like any other (maps, renders, exports); null before the first and once
+            the capture has ended (its previews stay readable, `preview_of` set).
+          oneOf:
+            - type: 'null'
+            - type: object
+              required: [material, url, level, resolution, iteration]
+              properties:
+                material:
+                  type: string
+                  format: uuid
+                url:
+                  type: string
+                level:
+                  type: integer
+                  minimum: 0
+                  description: The schedule level it comes from (0 is the coarsest).
+                resolution:
+                  type: integer
+                  description: That level's optimisation resolution (the preview's own R0).
+                iteration:
+                  type: integer
+                  minimum: 0
         error:
           type: [string, 'null']
         created_at:
@@ -1316,7 +1344,8 @@ components:
     Material:
       type: object
       required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
-        patterns, pattern_spec, loss, capture, parent, edit, metadata, created_at, links, signed]
+        patterns, pattern_spec, loss, capture, parent, preview_of, edit, metadata, created_at, links,
+        signed]
       properties:
         id:
           type: string
@@ -1352,7 +1381,10 @@ components:
           type: [number, 'null']
         capture:
           type: [string, 'null']
-          description: The capture or edit job that made it; null for imports.
+          description: The capture or edit job that made it; null for imports and previews.
+        preview_of:
+          type: [string, 'null']
+          description: The capture this is a preview of (published while it ran); null for results and imports.
         parent:
           type: [string, 'null']
           description: The material it was edited from; null for captures and imports (and once that one is deleted).

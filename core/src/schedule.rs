@@ -12,8 +12,8 @@ pub enum ScheduleKind {
     Paper,
     /// The paper's levels, stopping on a plateau of the smoothed loss.
     Plateau,
-    /// Coarse to fine: R0/4 and R0/2 first (where they are valid resolutions), then R0 until
-    /// the loss reaches a plateau or the iterations run out.
+    /// Coarse to fine: a quarter of the iterations at R0/4 and at R0/2 (where they are valid
+    /// resolutions), then at most a quarter at R0, ending earlier on a plateau.
     Pyramid,
 }
 

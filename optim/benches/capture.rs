@@ -161,8 +161,15 @@ struct FirstLevel {
 }
 
 impl Observer for FirstLevel {
-    fn level_started(&mut self, _: usize, _: &Level) {
+    fn level_finished(
+        &mut self,
+        _: usize,
+        _: &Level,
+        _: &dyn Engine,
+        _: u64,
+    ) -> Result<(), EngineError> {
         self.at.get_or_insert(self.started.elapsed().as_secs_f64());
+        Ok(())
     }
 
     fn progress(

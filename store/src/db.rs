@@ -219,6 +219,11 @@ const SQLITE_MIGRATIONS: &[(i64, &str, &str)] = &[
         "edits",
         include_str!("../../migrations/sqlite/0002_edits.sql"),
     ),
+    (
+        3,
+        "previews",
+        include_str!("../../migrations/sqlite/0003_previews.sql"),
+    ),
 ];
 const POSTGRES_MIGRATIONS: &[(i64, &str, &str)] = &[
     (
@@ -230,6 +235,11 @@ const POSTGRES_MIGRATIONS: &[(i64, &str, &str)] = &[
         2,
         "edits",
         include_str!("../../migrations/postgres/0002_edits.sql"),
+    ),
+    (
+        3,
+        "previews",
+        include_str!("../../migrations/postgres/0003_previews.sql"),
     ),
 ];
 

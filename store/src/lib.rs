@@ -36,8 +36,8 @@ pub use payloads::{CaptureJob, EditJob, GuideRef, PatternImageRef, RenderJob};
 pub use queue::{
     CancelOutcome, ClaimedJob, CompleteOutcome, FailOutcome, HeartbeatOutcome, Job, JobKind,
     JobOutput, JobResult, JobState, LeaseOutcome, MAX_ATTEMPTS_LIMIT, MAX_DEDUPE_KEY_LEN,
-    MAX_ERROR_LEN, MAX_KEY_LEN, MAX_LEASE, MAX_PAYLOAD_BYTES, MAX_WORKER_ID_LEN, NewJob, Progress,
-    QueueDepth, backoff,
+    MAX_ERROR_LEN, MAX_KEY_LEN, MAX_LEASE, MAX_PAYLOAD_BYTES, MAX_PREVIEWS_PER_JOB,
+    MAX_WORKER_ID_LEN, NewJob, NewPreview, Preview, Progress, QueueDepth, backoff,
 };
 pub use renders::{MAX_VARIANT_LEN, NewRender, RenderEntry};
 pub use tenants::{

@@ -68,6 +68,8 @@ pub struct MaterialRecord {
     /// The material it was edited from (`None` for captures and imports, and once that
     /// material is deleted).
     pub parent: Option<MaterialId>,
+    /// The running (or finished) capture it is a preview of; `None` for every result.
+    pub preview_of: Option<JobId>,
     /// When it was stored.
     pub created_at: DateTime<Utc>,
 }
@@ -86,15 +88,19 @@ pub(crate) static INSERT_MATERIAL: Sql = Sql::both(
 /// The tenant of material `$1`, if it exists.
 pub(crate) static PARENT_TENANT: Sql = Sql::both("SELECT tenant_id FROM materials WHERE id = $1");
 static GET_MATERIAL: Sql = Sql::both(
-    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, created_at \
+    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, preview_of, created_at \
      FROM materials WHERE id = $1 AND tenant_id = $2",
 );
 static EXISTS_MATERIAL: Sql =
     Sql::both("SELECT id FROM materials WHERE id = $1 AND tenant_id = $2");
 static LIST_CHILDREN: Sql = Sql::both(
-    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, created_at \
+    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, preview_of, created_at \
      FROM materials WHERE parent_id = $1 AND tenant_id = $2 \
      ORDER BY created_at, id LIMIT $3",
+);
+static LIST_PREVIEWS: Sql = Sql::both(
+    "SELECT id, tenant_id, blob, metadata, loss, source_job, parent_id, preview_of, created_at \
+     FROM materials WHERE preview_of = $1 AND tenant_id = $2 ORDER BY created_at, id",
 );
 static DELETE_MATERIAL: Sql = Sql::both("DELETE FROM materials WHERE id = $1 AND tenant_id = $2");
 
@@ -114,6 +120,10 @@ fn decode(r: &impl Col) -> Result<MaterialRecord, StoreError> {
         parent: r
             .text_opt("parent_id")?
             .map(|s| MaterialId::from_db(&s))
+            .transpose()?,
+        preview_of: r
+            .text_opt("preview_of")?
+            .map(|s| JobId::from_db(&s))
             .transpose()?,
         created_at: from_ms(r.int("created_at")?)?,
     })
@@ -202,6 +212,23 @@ impl Store {
                 .bind(parent.to_string())
                 .bind(tenant.to_string())
                 .bind(i64::from(limit))
+                .fetch_all(p)
+                .await?;
+            rows.iter().map(decode).collect()
+        })
+    }
+
+    /// The preview materials of `tenant`'s job `job`, oldest first (at most
+    /// [`crate::MAX_PREVIEWS_PER_JOB`]; none for another tenant's job).
+    pub async fn list_previews(
+        &self,
+        job: JobId,
+        tenant: TenantId,
+    ) -> Result<Vec<MaterialRecord>, StoreError> {
+        on_pool!(self, p, b => {
+            let rows = sqlx::query(LIST_PREVIEWS.get(b))
+                .bind(job.to_string())
+                .bind(tenant.to_string())
                 .fetch_all(p)
                 .await?;
             rows.iter().map(decode).collect()

@@ -289,7 +289,7 @@ mod schema {
             assert_eq!(third.authenticate(&key.key).await.unwrap(), Some(key.tenant));
             assert_eq!(
                 ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM _sqlx_migrations").await,
-                2
+                3
             );
             second.ping().await.unwrap();
             let backend = second.backend();
@@ -340,7 +340,7 @@ mod schema {
             let store = ctx.open().await;
             assert_eq!(
                 ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM _sqlx_migrations").await,
-                2
+                3
             );
             assert_eq!(ctx.count("SELECT CAST(COUNT(*) AS BIGINT) FROM idempotency_keys").await, 1);
             let job = store.get(done, t).await.unwrap();
@@ -502,7 +502,7 @@ mod queue {
                 QueueDepth { queued: 0, running: 1 }
             );
 
-            let progress = Progress { iteration: 7, total: 20, loss: Some(0.5), eta_seconds: Some(3.0) };
+            let progress = Progress { iteration: 7, total: 20, loss: Some(0.5), eta_seconds: Some(3.0), preview: None };
             let beat = store.heartbeat(id, "w1", Some(&progress)).await.unwrap();
             let HeartbeatOutcome::Renewed { lease_expires_at } = beat else {
                 panic!("heartbeat refused: {beat:?}");
@@ -526,7 +526,7 @@ mod queue {
             assert_eq!(m.metadata["tag"], 3);
             // The job's progress now tells the material's final loss at the planned end, not
             // the last report (iteration 7, loss 0.5).
-            let end = Progress { iteration: 20, total: 20, loss: Some(0.125), eta_seconds: None };
+            let end = Progress { iteration: 20, total: 20, loss: Some(0.125), eta_seconds: None, preview: None };
             assert_eq!(job.progress, Some(end));
             assert!(store.claim("w1", &[JobKind::Capture], LEASE).await.unwrap().is_none());
             assert_eq!(store.queue_depth().await.unwrap(), QueueDepth::default());
@@ -827,7 +827,7 @@ mod queue {
             let id = store.enqueue(&capture(t, 1)).await.unwrap();
             let kinds = [JobKind::Capture];
             store.claim("w1", &kinds, Duration::from_millis(200)).await.unwrap().unwrap();
-            let progress = Progress { iteration: 10, total: 20, loss: Some(0.3), eta_seconds: None };
+            let progress = Progress { iteration: 10, total: 20, loss: Some(0.3), eta_seconds: None, preview: None };
             store.heartbeat(id, "w1", Some(&progress)).await.unwrap();
             assert_eq!(
                 store.save_checkpoint(id, "w1", "checkpoints/job/10").await.unwrap(),
@@ -851,6 +851,46 @@ mod queue {
                 store.save_checkpoint(id, "w3", "").await,
                 Err(StoreError::Invalid(_))
             ));
+        }
+    }
+
+    dual_test! {
+        async fn previews_are_stored_only_for_the_holder_shown_at_once_and_trimmed(ctx: Ctx) {
+            let store = ctx.open().await;
+            let t = tenant(&store, "acme").await;
+            let id = store.enqueue(&capture(t, 1)).await.unwrap();
+            store.claim("w1", &[JobKind::Capture], LEASE).await.unwrap().unwrap();
+            let progress = Progress { iteration: 5, total: 20, loss: Some(0.5), eta_seconds: None, preview: None };
+            let preview = |i: u32| NewPreview { material: material(i as u8), level: 0, resolution: 64, iteration: i };
+            // Not the holder: nothing stored.
+            assert_eq!(store.publish_preview(id, "w2", &preview(1), progress).await.unwrap(), None);
+            assert!(store.list_previews(id, t).await.unwrap().is_empty());
+            let p = store.publish_preview(id, "w1", &preview(5), progress).await.unwrap().unwrap();
+            assert_eq!((p.level, p.resolution, p.iteration), (0, 64, 5));
+            // The job shows it without a heartbeat; the material is readable, a preview.
+            assert_eq!(store.get(id, t).await.unwrap().progress.and_then(|p| p.preview), Some(p));
+            let m = store.get_material(p.material, t).await.unwrap();
+            assert_eq!((m.preview_of, m.source_job), (Some(id), None));
+            assert_eq!(m.blob, material(5).blob);
+            // A later heartbeat without one keeps what the worker sends (the worker resends it).
+            let with = Progress { preview: Some(p), ..progress };
+            store.heartbeat(id, "w1", Some(&with)).await.unwrap();
+            assert_eq!(store.get(id, t).await.unwrap().progress, Some(with));
+            // At most MAX_PREVIEWS_PER_JOB are kept: the newest.
+            for i in 0..MAX_PREVIEWS_PER_JOB + 3 {
+                store.publish_preview(id, "w1", &preview(10 + i), progress).await.unwrap().unwrap();
+            }
+            let kept = store.list_previews(id, t).await.unwrap();
+            assert_eq!(kept.len(), MAX_PREVIEWS_PER_JOB as usize);
+            assert!(kept.iter().all(|m| m.blob[0] >= 13), "the oldest went first");
+            let other = tenant(&store, "other").await;
+            assert!(store.list_previews(id, other).await.unwrap().is_empty());
+            // A preview with a parent is refused; after the job ends none are stored.
+            let bad = NewPreview { material: MaterialInput { parent: Some(p.material), ..material(1) }, ..preview(1) };
+            assert!(matches!(store.publish_preview(id, "w1", &bad, progress).await, Err(StoreError::Invalid(_))));
+            store.complete(id, "w1", &JobResult::Material(material(9))).await.unwrap();
+            assert_eq!(store.publish_preview(id, "w1", &preview(99), progress).await.unwrap(), None);
+            assert_eq!(store.list_previews(id, t).await.unwrap().len(), MAX_PREVIEWS_PER_JOB as usize);
         }
     }
 
@@ -893,7 +933,7 @@ mod queue {
             assert!(store.claim("w", &[], LEASE).await.is_err());
             assert!(store.claim("w", &kinds, Duration::ZERO).await.is_err());
             assert!(store.claim("w", &kinds, MAX_LEASE * 2).await.is_err());
-            let p = Progress { iteration: 1, total: 1, loss: Some(f64::NAN), eta_seconds: None };
+            let p = Progress { iteration: 1, total: 1, loss: Some(f64::NAN), eta_seconds: None, preview: None };
             assert!(store.heartbeat(JobId::new(), "w", Some(&p)).await.is_err());
             assert!(matches!(
                 store.heartbeat(JobId::new(), "w", None).await,
@@ -1047,7 +1087,7 @@ mod lineage {
             assert!(store.claim("w1", &[JobKind::Capture, JobKind::Render], LEASE).await.unwrap().is_none());
             let c = store.claim("w1", &[JobKind::Capture, JobKind::Edit], LEASE).await.unwrap().unwrap();
             assert_eq!((c.id, c.kind, c.attempt), (id, JobKind::Edit, 1));
-            let progress = Progress { iteration: 10, total: 50, loss: Some(0.3), eta_seconds: Some(1.0) };
+            let progress = Progress { iteration: 10, total: 50, loss: Some(0.3), eta_seconds: Some(1.0), preview: None };
             assert!(matches!(
                 store.heartbeat(id, "w1", Some(&progress)).await.unwrap(),
                 HeartbeatOutcome::Renewed { .. }

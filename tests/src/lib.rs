@@ -543,27 +543,72 @@ pub async fn follow_events(
             bail!("event stream ended before `done` (seen {names:?})");
         };
         buf.push_str(&String::from_utf8_lossy(&chunk?));
-        while let Some(end) = buf.find("\n\n") {
-            let block: String = buf.drain(..end + 2).collect();
-            let mut name = "message".to_owned();
-            let mut data = String::new();
-            for line in block.lines() {
-                if let Some(v) = line.strip_prefix("event:") {
-                    name = v.trim().to_owned();
-                } else if let Some(v) = line.strip_prefix("data:") {
-                    data.push_str(v.trim_start());
-                }
-            }
-            if data.is_empty() {
-                continue; // a keep-alive comment
-            }
-            let last = serde_json::from_str(&data).unwrap_or(serde_json::Value::Null);
+        while let Some((name, last)) = next_event(&mut buf) {
             names.push(name.clone());
             if name == "done" || name == "error" {
                 return Ok((names, last));
             }
         }
     }
+}
+
+/// Takes the next complete event off the front of `buf`: (name, JSON data); keep-alive
+/// comments are skipped, `None` until a whole event is there.
+fn next_event(buf: &mut String) -> Option<(String, serde_json::Value)> {
+    while let Some(end) = buf.find("\n\n") {
+        let block: String = buf.drain(..end + 2).collect();
+        let mut name = "message".to_owned();
+        let mut data = String::new();
+        for line in block.lines() {
+            if let Some(v) = line.strip_prefix("event:") {
+                name = v.trim().to_owned();
+            } else if let Some(v) = line.strip_prefix("data:") {
+                data.push_str(v.trim_start());
+            }
+        }
+        if data.is_empty() {
+            continue; // a keep-alive comment
+        }
+        let value = serde_json::from_str(&data).unwrap_or(serde_json::Value::Null);
+        return Some((name, value));
+    }
+    None
+}
+
+/// Opens `GET /v1/captures/{id}/events` and hands every event, (name, JSON data), to the
+/// returned channel as it arrives; the channel closes after `done` or `error`, when the
+/// stream ends, or after `limit`.
+pub async fn event_stream(
+    client: &Client,
+    base: &str,
+    key: &str,
+    id: &str,
+    limit: Duration,
+) -> Result<tokio::sync::mpsc::UnboundedReceiver<(String, serde_json::Value)>> {
+    let r = client
+        .get(format!("{base}/v1/captures/{id}/events"))
+        .bearer_auth(key)
+        .timeout(limit)
+        .send()
+        .await?;
+    if r.status().as_u16() != 200 {
+        bail!("events answered {}", r.status());
+    }
+    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
+    tokio::spawn(async move {
+        let mut stream = r.bytes_stream();
+        let mut buf = String::new();
+        while let Some(Ok(chunk)) = stream.next().await {
+            buf.push_str(&String::from_utf8_lossy(&chunk));
+            while let Some((name, data)) = next_event(&mut buf) {
+                let end = name == "done" || name == "error";
+                if tx.send((name, data)).is_err() || end {
+                    return;
+                }
+            }
+        }
+    });
+    Ok(rx)
 }
 
 /// Polls `GET /v1/captures/{id}` until `pred` holds (at most `limit`); returns the view.

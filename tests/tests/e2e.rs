@@ -16,3 +16,5 @@ mod docker;
 mod load;
 #[path = "e2e/pipeline.rs"]
 mod pipeline;
+#[path = "e2e/previews.rs"]
+mod previews;

@@ -11,12 +11,13 @@ use swatch_core::limits::MAX_PHOTO_BYTES;
 use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternChoice};
 use swatch_gpu::engines::EngineChoice;
 use swatch_optim::capture::{
-    self, CaptureError, CaptureSpec, Captured, Control, Observer, PhotoSource, Prepared,
-    RaceRecord, RaceStep, Resume, ScheduleKind,
+    self, CaptureError, CaptureSpec, Captured, Control, LevelMaterials, Observer, PhotoSource,
+    Prepared, RaceRecord, RaceStep, Resume, ScheduleKind,
 };
-use swatch_optim::engine::{Engine, EngineError, LossRecord};
+use swatch_optim::engine::{Engine, EngineError, LossRecord, OptimState};
 use swatch_store::{
-    CaptureJob, ClaimedJob, JobResult, MaterialInput, ObjectError, Progress, fetch_pattern_images,
+    CaptureJob, ClaimedJob, JobResult, MaterialInput, NewPreview, ObjectError, Progress,
+    fetch_pattern_images,
 };
 use tokio::sync::{mpsc, oneshot};
 
@@ -147,6 +148,83 @@ struct CaptureObserver<'a> {
     started: Instant,
     /// The race's outcome, once decided, for the checkpoints.
     race: Option<RaceRecord>,
+    /// Publishes preview materials (captures only).
+    previews: Option<Previews>,
+}
+
+/// A capture's previews: the material of each finished level, then a snapshot every
+/// `every` iterations of the last level, stored as materials the routes can serve.
+struct Previews {
+    /// Runs the store's futures from the compute thread.
+    runtime: tokio::runtime::Handle,
+    every: u64,
+    last: u64,
+    /// How states become materials, known once the inputs are chosen.
+    materials: Option<LevelMaterials>,
+    /// Previews published by this attempt.
+    published: u32,
+}
+
+impl CaptureObserver<'_> {
+    /// Publishes the material `state` describes at `level` as a preview (a failure only
+    /// costs the preview: it is logged).
+    fn publish(&mut self, level: usize, state: &OptimState, iteration: u64, loss: Option<f64>) {
+        let Some(previews) = &mut self.previews else {
+            return;
+        };
+        let Some(materials) = &previews.materials else {
+            return;
+        };
+        previews.last = iteration;
+        previews.published += 1;
+        let material = materials.material(level, state);
+        let blob = match blob::encode(&material) {
+            Ok(b) => b,
+            Err(e) => {
+                tracing::warn!(error = %e, "preview not encodable");
+                return;
+            }
+        };
+        let preview = NewPreview {
+            material: MaterialInput {
+                blob,
+                metadata: json!({
+                    "preview": true,
+                    "level": level,
+                    "resolution": material.r0,
+                    "iteration": iteration,
+                    "patterns": patterns::format_list(&material.patterns),
+                }),
+                loss: loss.filter(|l| l.is_finite()),
+                parent: None,
+            },
+            level: level as u32,
+            resolution: material.r0,
+            iteration: iteration as u32,
+        };
+        let progress = self.shared.progress().unwrap_or(Progress {
+            iteration: iteration as u32,
+            total: self.total as u32,
+            loss: preview.material.loss,
+            eta_seconds: None,
+            preview: None,
+        });
+        let stored = previews.runtime.block_on(self.inner.store.publish_preview(
+            self.id,
+            &self.inner.config.worker_id,
+            &preview,
+            progress,
+        ));
+        match stored {
+            Ok(Some(published)) => {
+                tracing::info!(level, iteration, material = %published.material, "preview published");
+                self.shared.set_preview(published);
+            }
+            // No longer this worker's job: the next heartbeat stops the run.
+            Ok(None) => {}
+            Err(e) => tracing::warn!(error = %e, "preview not stored"),
+        }
+    }
 }
 
 impl CaptureObserver<'_> {
@@ -170,6 +248,7 @@ impl Observer for CaptureObserver<'_> {
             total: self.total as u32,
             loss: Some(step.score).filter(|l| l.is_finite()),
             eta_seconds: None,
+            preview: None,
         });
         if self.stop_asked() {
             Control::Stop
@@ -187,6 +266,21 @@ impl Observer for CaptureObserver<'_> {
         self.race = Some(record.clone());
     }
 
+    fn level_finished(
+        &mut self,
+        index: usize,
+        _: &capture::Level,
+        engine: &dyn Engine,
+        iteration: u64,
+    ) -> Result<(), EngineError> {
+        // Unless the report at the level's end just published the same state.
+        if self.previews.as_ref().is_some_and(|v| v.last != iteration) {
+            let loss = self.shared.progress_loss();
+            self.publish(index, &engine.state()?, iteration, loss);
+        }
+        Ok(())
+    }
+
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         tracing::debug!(start = k, of = count, loss, "start tried");
         self.shared.set_progress(Progress {
@@ -194,6 +288,7 @@ impl Observer for CaptureObserver<'_> {
             total: self.total as u32,
             loss: Some(loss).filter(|l| l.is_finite()),
             eta_seconds: None,
+            preview: None,
         });
         if self.stop_asked() {
             Control::Stop
@@ -202,13 +297,18 @@ impl Observer for CaptureObserver<'_> {
         }
     }
 
-    fn optimise_from(&mut self, iteration: u64, loss: Option<f64>) {
+    fn optimise_from(&mut self, iteration: u64, loss: Option<f64>, prepared: &Prepared) {
         self.last_checkpoint = iteration;
+        if let Some(p) = &mut self.previews {
+            p.materials = Some(prepared.level_materials());
+            p.last = iteration;
+        }
         self.shared.set_progress(Progress {
             iteration: iteration as u32,
             total: self.total as u32,
             loss: loss.filter(|l| l.is_finite()),
             eta_seconds: None,
+            preview: None,
         });
     }
 
@@ -223,9 +323,19 @@ impl Observer for CaptureObserver<'_> {
             total: self.total as u32,
             loss: Some(p.loss.total).filter(|l| l.is_finite()),
             eta_seconds: Some(p.eta.as_secs_f64()).filter(|e| e.is_finite()),
+            preview: None,
         });
         if self.stop_asked() {
             return Ok(Control::Stop);
+        }
+        // The first report gives the first preview (a material within seconds); then one
+        // every `every` iterations, at any level.
+        let snapshot = self.previews.as_ref().is_some_and(|v| {
+            p.iteration < self.total
+                && (v.published == 0 || (v.every > 0 && p.iteration >= v.last + v.every))
+        });
+        if snapshot {
+            self.publish(p.level, &engine.state()?, p.iteration, Some(p.loss.total));
         }
         if p.iteration >= self.total || p.iteration < self.last_checkpoint + self.every {
             return Ok(Control::Continue);
@@ -269,6 +379,7 @@ fn optimise_blocking(
     resume: Option<Checkpoint>,
     shared: &Shared,
     checkpoints: mpsc::Sender<CheckpointMsg>,
+    previews: Option<tokio::runtime::Handle>,
 ) -> Result<Finished, JobError> {
     let prior_seconds = resume.as_ref().map_or(0.0, |c| c.seconds);
     let resume = resume.map(|c| Resume {
@@ -281,12 +392,19 @@ fn optimise_blocking(
         id,
         shared,
         checkpoints,
-        total: u64::from(prepared.spec.iterations),
+        total: prepared.schedule.total(),
         every: u64::from(inner.config.checkpoint_every),
         last_checkpoint: 0,
         prior_seconds,
         started: Instant::now(),
         race: None,
+        previews: previews.map(|runtime| Previews {
+            runtime,
+            every: u64::from(inner.config.preview_every),
+            last: 0,
+            materials: None,
+            published: 0,
+        }),
     };
     let maker = EngineChoice {
         device: inner.config.device,
@@ -341,9 +459,11 @@ pub(crate) async fn supervised(
     claimed: &ClaimedJob,
     resume: Option<Checkpoint>,
     prepare: impl FnOnce() -> Result<Prepared, JobError> + Send + 'static,
+    previews: bool,
 ) -> Result<Ran, JobError> {
     let shared = Arc::new(Shared::default());
     let (tx, rx) = mpsc::channel(1);
+    let previews = previews.then(tokio::runtime::Handle::current);
     let task = {
         let (inner, shared, span, id) = (
             inner.clone(),
@@ -355,7 +475,7 @@ pub(crate) async fn supervised(
             let _entered = span.enter();
             inner.in_pool(|| {
                 let prepared = prepare()?;
-                optimise_blocking(&inner, id, prepared, resume, &shared, tx)
+                optimise_blocking(&inner, id, prepared, resume, &shared, tx, previews)
             })
         })
     };
@@ -439,7 +559,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
             tracing::info!(changes = %prepared.adapted.join(", "), "class defaults fitted to the photo");
         }
         Ok(prepared)
-    })
+    }, true)
     .await?
     {
         Ran::Done(f) => f,

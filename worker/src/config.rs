@@ -42,6 +42,9 @@ pub struct WorkerConfig {
     pub heartbeat: Duration,
     /// Iterations between checkpoints (default 100).
     pub checkpoint_every: u32,
+    /// Iterations between a capture's preview snapshots (default 200; 0: only the first
+    /// report's and each finished level's are published).
+    pub preview_every: u32,
     /// Pause between polls while the queue is empty (default 1 s).
     pub poll_interval: Duration,
     /// The VGG weights.
@@ -61,6 +64,8 @@ pub const DEFAULT_LEASE: Duration = Duration::from_secs(30);
 pub const DEFAULT_HEARTBEAT: Duration = Duration::from_secs(5);
 /// Default checkpoint interval in iterations.
 pub const DEFAULT_CHECKPOINT_EVERY: u32 = 100;
+/// Default preview snapshot interval in iterations.
+pub const DEFAULT_PREVIEW_EVERY: u32 = 200;
 /// Default idle poll interval.
 pub const DEFAULT_POLL_INTERVAL: Duration = Duration::from_secs(1);
 /// Most compute threads a worker may ask for.
@@ -82,6 +87,7 @@ impl WorkerConfig {
             lease: DEFAULT_LEASE,
             heartbeat: DEFAULT_HEARTBEAT,
             checkpoint_every: DEFAULT_CHECKPOINT_EVERY,
+            preview_every: DEFAULT_PREVIEW_EVERY,
             poll_interval: DEFAULT_POLL_INTERVAL,
             vgg,
             threads: None,

@@ -86,20 +86,26 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         iterations: job.iterations,
     };
     let parent_material = material.clone();
-    let finished = match supervised(inner, claimed, resume, move || {
-        let files: Vec<GuideFile<'_>> = guides
-            .iter()
-            .map(|(map, bytes)| GuideFile { map: *map, bytes })
-            .collect();
-        edit::prepare(
-            &parent_material,
-            PhotoSource::Bytes(&photo),
-            &spec,
-            &files,
-            &images,
-        )
-        .map_err(edit_error)
-    })
+    let finished = match supervised(
+        inner,
+        claimed,
+        resume,
+        move || {
+            let files: Vec<GuideFile<'_>> = guides
+                .iter()
+                .map(|(map, bytes)| GuideFile { map: *map, bytes })
+                .collect();
+            edit::prepare(
+                &parent_material,
+                PhotoSource::Bytes(&photo),
+                &spec,
+                &files,
+                &images,
+            )
+            .map_err(edit_error)
+        },
+        false,
+    )
     .await?
     {
         Ran::Done(f) => f,

@@ -98,8 +98,8 @@ use tracing::Instrument;
 pub use capture::{MAX_HISTORY_POINTS, subsample};
 pub use checkpoint::{Checkpoint, CheckpointError, MAX_CHECKPOINT_BYTES, checkpoint_key};
 pub use config::{
-    DEFAULT_CHECKPOINT_EVERY, DEFAULT_HEARTBEAT, DEFAULT_LEASE, DEFAULT_POLL_INTERVAL, MAX_THREADS,
-    VggSource, WorkerConfig, default_worker_id,
+    DEFAULT_CHECKPOINT_EVERY, DEFAULT_HEARTBEAT, DEFAULT_LEASE, DEFAULT_POLL_INTERVAL,
+    DEFAULT_PREVIEW_EVERY, MAX_THREADS, VggSource, WorkerConfig, default_worker_id,
 };
 pub use error::WorkerError;
 pub use observer::{JobObserver, JobReport};

@@ -45,6 +45,10 @@ struct Args {
     /// Iterations between checkpoints.
     #[arg(long, default_value_t = 100)]
     checkpoint_every: u32,
+    /// Iterations between a capture's preview snapshots (0: only the first report's and
+    /// each finished level's).
+    #[arg(long, default_value_t = swatch_worker::DEFAULT_PREVIEW_EVERY)]
+    preview_every: u32,
     /// Seconds between polls of an empty queue.
     #[arg(long, default_value_t = 1.0)]
     poll_interval: f64,
@@ -86,6 +90,7 @@ fn config(args: Args) -> Result<WorkerConfig> {
     c.lease = seconds("lease", args.lease)?;
     c.heartbeat = seconds("heartbeat", args.heartbeat)?;
     c.checkpoint_every = args.checkpoint_every;
+    c.preview_every = args.preview_every;
     c.poll_interval = seconds("poll-interval", args.poll_interval)?;
     c.threads = args.threads;
     c.validate()?;

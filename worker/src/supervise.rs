@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicU8, Ordering};
 use std::time::Instant;
 
 use swatch_optim::capture::Control;
-use swatch_store::{HeartbeatOutcome, JobId, LeaseOutcome, Progress};
+use swatch_store::{HeartbeatOutcome, JobId, LeaseOutcome, Preview, Progress};
 use tokio::sync::{mpsc, oneshot};
 use tokio::task::JoinHandle;
 
@@ -51,6 +51,8 @@ impl StopReason {
 pub(crate) struct Shared {
     stop: AtomicU8,
     progress: Mutex<Option<Progress>>,
+    /// The latest preview published, reported with every later progress.
+    preview: Mutex<Option<Preview>>,
 }
 
 impl Shared {
@@ -73,8 +75,27 @@ impl Shared {
         }
     }
 
-    fn progress(&self) -> Option<Progress> {
-        self.progress.lock().ok().and_then(|g| *g)
+    /// The latest loss reported, if any.
+    pub(crate) fn progress_loss(&self) -> Option<f64> {
+        self.progress
+            .lock()
+            .ok()
+            .and_then(|g| g.and_then(|p| p.loss))
+    }
+
+    /// Records a published preview: the heartbeats report it from now on.
+    pub(crate) fn set_preview(&self, p: Preview) {
+        if let Ok(mut g) = self.preview.lock() {
+            *g = Some(p);
+        }
+    }
+
+    /// The progress the next heartbeat reports (with the latest preview).
+    pub(crate) fn progress(&self) -> Option<Progress> {
+        let preview = self.preview.lock().ok().and_then(|g| *g);
+        let mut p = self.progress.lock().ok().and_then(|g| *g)?;
+        p.preview = preview.or(p.preview);
+        Some(p)
     }
 }
 

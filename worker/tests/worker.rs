@@ -196,7 +196,7 @@ async fn a_small_capture_runs_end_to_end_and_stores_a_decodable_material() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_capture_resumed_from_a_checkpoint_ends_bit_identical_to_an_uninterrupted_run() {
-    resumes_bit_identical(None, capture_job("uploads/photo.png", 40), 10).await;
+    resumes_bit_identical(None, capture_job("uploads/photo.png", 40), 1, 10).await;
 }
 
 /// A coarse-to-fine capture at 128²: 64² first, then 128².
@@ -209,11 +209,82 @@ fn pyramid_job(iterations: u32) -> CaptureJob {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_pyramid_capture_publishes_its_finished_levels_and_snapshots_as_previews() {
+    let env = env().await;
+    put_photo(&env, "uploads/photo.png").await;
+    let job = enqueue(&env, JobKind::Capture, &pyramid_job(200)).await;
+    let mut c = config(&env);
+    c.preview_every = 20;
+    let w = Worker::with_store(c, env.store.clone(), env.storage.clone())
+        .await
+        .unwrap();
+    let result = material_of(&w.try_execute_one().await.unwrap());
+    let mut previews = env.store.list_previews(job, env.tenant).await.unwrap();
+    previews.sort_by_key(|p| p.metadata["iteration"].as_u64());
+    // 50 iterations at 64², then 50 at 128², reported every 10: the first report, then
+    // snapshots 20 or more apart; the level's end (50) is one of them.
+    let at: Vec<u64> = previews
+        .iter()
+        .map(|p| p.metadata["iteration"].as_u64().unwrap())
+        .collect();
+    assert_eq!(at, [10, 30, 50, 70, 90]);
+    for (i, p) in previews.iter().enumerate() {
+        assert_eq!(
+            (p.preview_of, p.source_job, p.parent),
+            (Some(job), None, None)
+        );
+        let m = blob::decode(&p.blob).unwrap();
+        assert_eq!(m.r0, if i < 3 { 64 } else { 128 }, "preview {i}");
+        assert_eq!(p.metadata["level"], u64::from(i >= 3));
+        assert!(p.loss.is_some_and(f64::is_finite));
+    }
+    let last = blob::decode(
+        &env.store
+            .get_material(result, env.tenant)
+            .await
+            .unwrap()
+            .blob,
+    );
+    assert_ne!(
+        last.unwrap().weights,
+        blob::decode(&previews[4].blob).unwrap().weights
+    );
+    assert_eq!(
+        env.store
+            .get_material(result, env.tenant)
+            .await
+            .unwrap()
+            .preview_of,
+        None
+    );
+    // Another tenant sees none; a one-level capture of 20 publishes its first report's.
+    let other = env.store.ensure_tenant("other").await.unwrap();
+    assert!(
+        env.store
+            .list_previews(job, other)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    let flat = enqueue(&env, JobKind::Capture, capture_job("uploads/photo.png", 20)).await;
+    w.try_execute_one().await.unwrap();
+    assert_eq!(
+        env.store
+            .list_previews(flat, env.tenant)
+            .await
+            .unwrap()
+            .len(),
+        1
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_pyramid_capture_resumes_bit_identical_from_either_level() {
-    // 40 iterations: 6 at 64², then reports at 16, 26...: the first checkpoint is at 128².
-    resumes_bit_identical(None, pyramid_job(40), 16).await;
-    // 80 iterations: 12 at 64², the first checkpoint (10) falls inside them.
-    resumes_bit_identical(None, pyramid_job(80), 10).await;
+    // 20 iterations at 64², then 20 at 128²; checkpoints at 10 (inside the first level), 20
+    // (its end: the state the second starts from) and 30 (inside the second).
+    for (crash_after, at) in [(1, 10), (2, 20), (3, 30)] {
+        resumes_bit_identical(None, pyramid_job(80), crash_after, at).await;
+    }
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -225,15 +296,17 @@ async fn a_capture_that_chose_among_starts_resumes_bit_identical_too() {
         warmup: 5,
         min_total: 30,
     };
-    resumes_bit_identical(Some(starts), capture_job("uploads/photo.png", 40), 15).await;
+    resumes_bit_identical(Some(starts), capture_job("uploads/photo.png", 40), 1, 15).await;
 }
 
-/// Runs `job` uninterrupted and once more dying after its first checkpoint and resumed by
-/// another worker; both must store the same blob.
+/// Runs `job` uninterrupted and once more dying after its `crash_after`-th checkpoint (the
+/// state at iteration `checkpoint`) and resumed by another worker; both must store the same
+/// blob.
 async fn resumes_bit_identical(
     starts: Option<capture::Starts>,
     job: CaptureJob,
-    first_checkpoint: u64,
+    crash_after: u32,
+    checkpoint: u64,
 ) {
     let env = env().await;
     let config = |env: &Env| {
@@ -259,9 +332,9 @@ async fn resumes_bit_identical(
     let uninterrupted = material_of(&first);
     drop(w0);
 
-    // A worker that "dies" right after its first checkpoint (iteration 10).
+    // A worker that "dies" right after a checkpoint.
     let w1 = Worker::new(config(&env)).await.unwrap();
-    w1.simulate_crash_after_checkpoints(1);
+    w1.simulate_crash_after_checkpoints(crash_after);
     assert_eq!(
         w1.try_execute_one().await.unwrap(),
         ExecutionOutcome::Abandoned { job: crashed }
@@ -279,7 +352,7 @@ async fn resumes_bit_identical(
             .unwrap()
             .state
             .iteration(),
-        first_checkpoint
+        checkpoint
     );
 
     // A second worker takes it over once the lease has expired, and resumes.
@@ -301,11 +374,17 @@ async fn resumes_bit_identical(
         .await
         .unwrap();
     let b = env.store.get_material(resumed, env.tenant).await.unwrap();
-    assert_eq!(b.metadata["resumed_from"], first_checkpoint);
+    assert_eq!(b.metadata["resumed_from"], checkpoint);
     assert_eq!(b.metadata["attempt"], 2);
+    let planned = b.metadata["schedule"]["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["iterations"].as_u64().unwrap())
+        .sum::<u64>();
     assert_eq!(
-        b.metadata["history"].as_array().unwrap().len(),
-        job.iterations as usize
+        b.metadata["history"].as_array().unwrap().len() as u64,
+        planned
     );
     assert_eq!(b.metadata["schedule"], a.metadata["schedule"]);
     let levels = b.metadata["schedule"]["levels"].as_array().unwrap().len();

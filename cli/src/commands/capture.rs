@@ -42,8 +42,8 @@ pub struct Args {
     seed: u64,
     /// Iteration schedule: `paper` runs every iteration at R0; `plateau` stops once the
     /// smoothed loss has fallen by under 1% over 200 iterations (never before 400);
-    /// `pyramid` runs 15% of the iterations at R0/4 and 15% at R0/2 first, then R0 until a
-    /// plateau (never before 200 there).
+    /// `pyramid` runs a quarter of the iterations at R0/4, a quarter at R0/2, then at most a
+    /// quarter at R0, stopping earlier on a plateau (never before 200 there).
     #[arg(long, default_value = "paper", value_parser = ["paper", "plateau", "pyramid"])]
     schedule: String,
     /// VGG weights (safetensors); imported on first use when absent.
@@ -113,12 +113,18 @@ impl Observer for Bar {
         self.bar.println(race_summary(record));
     }
 
-    fn level_started(&mut self, index: usize, level: &capture::Level) {
+    fn level_finished(
+        &mut self,
+        index: usize,
+        level: &capture::Level,
+        _: &dyn Engine,
+        iteration: u64,
+    ) -> Result<(), EngineError> {
         self.bar.println(format!(
-            "level {index}: {r}² for {} iterations",
-            level.iterations,
+            "level {index} ({r}²) done at iteration {iteration}",
             r = level.resolution
         ));
+        Ok(())
     }
 
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {

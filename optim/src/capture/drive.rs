@@ -13,6 +13,8 @@ pub struct Progress {
     pub iteration: u64,
     /// Iterations asked for.
     pub total: u64,
+    /// The schedule level being optimised (0, the coarsest, for a one-level schedule).
+    pub level: usize,
     /// Latest loss.
     pub loss: LossTerms,
     /// Time since this run started.
@@ -68,6 +70,7 @@ pub fn optimise_into(
         let p = Progress {
             iteration: done,
             total,
+            level: 0,
             loss,
             elapsed,
             eta,

@@ -394,6 +394,15 @@ impl Prepared {
         }
     }
 
+    /// How this capture's states become materials at each level (for previews).
+    pub fn level_materials(&self) -> LevelMaterials {
+        LevelMaterials {
+            arch: self.arch,
+            patterns: self.patterns.clone(),
+            resolutions: self.schedule.levels.iter().map(|l| l.resolution).collect(),
+        }
+    }
+
     /// The material an optimisation state of this capture describes.
     pub fn material(&self, state: &OptimState) -> Material {
         material(
@@ -402,6 +411,25 @@ impl Prepared {
             state,
             self.patterns.clone(),
         )
+    }
+}
+
+/// What turns a state reached at some level of a capture into a material: the capture's
+/// (chosen) patterns and architecture, and each level's resolution.
+#[derive(Clone, Debug)]
+pub struct LevelMaterials {
+    arch: Architecture,
+    patterns: Vec<PatternSpec>,
+    resolutions: Vec<u32>,
+}
+
+impl LevelMaterials {
+    /// The material `state` describes at `level`: optimised at that level's resolution, so
+    /// rendered larger by the kernel rule like any material (the last level's is R0).
+    pub fn material(&self, level: usize, state: &OptimState) -> Material {
+        let last = self.resolutions.last().copied().unwrap_or(0);
+        let r0 = self.resolutions.get(level).copied().unwrap_or(last);
+        material(self.arch, r0, state, self.patterns.clone())
     }
 }
 
@@ -440,11 +468,22 @@ pub trait Observer {
     }
 
     /// The optimisation proper starts (after the start choice, or from a resumed state) at
-    /// `iteration`, where the last recorded loss was `loss`.
-    fn optimise_from(&mut self, _iteration: u64, _loss: Option<f64>) {}
+    /// `iteration`, where the last recorded loss was `loss`; `prepared` now holds the inputs
+    /// it optimises.
+    fn optimise_from(&mut self, _iteration: u64, _loss: Option<f64>, _prepared: &Prepared) {}
 
-    /// The optimisation moved up to level `index` of the schedule.
-    fn level_started(&mut self, _index: usize, _level: &Level) {}
+    /// Level `index` of the schedule ended at capture iteration `iteration`, its state in
+    /// `engine` (the next level's engine is made after this returns). An error (a state that
+    /// could not be read back) ends the capture with that error.
+    fn level_finished(
+        &mut self,
+        _index: usize,
+        _level: &Level,
+        _engine: &dyn Engine,
+        _iteration: u64,
+    ) -> Result<(), EngineError> {
+        Ok(())
+    }
 
     /// Called every report interval with the engine and the history so far (to checkpoint).
     /// An error (a state that could not be read back) ends the capture with that error.
@@ -522,7 +561,9 @@ pub fn run(
     observer: &mut dyn Observer,
 ) -> Result<Captured, CaptureError> {
     let started = Instant::now();
+    // The iterations asked for decide whether starts are tried; those planned are shown.
     let total = u64::from(prepared.spec.iterations);
+    let planned = prepared.schedule.total();
     let (mut resumed_from, mut resume_refused) = (None, None);
     let mut history = Vec::new();
     let mut resume_state = None;
@@ -663,6 +704,7 @@ pub fn run(
         observer.optimise_from(
             engine.iteration() + offset,
             history.last().map(|r| r.terms.total),
+            prepared,
         );
         let mut failure = None;
         // The detector watches the last level and replays the history so far, so a resumed
@@ -673,6 +715,8 @@ pub fn run(
             .stop
             .map(|rule| (Plateau::new(rule, origin, &history), history.len()));
         let mut level = prepared.schedule.level_at(engine.iteration(), offset);
+        // Stopped by the observer (at a level's end too, where the iteration says nothing).
+        let mut halted = false;
         // The start choice and the race ran at SPEC.md's rate; the level's own goes on.
         let mut state = engine.state()?;
         let lr = prepared.schedule.levels[level].lr;
@@ -697,13 +741,17 @@ pub fn run(
                     let per = p.elapsed.as_secs_f64() / (p.iteration - first).max(1) as f64;
                     let shown = Progress {
                         iteration: p.iteration + offset,
-                        total,
+                        total: planned,
+                        level,
                         eta: p.eta + std::time::Duration::from_secs_f64(per * later),
                         ..*p
                     };
                     match observer.progress(&shown, e, h) {
                         Ok(Control::Continue) => {}
-                        Ok(Control::Stop) => return Control::Stop,
+                        Ok(Control::Stop) => {
+                            halted = true;
+                            return Control::Stop;
+                        }
                         Err(err) => {
                             failure = Some(err);
                             return Control::Stop;
@@ -723,15 +771,21 @@ pub fn run(
             if let Some(e) = failure {
                 return Err(e.into());
             }
-            if plateaued.is_some() || level == last || engine.iteration() < ends[level] {
+            if halted || plateaued.is_some() || level == last {
                 break;
             }
+            // The level's material, at its own resolution, to whoever shows previews.
+            observer.level_finished(
+                level,
+                &prepared.schedule.levels[level],
+                engine.as_ref(),
+                engine.iteration() + offset,
+            )?;
             // Up a level: the weights and Adam's moments carry over; the new engine
             // computes the photo's Gram matrices at its resolution.
             level += 1;
             let state = engine.state()?;
             engine = at_level(prepared, level, state)?;
-            observer.level_started(level, &prepared.schedule.levels[level]);
         }
     }
     let state = engine.state()?;
@@ -1286,8 +1340,16 @@ mod tests {
     }
 
     impl Observer for Climb {
-        fn level_started(&mut self, index: usize, level: &Level) {
+        fn level_finished(
+            &mut self,
+            index: usize,
+            level: &Level,
+            engine: &dyn Engine,
+            iteration: u64,
+        ) -> Result<(), EngineError> {
+            assert_eq!(engine.iteration(), iteration);
             self.levels.push((index, level.resolution));
+            Ok(())
         }
 
         fn progress(
@@ -1324,19 +1386,30 @@ mod tests {
         let mut climb = Climb::default();
         let whole = run(&mut p, vgg(), &CpuMaker, None, 4, &mut climb).unwrap();
         assert!(whole.complete);
-        assert_eq!(whole.state.iteration(), 40);
-        assert_eq!(climb.levels, [(1, 128)]);
-        // Level 0 ends at 6: its last report comes there, then every 4 from it.
-        assert_eq!(climb.seen[..4], [4, 6, 10, 14]);
+        // A quarter of the 40 iterations at each level.
+        assert_eq!(whole.state.iteration(), 20);
+        assert_eq!(whole.stop, Some(StopReason::Budget { iteration: 20 }));
+        assert_eq!(climb.levels, [(0, 64)]);
+        let m = p.level_materials();
+        assert_eq!(m.material(0, &whole.state).r0, 64);
+        assert_eq!(m.material(1, &whole.state), p.material(&whole.state));
+        assert_eq!(climb.seen, [4, 8, 10, 14, 18, 20]);
         assert_eq!(p.material(&whole.state).r0, 128);
-        // Stopped in the first level (at 4) or the second (at 10), resumed: the same state.
-        for reports in [1, 3] {
+        // Stopped in the first level (at 4), at its end (10) or in the second (14), resumed:
+        // the same state.
+        for reports in [1, 3, 4] {
             let mut stop = Climb {
                 stop_after: Some(reports),
                 ..Climb::default()
             };
             let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
             assert!(!half.complete);
+            let want = [4, 8, 10, 14][reports - 1];
+            assert_eq!(
+                half.state.iteration(),
+                want,
+                "stopped after {reports} reports"
+            );
             let resume = Resume {
                 state: half.state,
                 history: half.history,
@@ -1347,7 +1420,7 @@ mod tests {
             assert!(out.resume_refused.is_none());
             assert_eq!(out.state, whole.state, "stopped after {reports} reports");
             assert_eq!(out.history, whole.history);
-            assert_eq!(rest.levels.len(), usize::from(reports == 1));
+            assert_eq!(rest.levels.len(), usize::from(reports < 3));
         }
     }
 }

@@ -32,14 +32,19 @@ pub struct Level {
 pub struct Schedule {
     /// The kind this schedule was planned from.
     pub kind: ScheduleKind,
-    /// The levels, coarsest first; their iterations add up to the capture's.
+    /// The levels, coarsest first; their iterations add up to the capture's at most (a
+    /// pyramid runs fewer, cheaper ones).
     pub levels: Vec<Level>,
     /// Early stopping on the last level (`None`: every iteration runs).
     pub stop: Option<PlateauRule>,
 }
 
-/// Share of a pyramid's iterations given to each coarser level.
-const COARSE_SHARE: f64 = 0.15;
+/// Share of a pyramid's iterations run at each level, the last one's a ceiling: at R0/4,
+/// R0/2 and R0, a quarter each of 2000 costs 31% of the paper's 2000 at R0 (an iteration
+/// costs about the pixels it has), the aim being its quality in at most a third of its time.
+const LEVEL_SHARE: f64 = 0.25;
+/// Fewer iterations per level than this, and a pyramid is one level.
+const MIN_LEVEL_ITERATIONS: u64 = 10;
 /// A pyramid's levels below R0, at most.
 const COARSE_LEVELS: u32 = 2;
 /// Iterations of R0 a pyramid runs at least before it may stop: the coarse levels have
@@ -75,7 +80,7 @@ impl Schedule {
                     .map(|k| resolution >> k)
                     .filter(|&r| limits::check_resolution(r).is_ok())
                     .collect();
-                let each = (iterations as f64 * COARSE_SHARE).round() as u64;
+                let each = (iterations as f64 * LEVEL_SHARE).round() as u64;
                 let mut levels: Vec<Level> = coarse
                     .iter()
                     .map(|&r| Level {
@@ -84,14 +89,16 @@ impl Schedule {
                         lr,
                     })
                     .collect();
-                let used = each * levels.len() as u64;
-                if each == 0 || used >= iterations {
+                // Too short to share (or no coarser level): one level of every iteration.
+                let last = if each < MIN_LEVEL_ITERATIONS || levels.is_empty() {
                     levels.clear();
-                }
-                let rest = iterations - levels.iter().map(|l| l.iterations).sum::<u64>();
+                    iterations
+                } else {
+                    each
+                };
                 levels.push(Level {
                     resolution,
-                    iterations: rest,
+                    iterations: last,
                     lr,
                 });
                 Self {
@@ -164,8 +171,8 @@ mod tests {
         let res: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
         assert_eq!(res, [64, 128, 256]);
         let its: Vec<u64> = s.levels.iter().map(|l| l.iterations).collect();
-        assert_eq!(its, [300, 300, 1400]);
-        assert_eq!(s.total(), 2000);
+        assert_eq!(its, [500, 500, 500]);
+        assert_eq!(s.total(), 1500);
         assert_eq!(s.stop.unwrap().floor, PYRAMID_FLOOR);
         // 64 is the smallest resolution; 96 has no valid half.
         for (r0, want) in [
@@ -178,25 +185,27 @@ mod tests {
             let s = Schedule::plan(ScheduleKind::Pyramid, r0, 1000);
             let got: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
             assert_eq!(got, want, "R0 {r0}");
-            assert_eq!(s.total(), 1000);
+            let one = want.len() == 1;
+            assert_eq!(s.total(), if one { 1000 } else { 250 * want.len() as u64 });
         }
         // Too few iterations to share: one level.
-        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 3);
+        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 30);
         assert_eq!(s.levels.len(), 1);
-        assert_eq!(s.total(), 3);
+        assert_eq!(s.total(), 30);
+        assert_eq!(Schedule::plan(ScheduleKind::Pyramid, 256, 40).total(), 30);
     }
 
     #[test]
     fn levels_follow_from_the_step_and_a_race_comes_off_the_first() {
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
-        assert_eq!(s.ends(0), [300, 600, 2000]);
-        assert_eq!(s.ends(100), [200, 500, 1900]);
+        assert_eq!(s.ends(0), [500, 1000, 1500]);
+        assert_eq!(s.ends(100), [400, 900, 1400]);
         assert_eq!(s.level_at(0, 0), 0);
-        assert_eq!(s.level_at(299, 0), 0);
-        assert_eq!(s.level_at(300, 0), 1);
-        assert_eq!(s.level_at(600, 0), 2);
-        assert_eq!(s.level_at(2000, 0), 2);
-        assert_eq!(s.level_at(250, 100), 1);
-        assert_eq!(s.first_iterations(), 300);
+        assert_eq!(s.level_at(499, 0), 0);
+        assert_eq!(s.level_at(500, 0), 1);
+        assert_eq!(s.level_at(1000, 0), 2);
+        assert_eq!(s.level_at(1500, 0), 2);
+        assert_eq!(s.level_at(450, 100), 1);
+        assert_eq!(s.first_iterations(), 500);
     }
 }

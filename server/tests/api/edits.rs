@@ -138,6 +138,7 @@ async fn an_edit_is_queued_followed_and_cancelled_like_a_capture() {
         total: 20,
         loss: Some(0.25),
         eta_seconds: Some(2.0),
+        preview: None,
     };
     store.heartbeat(id, "w", Some(&progress)).await.unwrap();
     let shown = app.get_json(&url).await;

@@ -70,6 +70,7 @@ async fn the_event_stream_reports_progress_then_done_and_ends() {
             total: 20,
             loss: Some(1.0 / f64::from(i)),
             eta_seconds: Some(1.0),
+            preview: None,
         };
         store.heartbeat(job, "w", Some(&p)).await.unwrap();
     }

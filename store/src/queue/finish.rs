@@ -79,6 +79,7 @@ fn final_progress(r: &impl Col, loss: Option<f64>) -> Result<Option<String>, Sto
         total,
         loss,
         eta_seconds: None,
+        preview: None,
     }
     .to_json()
     .map(Some)

@@ -17,6 +17,7 @@
 //! - `submit.rs`: enqueueing;
 //! - `claim.rs`: a worker's lease (claim, heartbeat, checkpoint);
 //! - `finish.rs`: ending an attempt or a job (complete, fail with backoff, release, cancel);
+//! - `preview.rs`: a running capture's preview materials;
 //! - `read.rs`: looking jobs up and the queue depth;
 //! - `purge.rs`: deleting old finished jobs.
 
@@ -25,6 +26,7 @@ mod decode;
 mod finish;
 mod limits;
 mod outcomes;
+mod preview;
 mod purge;
 mod read;
 mod sql;
@@ -37,8 +39,9 @@ pub use limits::{
     MAX_PAYLOAD_BYTES, MAX_WORKER_ID_LEN,
 };
 pub use outcomes::{CancelOutcome, CompleteOutcome, FailOutcome, HeartbeatOutcome, LeaseOutcome};
+pub use preview::{MAX_PREVIEWS_PER_JOB, NewPreview};
 pub use types::{
-    ClaimedJob, Job, JobKind, JobOutput, JobResult, JobState, NewJob, Progress, QueueDepth,
+    ClaimedJob, Job, JobKind, JobOutput, JobResult, JobState, NewJob, Preview, Progress, QueueDepth,
 };
 
 pub(crate) use limits::validate_key;

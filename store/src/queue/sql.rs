@@ -123,6 +123,21 @@ pub(super) static SAVE_CHECKPOINT: Sql = Sql::both(
     "UPDATE jobs SET checkpoint_key = $3, updated_at = NOW_MS \
      WHERE id = $1 AND lease_owner = $2 AND state = 'running'",
 );
+/// A preview of job `$5` (tenant from the job), only while worker `$6` holds it.
+pub(super) static INSERT_PREVIEW: Sql = Sql::both(
+    "INSERT INTO materials (id, tenant_id, blob, metadata, loss, source_job, parent_id, \
+     preview_of, created_at) \
+     SELECT $1, tenant_id, $2, $3, $4, NULL, NULL, id, NOW_MS FROM jobs \
+     WHERE id = $5 AND lease_owner = $6 AND state = 'running'",
+);
+/// Job `$1`'s progress (its lease checked by the caller's statement before).
+pub(super) static SET_PROGRESS: Sql =
+    Sql::both("UPDATE jobs SET progress = $2, updated_at = NOW_MS WHERE id = $1");
+/// Deletes job `$1`'s previews but the newest `$2`.
+pub(super) static TRIM_PREVIEWS: Sql = Sql::both(
+    "DELETE FROM materials WHERE preview_of = $1 AND id NOT IN \
+     (SELECT id FROM materials WHERE preview_of = $1 ORDER BY created_at DESC, id DESC LIMIT $2)",
+);
 pub(super) static CANCEL: Sql = Sql::both(
     "UPDATE jobs SET state = 'cancelled', lease_expires_at = NULL, finished_at = NOW_MS, \
      updated_at = NOW_MS WHERE id = $1 AND tenant_id = $2 AND state IN ('queued', 'running')",

@@ -106,6 +106,22 @@ pub struct Progress {
     pub loss: Option<f64>,
     /// Estimated seconds to completion, if known.
     pub eta_seconds: Option<f64>,
+    /// The latest preview material published ([`Store::publish_preview`]), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preview: Option<Preview>,
+}
+
+/// A preview material of a running capture: what it had reached, and where.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Preview {
+    /// The material.
+    pub material: MaterialId,
+    /// The schedule level it comes from (0 is the coarsest).
+    pub level: u32,
+    /// That level's optimisation resolution.
+    pub resolution: u32,
+    /// The capture's iteration it was taken at.
+    pub iteration: u32,
 }
 
 impl Progress {
@@ -271,6 +287,7 @@ mod tests {
             total: 2,
             loss: Some(f64::INFINITY),
             eta_seconds: None,
+            preview: None,
         };
         assert!(p.to_json().is_err());
         let ok = Progress {

@@ -413,7 +413,7 @@ export interface components {
             sha256?: string;
         };
         /**
-         * @description How a capture spreads its iterations. `paper` (the default): every iteration at R0. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400). `pyramid`: coarse to fine, 15% of the iterations at R0/4 and 15% at R0/2 (where those are valid resolutions), then R0 until a plateau (never before 200 iterations there); the weights and Adam's moments carry over between levels.
+         * @description How a capture spreads its iterations. `paper` (the default): every iteration at R0. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400). `pyramid`: coarse to fine, a quarter of the iterations at R0/4, a quarter at R0/2 (where those are valid resolutions), then at most a quarter at R0, stopping earlier on a plateau (never before 200 iterations there); the weights and Adam's moments carry over between levels, and each finished level is published as a preview (`preview` of the capture).
          * @default paper
          * @enum {string}
          */
@@ -508,6 +508,17 @@ export interface components {
                 material: string;
                 url: string;
             };
+            /** @description The latest preview material while the capture runs: its state at the first progress report, every few hundred iterations after, and at the end of each level of a `pyramid` schedule (at that level's resolution). It is a material like any other (maps, renders, exports); null before the first and once the capture has ended (its previews stay readable, `preview_of` set). */
+            preview: null | {
+                /** Format: uuid */
+                material: string;
+                url: string;
+                /** @description The schedule level it comes from (0 is the coarsest). */
+                level: number;
+                /** @description That level's optimisation resolution (the preview's own R0). */
+                resolution: number;
+                iteration: number;
+            };
             error: string | null;
             /** Format: date-time */
             created_at: string;
@@ -533,8 +544,10 @@ export interface components {
             patterns: components["schemas"]["Pattern"][];
             pattern_spec: string;
             loss: number | null;
-            /** @description The capture or edit job that made it; null for imports. */
+            /** @description The capture or edit job that made it; null for imports and previews. */
             capture: string | null;
+            /** @description The capture this is a preview of (published while it ran); null for results and imports. */
+            preview_of: string | null;
             /** @description The material it was edited from; null for captures and imports (and once that one is deleted). */
             parent: string | null;
             /** @description The edit that made it; null for captures and imports. */

@@ -27,6 +27,21 @@ pub struct CaptureResult {
     pub url: String,
 }
 
+/// The latest preview material of a running capture.
+#[derive(Debug, Clone, Serialize)]
+pub struct PreviewView {
+    /// The preview material's id.
+    pub material: String,
+    /// Its URL (maps, renders and exports hang off it like any material's).
+    pub url: String,
+    /// The schedule level it comes from (0 is the coarsest).
+    pub level: u32,
+    /// That level's optimisation resolution.
+    pub resolution: u32,
+    /// The capture's iteration it was taken at.
+    pub iteration: u32,
+}
+
 /// A capture as the API shows it.
 #[derive(Debug, Clone, Serialize)]
 pub struct CaptureView {
@@ -50,6 +65,9 @@ pub struct CaptureView {
     pub attempts: u32,
     /// The material, once succeeded.
     pub result: Option<CaptureResult>,
+    /// The latest preview material while it runs (`null` before the first and once it
+    /// ended).
+    pub preview: Option<PreviewView>,
     /// Why it failed (or why the last attempt failed, while it is retried).
     pub error: Option<String>,
     /// When it was submitted.
@@ -127,6 +145,16 @@ impl CaptureView {
             },
             attempts: job.attempts,
             result,
+            preview: match (job.state.is_terminal(), progress.and_then(|p| p.preview)) {
+                (false, Some(p)) => Some(PreviewView {
+                    material: p.material.to_string(),
+                    url: crate::routes::materials::material_url(p.material),
+                    level: p.level,
+                    resolution: p.resolution,
+                    iteration: p.iteration,
+                }),
+                _ => None,
+            },
             error: job.error.clone(),
             created_at: job.created_at,
             updated_at: job.updated_at,

@@ -155,6 +155,8 @@ pub struct MaterialView {
     /// The material it was edited from (`null` for captures and imports, and once that one
     /// is deleted).
     pub parent: Option<String>,
+    /// The capture this is a preview of, published while it ran (`null` for results).
+    pub preview_of: Option<String>,
     /// The edit that made it, as the worker recorded it (`parent`, `patterns`, `guides`,
     /// `iterations`, `loss`, `parent_loss`); `null` for captures and imports.
     pub edit: Option<serde_json::Value>,
@@ -197,6 +199,7 @@ impl MaterialView {
             loss: record.loss,
             capture: record.source_job.map(|j| j.to_string()),
             parent: record.parent.map(|p| p.to_string()),
+            preview_of: record.preview_of.map(|j| j.to_string()),
             edit,
             metadata,
             created_at: record.created_at,

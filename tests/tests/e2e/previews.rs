@@ -1,0 +1,110 @@
+//! A coarse-to-fine capture publishes preview materials while it runs: its events carry them,
+//! and a preview's maps are served before the capture ends.
+
+use std::time::{Duration, Instant};
+
+use swatch_e2e::*;
+
+/// A pyramid capture at 128²: 80 iterations at 64², then 80 at 128², where the worker
+/// snapshots every 20: previews at 80, 100, 120 and 140.
+const PYRAMID: &str = r#"{"class":"wood","resolution":128,"iterations":320,"schedule":"pyramid"}"#;
+
+async fn previews_while_running(kind: DbKind) {
+    let Some(weights) = weights() else { return };
+    let Some(env) = Env::new(kind).await else {
+        return;
+    };
+    let server = start_server(&env, "server", &[]);
+    let key = server.dev_key.clone().expect("a dev key");
+    let worker = start_worker(&env, "worker", &weights, &["--preview-every", "20"]);
+    let (c, base) = (client(), server.base.clone());
+    let t0 = Instant::now();
+    let form = capture_form(&flash_jpeg(256, 256), "image/jpeg", PYRAMID);
+    let (status, body) = submit(&c, &base, &key, form).await.unwrap();
+    assert_eq!(status, 202, "{body}");
+    let id = body["id"].as_str().expect("an id").to_owned();
+    let mut events = event_stream(&c, &base, &key, &id, Duration::from_secs(300))
+        .await
+        .unwrap();
+    let mut previews: Vec<String> = Vec::new();
+    let mut served_while_running = false;
+    let mut last = None;
+    while let Some((name, data)) = events.recv().await {
+        if name != "progress" {
+            last = Some((name, data));
+            break;
+        }
+        let Some(p) = data["preview"]["material"].as_str() else {
+            continue;
+        };
+        if previews.last().map(String::as_str) == Some(p) {
+            continue;
+        }
+        previews.push(p.to_owned());
+        if previews.len() == 1 {
+            println!(
+                "{kind:?}: first preview {:.1} s after upload (level {}, {}²)",
+                t0.elapsed().as_secs_f64(),
+                data["preview"]["level"],
+                data["preview"]["resolution"]
+            );
+        }
+        if served_while_running {
+            continue;
+        }
+        // The preview is a material like any other: its view, its maps.
+        let (status, view) = get_json(&c, &base, &key, &format!("/v1/materials/{p}"))
+            .await
+            .unwrap();
+        assert_eq!(status, 200, "{view}");
+        assert_eq!(view["preview_of"], id.as_str());
+        let r = c
+            .get(format!("{base}/v1/materials/{p}/maps/albedo?size=64"))
+            .bearer_auth(&key)
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 200);
+        let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
+        assert_eq!((img.width(), img.height()), (64, 64));
+        let (_, now) = get_json(&c, &base, &key, &format!("/v1/captures/{id}"))
+            .await
+            .unwrap();
+        served_while_running = now["state"] == "running";
+    }
+    let (name, done) =
+        last.unwrap_or_else(|| panic!("no done event\nworker log:\n{}", worker.log_tail(3000)));
+    assert_eq!(name, "done", "{done}");
+    assert_eq!(done["state"], "succeeded", "{done}");
+    assert!(done["preview"].is_null(), "{done}");
+    let result = done["result"]["material"].as_str().unwrap();
+    assert!(!previews.iter().any(|p| p == result));
+    assert!(
+        previews.len() >= 2,
+        "events carried {} previews before the result",
+        previews.len()
+    );
+    assert!(
+        served_while_running,
+        "no preview was served while the capture ran"
+    );
+    let (_, material) = get_json(&c, &base, &key, &format!("/v1/materials/{result}"))
+        .await
+        .unwrap();
+    assert!(material["preview_of"].is_null());
+    assert_eq!(material["metadata"]["schedule"]["kind"], "pyramid");
+    println!(
+        "{kind:?}: {} previews, done in {:.1} s",
+        previews.len(),
+        t0.elapsed().as_secs_f64()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_pyramid_captures_events_carry_previews_whose_maps_are_served_meanwhile_on_sqlite() {
+    bounded(
+        Duration::from_secs(360),
+        previews_while_running(DbKind::Sqlite),
+    )
+    .await;
+}
