@@ -21,9 +21,10 @@ const CRASHY: &[&str] = &[
     "0.5",
 ];
 
-/// Materials stored in the database (read directly: the API has no listing).
+/// Result materials stored in the database, previews aside (read directly: the API has no
+/// listing).
 async fn material_count(env: &Env) -> i64 {
-    let q = "SELECT COUNT(*) FROM materials";
+    let q = "SELECT COUNT(*) FROM materials WHERE preview_of IS NULL";
     if env.database_url.starts_with("postgres") {
         let mut c = sqlx::postgres::PgConnection::connect(&env.database_url)
             .await
