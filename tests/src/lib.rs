@@ -504,15 +504,15 @@ pub async fn get_json(
     Ok((status, body))
 }
 
-/// Follows `GET /v1/captures/{id}/events` until the `done` event (at most `limit`); returns
-/// the names of the events seen and the last data.
-pub async fn follow_events(
+/// Opens `GET /v1/captures/{id}/events` (at most `limit`): the response, once it answered 200
+/// with an event stream.
+async fn open_events(
     client: &Client,
     base: &str,
     key: &str,
     id: &str,
     limit: Duration,
-) -> Result<(Vec<String>, serde_json::Value)> {
+) -> Result<reqwest::Response> {
     let r = client
         .get(format!("{base}/v1/captures/{id}/events"))
         .bearer_auth(key)
@@ -531,6 +531,19 @@ pub async fn follow_events(
     if !ct.starts_with("text/event-stream") {
         bail!("events content type {ct:?}");
     }
+    Ok(r)
+}
+
+/// Follows `GET /v1/captures/{id}/events` until the `done` event (at most `limit`); returns
+/// the names of the events seen and the last data.
+pub async fn follow_events(
+    client: &Client,
+    base: &str,
+    key: &str,
+    id: &str,
+    limit: Duration,
+) -> Result<(Vec<String>, serde_json::Value)> {
+    let r = open_events(client, base, key, id, limit).await?;
     let mut stream = r.bytes_stream();
     let mut buf = String::new();
     let mut names = Vec::new();
@@ -585,15 +598,7 @@ pub async fn event_stream(
     id: &str,
     limit: Duration,
 ) -> Result<tokio::sync::mpsc::UnboundedReceiver<(String, serde_json::Value)>> {
-    let r = client
-        .get(format!("{base}/v1/captures/{id}/events"))
-        .bearer_auth(key)
-        .timeout(limit)
-        .send()
-        .await?;
-    if r.status().as_u16() != 200 {
-        bail!("events answered {}", r.status());
-    }
+    let r = open_events(client, base, key, id, limit).await?;
     let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
     tokio::spawn(async move {
         let mut stream = r.bytes_stream();
