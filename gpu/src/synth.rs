@@ -8,8 +8,8 @@
 //! the tile's own pixels come back. Buffers are allocated once for the largest tile, so
 //! memory is bounded by the tile size, not by the map size: 8192² maps take a few hundred MB.
 
-use swatch_core::maps::{MAX_SIZE, downsample, kernel};
-use swatch_core::patterns::{ImageInputs, generate_inputs};
+use swatch_core::maps::{KernelRule, MAX_SIZE, downsample, kernel};
+use swatch_core::patterns::ImageInputs;
 use swatch_core::prior::Layout;
 use swatch_core::{Architecture, Material, Tensor};
 
@@ -78,7 +78,7 @@ pub fn synthesize(
     let layer = |kernels: &std::ops::Range<usize>, bias: &std::ops::Range<usize>| {
         let resampled: Vec<_> = wts[kernels.clone()]
             .chunks(k * k)
-            .map(|kern| kernel::resample(kern, k, factor))
+            .map(|kern| kernel::resample_with(kern, k, factor, KernelRule::default()))
             .collect();
         SeparableKernels::new(&resampled, &wts[bias.clone()])
     };
@@ -287,7 +287,7 @@ pub fn maps_at(
     }
     let r0 = material.r0 as usize;
     let work = size.max(r0);
-    let inputs = generate_inputs(&material.patterns, work, images)?;
+    let inputs = swatch_core::maps::inputs_at(material, work, images)?;
     let maps = synthesize(ctx, material, &inputs, options)?;
     Ok(if size < r0 {
         downsample(&maps, size)

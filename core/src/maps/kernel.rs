@@ -67,8 +67,31 @@ pub fn resampled_radius(r: usize, factor: f64) -> usize {
     ((r as f64 * factor).round() as usize).max(r.min(1))
 }
 
-/// Resamples one `k0 × k0` kernel for rendering at `factor` times its optimised resolution.
+/// How a depth-wise kernel is carried to a finer grid.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum KernelRule {
+    /// SPEC.md's rule as written: bilinear interpolation of the taps, rescaled. It acts as a
+    /// low-pass at the fitted grid's scale, so a map above R0 holds no detail finer than
+    /// R0's, whatever its inputs carry (less, measured, than a bicubic enlargement).
+    Bilinear,
+    /// The bilinear rule plus `α·(δ − b)`: `b` is the bilinear rule's own blur (the resampled
+    /// centre tap, unit sum), `α` the kernel's mean response on the fitted grid's Nyquist
+    /// boundary. A zero-sum term, so the kernel's sum is kept; where `α` matches the kernel's
+    /// response near that Nyquist frequency it also undoes most of the bilinear rule's
+    /// attenuation there, and above it the kernel passes the inputs' finer detail at the
+    /// gain it had for the finest detail it saw. A delta stays a delta.
+    #[default]
+    Detail,
+}
+
+/// Resamples one `k0 × k0` kernel for rendering at `factor` times its optimised resolution,
+/// by SPEC.md's bilinear rule.
 pub fn resample(kernel: &[f32], k0: usize, factor: f64) -> Resampled {
+    resample_with(kernel, k0, factor, KernelRule::Bilinear)
+}
+
+/// [`resample`] under `rule`.
+pub fn resample_with(kernel: &[f32], k0: usize, factor: f64, rule: KernelRule) -> Resampled {
     let r0 = k0 / 2;
     let r1 = resampled_radius(r0, factor);
     let size = 2 * r1 + 1;
@@ -129,13 +152,44 @@ pub fn resample(kernel: &[f32], k0: usize, factor: f64) -> Resampled {
             })
         })
         .collect();
+    let mut taps: Vec<f64> = taps.iter().map(|v| v * scale).collect();
+    let mut col = hat.clone();
+    let mut row = row;
+    let mut rank = k0;
+    if rule == KernelRule::Detail && r1 > r0 {
+        // α: the mean of the kernel's response over the Nyquist boundary of its own grid,
+        // which only the centre row's and column's alternating sums contribute to.
+        let sign = |i: usize| if (i + r0).is_multiple_of(2) { 1.0 } else { -1.0 };
+        let centre_row: f64 = (0..k0).map(|b| sign(b) * kernel[r0 * k0 + b] as f64).sum();
+        let centre_col: f64 = (0..k0).map(|a| sign(a) * kernel[a * k0 + r0] as f64).sum();
+        let mut alpha = 0.5 * (centre_row + centre_col);
+        if sum0.abs() <= NEAR_ZERO_SUM * l1 {
+            // Kernels without a mean response shrink by the factor under the rule; so does
+            // their gain on the finer detail.
+            alpha /= factor;
+        }
+        let blur: Vec<f64> = hat[r0 * size..(r0 + 1) * size].to_vec();
+        let norm: f64 = blur.iter().sum();
+        let blur: Vec<f64> = blur.iter().map(|v| v / norm).collect();
+        let delta: Vec<f64> = (0..size).map(|i| if i == r1 { 1.0 } else { 0.0 }).collect();
+        for i in 0..size {
+            for j in 0..size {
+                taps[i * size + j] += alpha * (delta[i] * delta[j] - blur[i] * blur[j]);
+            }
+        }
+        col.extend_from_slice(&delta);
+        row.extend(delta.iter().map(|v| alpha * v));
+        col.extend_from_slice(&blur);
+        row.extend(blur.iter().map(|v| -alpha * v));
+        rank += 2;
+    }
     Resampled {
         size,
-        taps: taps.iter().map(|v| (v * scale) as f32).collect(),
-        col: hat.iter().map(|&v| v as f32).collect(),
+        taps: taps.iter().map(|&v| v as f32).collect(),
+        col: col.iter().map(|&v| v as f32).collect(),
         row: row.iter().map(|&v| v as f32).collect(),
-        rank: k0,
-        col_knots: hat.chunks(size).map(Knots::of).collect(),
+        rank,
+        col_knots: col.chunks(size).map(Knots::of).collect(),
         row_knots: row.chunks(size).map(Knots::of).collect(),
     }
 }
@@ -199,8 +253,12 @@ mod tests {
     #[test]
     fn knots_rebuild_each_factor_and_stay_few_whatever_the_size() {
         let k = kernel(5);
-        for factor in [1.0, 2.0, 3.3, 8.0, 32.0] {
-            let r = resample(&k, 5, factor);
+        let rules = [KernelRule::Bilinear, KernelRule::Detail];
+        for (factor, rule) in [1.0, 2.0, 3.3, 8.0, 32.0]
+            .into_iter()
+            .flat_map(|f| rules.map(|r| (f, r)))
+        {
+            let r = resample_with(&k, 5, factor, rule);
             for (factors, knots) in [(&r.col, &r.col_knots), (&r.row, &r.row_knots)] {
                 for (f, kn) in factors.chunks(r.size).zip(knots) {
                     // A hat has 3 breakpoints, a row factor at most 7: two knots each.
@@ -223,7 +281,12 @@ mod tests {
     #[test]
     fn separable_factors_rebuild_the_taps_exactly() {
         let k = kernel(4);
-        let r = resample(&k, 5, 3.3);
+        for rule in [KernelRule::Bilinear, KernelRule::Detail] {
+            rebuild(&resample_with(&k, 5, 3.3, rule));
+        }
+    }
+
+    fn rebuild(r: &Resampled) {
         for i in 0..r.size {
             for j in 0..r.size {
                 let v: f32 = (0..r.rank)
@@ -232,5 +295,69 @@ mod tests {
                 assert!((v - r.taps[i * r.size + j]).abs() < 1e-5);
             }
         }
+    }
+
+    /// The kernel's frequency response at `(fx, fy)` cycles per tap (`size × size` taps).
+    fn response(taps: &[f32], size: usize, fx: f64, fy: f64) -> f64 {
+        let c = (size / 2) as f64;
+        let mut re = 0.0;
+        for i in 0..size {
+            for j in 0..size {
+                let ph = std::f64::consts::TAU * (fx * (j as f64 - c) + fy * (i as f64 - c));
+                re += taps[i * size + j] as f64 * ph.cos();
+            }
+        }
+        re
+    }
+
+    #[test]
+    fn the_detail_rule_keeps_a_delta_a_delta_and_every_sum() {
+        let mut delta = vec![0.0f32; 25];
+        delta[12] = 1.0;
+        for factor in [2.0, 4.0] {
+            let r = resample_with(&delta, 5, factor, KernelRule::Detail);
+            let c = r.size / 2;
+            for (i, v) in r.taps.iter().enumerate() {
+                let want = if i == c * r.size + c { 1.0 } else { 0.0 };
+                assert!((v - want).abs() < 1e-6, "factor {factor} tap {i}: {v}");
+            }
+            // Under the bilinear rule the same delta is a blur.
+            let b = resample(&delta, 5, factor);
+            assert!(b.taps[c * b.size + c] < 0.5);
+        }
+        for seed in 0..4 {
+            let k = kernel(seed);
+            let s0: f32 = k.iter().sum();
+            let r = resample_with(&k, 5, 2.0, KernelRule::Detail);
+            let s1: f32 = r.taps.iter().sum();
+            assert!((s0 - s1).abs() < 1e-5, "{s0} vs {s1}");
+        }
+    }
+
+    #[test]
+    fn the_detail_rule_passes_fine_detail_at_the_kernels_nyquist_gain() {
+        // A sharpening kernel: strong response at its own Nyquist frequency.
+        let mut k = vec![0.0f32; 25];
+        k[12] = 3.0;
+        for n in [7, 11, 13, 17] {
+            k[n] = -0.5;
+        }
+        let nyquist = response(&k, 5, 0.5, 0.0);
+        let (b, d) = (
+            resample(&k, 5, 2.0),
+            resample_with(&k, 5, 2.0, KernelRule::Detail),
+        );
+        // Halfway between the old and the new Nyquist frequency (3/8 cycles per new tap).
+        let (rb, rd) = (
+            response(&b.taps, b.size, 0.375, 0.0),
+            response(&d.taps, d.size, 0.375, 0.0),
+        );
+        assert!(rb.abs() < 0.5 * nyquist.abs(), "bilinear {rb} vs {nyquist}");
+        assert!(
+            (rd - nyquist).abs() < 0.35 * nyquist.abs(),
+            "detail {rd} vs {nyquist}"
+        );
+        // The mean response (DC) is the original's under both rules.
+        assert!((response(&d.taps, d.size, 0.0, 0.0) - response(&k, 5, 0.0, 0.0)).abs() < 1e-5);
     }
 }

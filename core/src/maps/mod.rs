@@ -6,6 +6,7 @@
 //! a halo, so memory stays bounded at 8192² whatever the kernel size. [`MapRequest`] names one
 //! map at one size in one format, as the API and the render jobs ask for it.
 
+pub mod detail;
 pub mod kernel;
 mod request;
 mod separable;
@@ -16,12 +17,17 @@ use std::ops::Range;
 use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
-pub use kernel::Resampled;
+pub use kernel::{KernelRule, Resampled};
 pub use request::{
     DEFAULT_SIZE, DrawError, EncodedMap, MapRequest, MapRequestError, Target, content_type, draw,
     encode, strong_etag,
 };
 pub use set::{MapFormat, MapKind, MapSet};
+
+/// Version of the synthesis rules (inputs and kernels above R0): part of every cached
+/// render's key, so a render made under older rules is not served for a new request.
+/// 2: the noises' detail continued and [`KernelRule::Detail`] above R0.
+pub const SYNTHESIS_VERSION: u32 = 2;
 
 /// Largest map side we synthesise.
 pub const MAX_SIZE: usize = crate::limits::MAX_MAP_SIZE as usize;
@@ -39,6 +45,11 @@ const BAND_PIXELS: usize = 1 << 21;
 /// Runs the (resampled) prior on `inputs`, which are the material's inputs sampled at
 /// `R = inputs.h` (≥ R0). Returns the 5 maps (height, albedo RGB linear, roughness).
 pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
+    synthesize_with(material, inputs, KernelRule::default())
+}
+
+/// [`synthesize`] with the depth-wise kernels carried above R0 by `rule`.
+pub fn synthesize_with(material: &Material, inputs: &Tensor<f32>, rule: KernelRule) -> Tensor<f32> {
     let arch = material.arch;
     let l = Layout::new(&arch);
     let (n, c, k) = (
@@ -53,7 +64,7 @@ pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
     let resample = |range: &Range<usize>| -> Vec<Resampled> {
         ws(range)
             .chunks(k * k)
-            .map(|kern| kernel::resample(kern, k, factor.max(1.0)))
+            .map(|kern| kernel::resample_with(kern, k, factor.max(1.0), rule))
             .collect()
     };
     let (k1, k2) = (resample(&l.c1.0), resample(&l.c2.0));
@@ -156,6 +167,16 @@ pub enum MapsError {
     Pattern(#[from] crate::patterns::PatternError),
 }
 
+/// The material's inputs sampled at `res`: regenerated there, with the noises' detail
+/// continued above the fitted resolution R0 (see [`crate::patterns::Continuation`]).
+pub fn inputs_at(
+    material: &Material,
+    res: usize,
+    images: &crate::patterns::ImageInputs,
+) -> Result<Tensor<f32>, crate::patterns::PatternError> {
+    crate::patterns::generate_inputs_fitted(&material.patterns, res, material.r0 as usize, images)
+}
+
 /// The material's 5 maps at `size`: inputs regenerated at `max(size, R0)`, kernels resampled
 /// above R0, area-downsampled below it.
 pub fn maps_at(
@@ -168,7 +189,7 @@ pub fn maps_at(
     }
     let r0 = material.r0 as usize;
     let work = size.max(r0);
-    let inputs = crate::patterns::generate_inputs(&material.patterns, work, images)?;
+    let inputs = inputs_at(material, work, images)?;
     let maps = synthesize(material, &inputs);
     Ok(if size < r0 {
         downsample(&maps, size)

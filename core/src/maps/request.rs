@@ -147,14 +147,16 @@ impl MapRequest {
         }
     }
 
-    /// The cache variant: `albedo-512-png`, `normal-4096-png16-dx`, `render-1024-png`. The
-    /// normal convention is part of it only for normal maps, so other maps share one entry.
+    /// The cache variant: `albedo-512-png-s2`, `normal-4096-png16-s2-dx`, `render-1024-png-s2`
+    /// (`s2`: the synthesis rules' version, [`super::SYNTHESIS_VERSION`]). The normal
+    /// convention is part of it only for normal maps, so other maps share one entry.
     pub fn variant(&self) -> String {
         let base = format!(
-            "{}-{}-{}",
+            "{}-{}-{}-s{}",
             self.target.name(),
             self.size,
-            self.format_name()
+            self.format_name(),
+            super::SYNTHESIS_VERSION
         );
         match self.target {
             Target::Map(MapKind::Normal) => format!("{base}-{}", self.normal_name()),
@@ -284,19 +286,19 @@ mod tests {
             (r.size, r.format, r.normal),
             (1024, MapFormat::Png, NormalConvention::OpenGl)
         );
-        assert_eq!(r.variant(), "albedo-1024-png");
+        assert_eq!(r.variant(), "albedo-1024-png-s2");
         assert_eq!(r.content_type(), "image/png");
     }
 
     #[test]
     fn only_normal_maps_carry_the_convention_in_their_variant() {
         let n = parse("normal", Some("512"), Some("png16"), Some("dx")).unwrap();
-        assert_eq!(n.variant(), "normal-512-png16-dx");
+        assert_eq!(n.variant(), "normal-512-png16-s2-dx");
         let h = parse("height", None, None, Some("dx")).unwrap();
-        assert_eq!(h.variant(), "height-1024-png");
+        assert_eq!(h.variant(), "height-1024-png-s2");
         assert_eq!(
             parse("render", Some("64"), None, None).unwrap().variant(),
-            "render-64-png"
+            "render-64-png-s2"
         );
     }
 

@@ -188,14 +188,15 @@ impl ExportRequest {
         })
     }
 
-    /// The cache variant, e.g. `export-glb-1024-gltf`: every field, so two requests share an
-    /// entry exactly when they give the same bytes.
+    /// The cache variant, e.g. `export-glb-1024-gltf-s2`: every field and the synthesis
+    /// rules' version, so two requests share an entry exactly when they give the same bytes.
     pub fn variant(&self) -> String {
         format!(
-            "export-{}-{}-{}",
+            "export-{}-{}-{}-s{}",
             self.format.name(),
             self.size,
-            self.preset.name()
+            self.preset.name(),
+            crate::maps::SYNTHESIS_VERSION
         )
     }
 

@@ -7,6 +7,7 @@ use rayon::prelude::*;
 
 use super::bricks::Bricks;
 use super::cellular::{Voronoi, Worley};
+use super::continuation::Continuation;
 use super::error::PatternError;
 use super::flakes::Flakes;
 use super::hash::{derive_seed, smoothstep, to_unit};
@@ -79,14 +80,16 @@ struct Noise {
 
 impl Noise {
     /// `params`: octaves, scale, persistence, lacunarity.
-    fn new(basis: Basis, p: &[f64], seed: u64) -> Self {
+    fn new(basis: Basis, p: &[f64], seed: u64, cont: Option<Continuation>) -> Self {
         let fbm = Fbm {
             basis,
             octaves: p[0] as u32,
             base: p[1] as i64,
             persistence: p[2],
             lacunarity: p[3] as i64,
-        };
+            extra: 0,
+        }
+        .continued(cont);
         Self { fbm, seed }
     }
 
@@ -105,14 +108,16 @@ struct Clouds {
 
 impl Clouds {
     /// `params`: scale, octaves, persistence, turbulence.
-    fn new(p: &[f64], seed: u64) -> Self {
+    fn new(p: &[f64], seed: u64, cont: Option<Continuation>) -> Self {
         let fbm = Fbm {
             basis: Basis::Gradient,
             octaves: p[1] as u32,
             base: p[0] as i64,
             persistence: p[2],
             lacunarity: 2,
-        };
+            extra: 0,
+        }
+        .continued(cont);
         Self {
             fbm,
             turbulence: p[3],
@@ -149,6 +154,7 @@ impl Grunge {
             base,
             persistence: 0.55,
             lacunarity: 2,
+            extra: 0,
         };
         let warp_fbm = Fbm {
             octaves: 2,
@@ -198,13 +204,20 @@ enum Sampler {
 }
 
 impl Sampler {
-    /// Prepares `kind` after validating its parameters; `res` only sizes lookup structures.
-    fn new(kind: PatternKind, params: &[f32], seed: u64, res: usize) -> Result<Self, PatternError> {
+    /// Prepares `kind` after validating its parameters; `res` only sizes lookup structures;
+    /// `cont` continues the noises' detail above a fitted resolution.
+    fn new(
+        kind: PatternKind,
+        params: &[f32],
+        seed: u64,
+        res: usize,
+        cont: Option<Continuation>,
+    ) -> Result<Self, PatternError> {
         validate(kind, params)?;
         let p: Vec<f64> = params.iter().map(|&v| v as f64).collect();
         Ok(match kind {
-            PatternKind::Value => Sampler::Noise(Noise::new(Basis::Value, &p, seed)),
-            PatternKind::Fbm => Sampler::Noise(Noise::new(Basis::Gradient, &p, seed)),
+            PatternKind::Value => Sampler::Noise(Noise::new(Basis::Value, &p, seed, cont)),
+            PatternKind::Fbm => Sampler::Noise(Noise::new(Basis::Gradient, &p, seed, cont)),
             PatternKind::Worley => Sampler::Worley(Worley::new(&p, seed)),
             PatternKind::Voronoi => Sampler::Voronoi(Voronoi::new(&p, seed)),
             PatternKind::Bricks => Sampler::Bricks(Bricks::new(&p, seed)),
@@ -213,8 +226,8 @@ impl Sampler {
             PatternKind::Weave => Sampler::Weave(Weave::new(&p, seed)),
             PatternKind::Scratches => Sampler::Strokes(Strokes::scratches(&p, seed, res)),
             PatternKind::Grunge => Sampler::Grunge(Grunge::new(&p, seed)),
-            PatternKind::Clouds => Sampler::Clouds(Clouds::new(&p, seed)),
-            PatternKind::Spectrum => Sampler::Spectral(Spectral::new(&p, seed)),
+            PatternKind::Clouds => Sampler::Clouds(Clouds::new(&p, seed, cont)),
+            PatternKind::Spectrum => Sampler::Spectral(Spectral::new(&p, seed, cont)),
             PatternKind::Flakes => Sampler::Flakes(Flakes::new(&p, seed)),
             PatternKind::Hexagons => Sampler::Hexagons(Hexagons::new(&p, seed)),
             PatternKind::Herringbone => Sampler::Herringbone(Herringbone::new(&p, seed)),
@@ -267,7 +280,7 @@ pub(crate) fn eval_fn(
     params: &[f32],
     seed: u64,
 ) -> Result<impl Fn(f64, f64) -> f64 + use<>, PatternError> {
-    let s = Sampler::new(kind, params, seed, 256)?;
+    let s = Sampler::new(kind, params, seed, 256, None)?;
     Ok(move |x, y| s.eval(x, y))
 }
 
@@ -278,10 +291,20 @@ pub fn generate(
     res: usize,
     images: &ImageInputs,
 ) -> Result<Vec<f32>, PatternError> {
+    generate_continued(spec, res, None, images)
+}
+
+/// [`generate`] for a material fitted at a coarser grid: `cont` continues noise detail above it.
+pub fn generate_continued(
+    spec: &PatternSpec,
+    res: usize,
+    cont: Option<Continuation>,
+    images: &ImageInputs,
+) -> Result<Vec<f32>, PatternError> {
     check_res(res, MAX_RES)?;
     match spec {
         PatternSpec::Procedural { kind, params, seed } => {
-            Ok(Sampler::new(*kind, params, *seed, res)?.sample(res))
+            Ok(Sampler::new(*kind, params, *seed, res, cont)?.sample(res))
         }
         PatternSpec::Image { sha256 } => {
             let img = images
@@ -300,6 +323,18 @@ pub fn generate_inputs(
     res: usize,
     images: &ImageInputs,
 ) -> Result<Tensor<f32>, PatternError> {
+    generate_inputs_fitted(specs, res, res, images)
+}
+
+/// The input stack at `res` of a material fitted at `fitted`: equal to [`generate_inputs`] up
+/// to `fitted`; above it the noises continue their detail (see [`Continuation`]).
+pub fn generate_inputs_fitted(
+    specs: &[PatternSpec],
+    res: usize,
+    fitted: usize,
+    images: &ImageInputs,
+) -> Result<Tensor<f32>, PatternError> {
+    let cont = Continuation::new(fitted, res);
     if specs.is_empty() || specs.len() > MAX_PATTERNS {
         return Err(PatternError::Count {
             count: specs.len(),
@@ -309,7 +344,7 @@ pub fn generate_inputs(
     check_res(res, MAX_RES)?;
     let mut data = Vec::with_capacity(specs.len() * res * res);
     for spec in specs {
-        data.extend_from_slice(&generate(spec, res, images)?);
+        data.extend_from_slice(&generate_continued(spec, res, cont, images)?);
     }
     Ok(Tensor {
         c: specs.len(),

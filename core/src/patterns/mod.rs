@@ -12,6 +12,8 @@
 //! so normalisation does not depend on resolution.
 //!
 //! Entry points: [`generate`] (one map), [`generate_inputs`] (the prior's `N × R × R` stack),
+//! [`generate_inputs_fitted`] (the stack above a material's fitted resolution, its noises'
+//! detail continued: see [`Continuation`]),
 //! [`parse_list`] / [`format_spec`] (the `--patterns` syntax), [`class_defaults`] and
 //! [`adapt_to_photo`] (the defaults turned and counted to match a photo),
 //! [`catalogue`], [`preview_png`], user images through [`decode_gray`] and [`sha256`], and
@@ -46,6 +48,7 @@ mod catalogue;
 mod cellular;
 mod choice;
 mod classes;
+mod continuation;
 mod edit;
 mod error;
 mod flakes;
@@ -71,11 +74,12 @@ pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
 pub use choice::PatternChoice;
 pub use classes::{MaterialClass, UnknownClass, class_defaults};
+pub use continuation::Continuation;
 pub use edit::{EditError, PatternEdit, apply_edits};
 pub use error::PatternError;
 pub use generate::{
-    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, preview_png, preview_png_with,
-    validate,
+    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_continued, generate_inputs,
+    generate_inputs_fitted, preview_png, preview_png_with, validate,
 };
 pub use image_input::{
     GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, image_digests,
@@ -85,4 +89,5 @@ pub use parse::{format_list, format_spec, parse_list};
 pub use proposals::{Proposal, STRUCTURE_CANDIDATES, propose};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
 pub use spectral::{BAND_CELLS, fit_amplitudes, radial_power};
+pub(crate) use spectral::{power_2d, signed_frequency};
 pub use structure_fit::{DetailSpectrum, FittedStructure, STRUCTURE_KINDS, fit_structure};

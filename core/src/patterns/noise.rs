@@ -5,6 +5,7 @@
 //! integer lacunarity, which keeps every octave periodic. Scores are normalised by analytic
 //! standard deviations (not by the sampled image), so the output does not depend on resolution.
 
+use super::continuation::Continuation;
 use super::hash::{fade, hash3, unit, wrap};
 
 /// Standard deviation of one octave of centred value noise (lattice values uniform in
@@ -122,9 +123,19 @@ pub(crate) struct Fbm {
     pub lacunarity: i64,
     /// Amplitude ratio between octaves.
     pub persistence: f64,
+    /// Octaves past `octaves` that continue the series above the grid a material was fitted
+    /// at (see `continuation`); they add detail without changing the normalisation.
+    pub extra: u32,
 }
 
 impl Fbm {
+    /// This fBm with the octaves that `cont` adds above a fitted grid (none for `None`).
+    pub(crate) fn continued(self, cont: Option<Continuation>) -> Self {
+        let top = (1..self.octaves).fold(self.base, |p, _| p.saturating_mul(self.lacunarity));
+        let extra = cont.map_or(0, |c| c.extra_octaves(top, self.lacunarity));
+        Self { extra, ..self }
+    }
+
     /// √(Σ aᵢ²): the fBm's standard deviation in units of one octave's.
     fn amplitude_norm(&self) -> f64 {
         let mut a = 1.0;
@@ -142,7 +153,7 @@ impl Fbm {
         let mut sum = 0.0;
         let mut a = 1.0;
         let mut p = self.base;
-        for o in 0..self.octaves {
+        for o in 0..self.octaves + self.extra {
             sum += a * self.basis.eval(x, y, p, p, seed, o as u64);
             a *= self.persistence;
             p = p.saturating_mul(self.lacunarity);
@@ -157,7 +168,7 @@ impl Fbm {
         let mut asum = 0.0;
         let mut a = 1.0;
         let mut p = self.base;
-        for o in 0..self.octaves {
+        for o in 0..self.octaves + self.extra {
             let n = self.basis.eval(x, y, p, p, seed, o as u64);
             sum += a * n;
             turb += a * n.abs();

@@ -14,6 +14,7 @@ use std::sync::OnceLock;
 use rustfft::num_complex::Complex;
 use rustfft::{FftDirection, FftPlanner};
 
+use super::continuation::Continuation;
 use super::hash::to_unit;
 use super::noise::{Basis, gradient_noise};
 use crate::Tensor;
@@ -30,15 +31,19 @@ pub(crate) struct Spectral {
 }
 
 impl Spectral {
-    /// `p`: one weight per band of [`BAND_CELLS`].
-    pub(crate) fn new(p: &[f64], seed: u64) -> Self {
+    /// `p`: one weight per band of [`BAND_CELLS`]; `cont` adds the bands above them that a
+    /// material fitted at a coarser grid continues to (normalised with the stored ones only).
+    pub(crate) fn new(p: &[f64], seed: u64, cont: Option<Continuation>) -> Self {
         let norm = p.iter().map(|a| a * a).sum::<f64>().sqrt() * Basis::Gradient.sigma();
+        let extra = cont.map_or_else(Vec::new, |c| c.extra_bands(&BAND_CELLS, p));
         let bands = BAND_CELLS
             .iter()
-            .zip(p)
+            .copied()
+            .zip(p.iter().copied())
+            .chain(extra)
             .enumerate()
-            .filter(|(_, (_, a))| **a > 0.0 && norm > 0.0)
-            .map(|(b, (&cells, &a))| (cells, a / norm, b as u64))
+            .filter(|(_, (_, a))| *a > 0.0 && norm > 0.0)
+            .map(|(b, (cells, a))| (cells, a / norm, b as u64))
             .collect();
         Self { bands, seed }
     }
