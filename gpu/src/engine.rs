@@ -11,6 +11,7 @@ use swatch_core::prior::Layout;
 use swatch_core::{Architecture, Tensor};
 use swatch_optim::adam::{Adam, AdamConfig};
 use swatch_optim::engine::{Engine, EngineError, LossRecord, OptimState};
+use swatch_optim::loss::TAP_BALANCE;
 use swatch_optim::pipeline::LossTerms;
 use swatch_optim::vgg::Vgg;
 
@@ -88,6 +89,7 @@ impl GpuEngine {
             vgg,
             state,
             VggOptions::default(),
+            TAP_BALANCE,
             &[],
         )
     }
@@ -103,6 +105,7 @@ impl GpuEngine {
         vgg: &Vgg<f32>,
         state: OptimState,
         options: VggOptions,
+        tap_balance: f64,
         guides: &[Guide],
     ) -> Result<Self, GpuError> {
         let r = inputs.h;
@@ -126,7 +129,7 @@ impl GpuEngine {
             .map_err(|e| GpuError::Shape(e.to_string()))?;
         let prior = GpuPrior::new(&ctx, &arch, r, r)?;
         let renderer = GpuRenderer::new(&ctx, r)?;
-        let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?;
+        let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?.with_tap_balance(tap_balance);
         let loss = GpuLoss::new(&ctx, gpu_vgg, target)?;
         let pixels = r * r;
         let d_maps = ctx.zeros(Architecture::OUTPUTS * pixels)?;

@@ -7,7 +7,8 @@
 //!   `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
 //! - The paper's TD has every w_t = 1, so the two deepest taps (512² entries each) hold 86% of
 //!   the entries and the first (64²) under 1%: fine texture barely counts and fits stay smooth
-//!   (issue 11). [`TAP_BALANCE`] can move part of the way towards every tap counting alike.
+//!   (issue 11). A balance moves part of the way towards every tap counting alike: captures
+//!   take [`CAPTURE_TAP_BALANCE`] (see [`photo_tap_balance`]), the paper's TD is 0.
 //! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
 //!
 //! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
@@ -29,15 +30,29 @@ pub const L1_WEIGHT: f64 = 0.1;
 /// Side of the thumbnails compared by the L1 term.
 pub const THUMB_SIDE: usize = 32;
 /// How far the taps' weights move from the paper's (0: every entry alike, so deep taps
-/// dominate) towards every tap's mean counting alike (1); see [`tap_weights`]. It stays at
-/// the paper's 0 for now. 0.5 fits photos better (metric.py at 256², 300 it.: granite_floor
-/// TD ×0.91 and psd ×0.66, bricks_red_2 ×0.84 and ×0.47), but an albedo guide's edit then
-/// moves the colour only 52–58% of the way instead of 95%: the photo term's shallow taps pull
-/// the colour back.
+/// dominate) towards every tap's mean counting alike (1); see [`tap_weights`]. The paper's 0
+/// is what [`GramLoss::new`] takes.
 pub const TAP_BALANCE: f64 = 0.0;
 
-/// The balance measured better on photo fits, for tests and experiments (see [`TAP_BALANCE`]).
-pub const MEASURED_TAP_BALANCE: f64 = 0.5;
+/// The balance of a capture's photo term (and of an edit's without guides). 0.5 fits photos
+/// better than the paper's 0 (metric.py at 256², 300 it.: granite_floor TD ×0.91 and psd
+/// ×0.66, bricks_red_2 ×0.84 and ×0.47); beside guide terms the photo term keeps the paper's
+/// ([`GUIDED_TAP_BALANCE`]).
+pub const CAPTURE_TAP_BALANCE: f64 = 0.5;
+
+/// The balance of the photo term beside guide terms: with 0.5 there, an albedo guide's edit
+/// moves the colour only 52–58% of the way instead of 95% (the photo term's shallow taps
+/// pull the colour back), so guided edits keep the paper's.
+pub const GUIDED_TAP_BALANCE: f64 = 0.0;
+
+/// The photo term's tap balance for a problem with (`guided`) or without guide terms.
+pub fn photo_tap_balance(guided: bool) -> f64 {
+    if guided {
+        GUIDED_TAP_BALANCE
+    } else {
+        CAPTURE_TAP_BALANCE
+    }
+}
 
 /// The tap balance of guide terms: SPEC.md's λe is set for the paper's TD, so guides keep it.
 pub const GUIDE_TAP_BALANCE: f64 = 0.0;
@@ -341,7 +356,7 @@ mod tests {
     fn tap_weights_balance_taps_by_their_entry_counts() {
         // VGG16's taps: 64², 128², 256², 512², 512² entries.
         let e = [64 * 64, 128 * 128, 256 * 256, 512 * 512, 512 * 512];
-        let w = tap_weights(&e, MEASURED_TAP_BALANCE);
+        let w = tap_weights(&e, CAPTURE_TAP_BALANCE);
         let n: f64 = e.iter().map(|&x| x as f64).sum();
         for (wi, &ei) in w.iter().zip(&e) {
             assert!((wi - (n / (5.0 * ei as f64)).sqrt()).abs() < 1e-12);
@@ -351,7 +366,7 @@ mod tests {
             "{w:?}"
         );
         // Equal taps keep the paper's weights.
-        assert_eq!(tap_weights(&[9, 9, 9], MEASURED_TAP_BALANCE), vec![1.0; 3]);
+        assert_eq!(tap_weights(&[9, 9, 9], CAPTURE_TAP_BALANCE), vec![1.0; 3]);
         assert_eq!(tap_weights(&e, 0.0), vec![1.0; 5]);
     }
 
@@ -378,7 +393,7 @@ mod tests {
         let (ga, gb) = (grams(&a), grams(&b));
         let w = tap_weights(
             &ga.iter().map(Vec::len).collect::<Vec<_>>(),
-            MEASURED_TAP_BALANCE,
+            CAPTURE_TAP_BALANCE,
         );
         let n: usize = ga.iter().map(Vec::len).sum();
         let want: f64 = ga
@@ -388,7 +403,7 @@ mod tests {
             .map(|((x, y), wt)| wt * x.iter().zip(y).map(|(p, q)| (p - q).abs()).sum::<f64>())
             .sum::<f64>()
             / n as f64;
-        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, MEASURED_TAP_BALANCE).unwrap();
+        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, CAPTURE_TAP_BALANCE).unwrap();
         let (_, td, _) = loss.value_only(&a).unwrap();
         assert!((td - want).abs() <= 1e-12 * want.abs(), "{td} vs {want}");
         assert!(w[0] > 1.0 && w[1] < 1.0, "{w:?}");

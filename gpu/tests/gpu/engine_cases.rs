@@ -170,6 +170,7 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
             &vgg,
             state.clone(),
             options,
+            swatch_optim::loss::TAP_BALANCE,
             &[],
         )?;
         let mut h = Vec::new();
@@ -220,6 +221,7 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         vgg: vgg.clone(),
         state: state.clone(),
         guides,
+        tap_balance: swatch_optim::loss::TAP_BALANCE,
     };
     let mut cpu = CpuEngine::for_problem(problem(guides.clone())).expect("cpu engine");
     let mut plain = CpuEngine::for_problem(problem(Vec::new())).expect("cpu engine");
@@ -231,6 +233,7 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         &vgg,
         state.clone(),
         Default::default(),
+        swatch_optim::loss::TAP_BALANCE,
         &guides,
     )?;
     let (mut hc, mut hg, mut hp) = (Vec::new(), Vec::new(), Vec::new());

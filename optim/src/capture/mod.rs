@@ -353,6 +353,7 @@ impl Prepared {
             vgg,
             state,
             guides: self.guides.clone(),
+            tap_balance: self.tap_balance(),
         }
     }
 
@@ -379,7 +380,14 @@ impl Prepared {
             } else {
                 Vec::new()
             },
+            tap_balance: self.tap_balance(),
         }
+    }
+
+    /// The photo term's tap balance: the capture's, or the paper's beside an edit's guides
+    /// (every level alike, so an edit's balance does not change with the level).
+    pub fn tap_balance(&self) -> f64 {
+        crate::loss::photo_tap_balance(!self.guides.is_empty())
     }
 
     /// The engine's problem, starting from `state`.
@@ -391,6 +399,7 @@ impl Prepared {
             vgg,
             state,
             guides: self.guides.clone(),
+            tap_balance: self.tap_balance(),
         }
     }
 

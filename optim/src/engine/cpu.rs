@@ -38,7 +38,11 @@ impl CpuEngine {
     /// The engine for `problem`: its loss prepared against the photo, and one guide term per
     /// guide map.
     pub fn for_problem(problem: Problem) -> Result<Self, EngineError> {
-        let loss = GramLoss::new(Arc::clone(&problem.vgg), &problem.photo)?;
+        let loss = GramLoss::with_balance(
+            Arc::clone(&problem.vgg),
+            &problem.photo,
+            problem.tap_balance,
+        )?;
         let guides = problem
             .guides
             .iter()
@@ -125,6 +129,7 @@ mod tests {
             vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
             state: initial_state(&arch, 0),
             guides: Vec::new(),
+            tap_balance: crate::loss::TAP_BALANCE,
         };
         let mut engine = CpuMaker.make(problem).unwrap();
         let good = engine.state().unwrap();

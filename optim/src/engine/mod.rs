@@ -84,6 +84,8 @@ pub struct Problem {
     /// Guide maps of an edit, each adding `λe · TD(map, guide)` to the loss (none for a
     /// capture).
     pub guides: Vec<Guide>,
+    /// The photo term's tap balance (see [`crate::loss::photo_tap_balance`]).
+    pub tap_balance: f64,
 }
 
 /// Makes the engine for a problem (the CPU one, or whichever a device choice picks).
