@@ -159,7 +159,13 @@ pub fn resample_with(kernel: &[f32], k0: usize, factor: f64, rule: KernelRule) -
     if rule == KernelRule::Detail && r1 > r0 {
         // α: the mean of the kernel's response over the Nyquist boundary of its own grid,
         // which only the centre row's and column's alternating sums contribute to.
-        let sign = |i: usize| if (i + r0).is_multiple_of(2) { 1.0 } else { -1.0 };
+        let sign = |i: usize| {
+            if (i + r0).is_multiple_of(2) {
+                1.0
+            } else {
+                -1.0
+            }
+        };
         let centre_row: f64 = (0..k0).map(|b| sign(b) * kernel[r0 * k0 + b] as f64).sum();
         let centre_col: f64 = (0..k0).map(|a| sign(a) * kernel[a * k0 + r0] as f64).sum();
         let mut alpha = 0.5 * (centre_row + centre_col);
