@@ -1,7 +1,8 @@
 //! Detail above the optimised resolution (issue 12, item 6): for each captured material, the
 //! share of variance above the R0 grid's Nyquist frequency in its albedo (luminance) and
 //! height rendered at k·R0, beside the same share for a bicubic enlargement of its R0 maps,
-//! for the same maps without the noises' continuation, and for the photo's luminance at k·R0.
+//! for the same maps without the noises' continuation, for a candidate (the R0 maps enlarged
+//! plus the continued maps' band above R0's Nyquist), and for the photo's luminance at k·R0.
 //!
 //! `SWATCH_BENCH_DETAIL=DIR cargo bench -p swatch-core --bench detail`, DIR holding
 //! `swatch-CLASS-NAME/material.swatch` folders as `../shared/reference/compare.sh` leaves them;
@@ -13,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
-use swatch_core::maps::{KernelRule, maps_at, synthesize_with};
+use swatch_core::maps::{KernelRule, downsample, maps_at, synthesize_with};
 use swatch_core::patterns::{ImageInputs, generate_inputs};
 use swatch_core::{Material, Tensor, blob};
 
@@ -93,10 +94,11 @@ fn main() {
          (albedo luminance | height)"
     );
     println!(
-        "{:<26} {:>5} {:>17} {:>17} {:>17} {:>7}",
-        "material", "R0", "continued", "plain", "bicubic", "photo"
+        "{:<26} {:>5} {:>17} {:>17} {:>17} {:>17} {:>7}",
+        "material", "R0", "continued", "plain", "bicubic", "R0 + detail", "photo"
     );
     let mut ratios = (Vec::new(), Vec::new());
+    let mut blend_ratios = (Vec::new(), Vec::new());
     for folder in folders {
         let path = Path::new(&dir).join(&folder).join("material.swatch");
         let Some(material) = std::fs::read(&path)
@@ -121,6 +123,16 @@ fn main() {
         let [ca, ch] = planes(&cont).map(|p| share(&p));
         let [pa, ph] = planes(&plain).map(|p| share(&p));
         let [ba, bh] = planes(&base).map(|p| share(&bicubic(&p, r0, size)));
+        // A candidate synthesis: the exact R0 maps enlarged, plus the continued maps' band
+        // above R0's Nyquist (their own enlargement taken off).
+        let coarse = downsample(&cont, r0);
+        let [xa, xh] = [0usize, 1].map(|i| {
+            let (c, b, m) = (planes(&cont), planes(&base), planes(&coarse));
+            let up = bicubic(&b[i], r0, size);
+            let lo = bicubic(&m[i], r0, size);
+            let blend: Vec<f64> = (0..size * size).map(|j| up[j] + c[i][j] - lo[j]).collect();
+            share(&blend)
+        });
         let photo = photo_for(&photos, &folder).and_then(|p| {
             load_photo_file(p, size as u32, &PhotoLimits::default())
                 .ok()
@@ -142,14 +154,17 @@ fn main() {
         );
         let pct = |a: f64, b: f64| format!("{:>7.3}% |{:>6.3}%", 100.0 * a, 100.0 * b);
         println!(
-            "{folder:<26} {r0:>5} {} {} {} {:>6}",
+            "{folder:<26} {r0:>5} {} {} {} {} {:>6}",
             pct(ca, ch),
             pct(pa, ph),
             pct(ba, bh),
+            pct(xa, xh),
             photo.map_or("-".into(), |p| format!("{:.2}%", 100.0 * p))
         );
         ratios.0.push(ca / ba.max(1e-12));
         ratios.1.push(ch / bh.max(1e-12));
+        blend_ratios.0.push(xa / ba.max(1e-12));
+        blend_ratios.1.push(xh / bh.max(1e-12));
         if let Some(out) = &look {
             let big = 4 * r0;
             let _ = std::fs::create_dir_all(out);
@@ -186,5 +201,10 @@ fn main() {
         "geometric mean, continued / bicubic: albedo ×{:.2}, height ×{:.2}",
         gmean(&ratios.0),
         gmean(&ratios.1)
+    );
+    println!(
+        "geometric mean, R0 + detail / bicubic: albedo ×{:.2}, height ×{:.2}",
+        gmean(&blend_ratios.0),
+        gmean(&blend_ratios.1)
     );
 }
