@@ -34,11 +34,17 @@ pub const THUMB_SIDE: usize = 32;
 /// is what [`GramLoss::new`] takes.
 pub const TAP_BALANCE: f64 = 0.0;
 
-/// The balance of a capture's photo term (and of an edit's without guides). 0.5 fits photos
-/// better than the paper's 0 (metric.py at 256², 300 it.: granite_floor TD ×0.91 and psd
-/// ×0.66, bricks_red_2 ×0.84 and ×0.47); beside guide terms the photo term keeps the paper's
-/// ([`GUIDED_TAP_BALANCE`]).
-pub const CAPTURE_TAP_BALANCE: f64 = 0.5;
+/// The balance of a capture's photo term (and of an edit's without guides): the paper's 0
+/// for now. [`MEASURED_TAP_BALANCE`] fits photos far better (metric.py, the ten photos at
+/// 256², 300 it., against the reference: TD ×0.55 and spectrum ×0.47 in geometric mean, where
+/// 0 gives about ×0.85 and ×0.79), but an albedo guide's edit of a material captured so moves
+/// the colour only 54% of the way (58% with the edit's photo term balanced too) where the
+/// edit tests ask for 60%: edits need their own fix before captures can take it.
+pub const CAPTURE_TAP_BALANCE: f64 = 0.0;
+
+/// The balance measured better on photo fits (see [`CAPTURE_TAP_BALANCE`]), for tests and
+/// experiments.
+pub const MEASURED_TAP_BALANCE: f64 = 0.5;
 
 /// The balance of the photo term beside guide terms: with 0.5 there, an albedo guide's edit
 /// moves the colour only 52–58% of the way instead of 95% (the photo term's shallow taps
@@ -356,7 +362,7 @@ mod tests {
     fn tap_weights_balance_taps_by_their_entry_counts() {
         // VGG16's taps: 64², 128², 256², 512², 512² entries.
         let e = [64 * 64, 128 * 128, 256 * 256, 512 * 512, 512 * 512];
-        let w = tap_weights(&e, CAPTURE_TAP_BALANCE);
+        let w = tap_weights(&e, MEASURED_TAP_BALANCE);
         let n: f64 = e.iter().map(|&x| x as f64).sum();
         for (wi, &ei) in w.iter().zip(&e) {
             assert!((wi - (n / (5.0 * ei as f64)).sqrt()).abs() < 1e-12);
@@ -366,7 +372,7 @@ mod tests {
             "{w:?}"
         );
         // Equal taps keep the paper's weights.
-        assert_eq!(tap_weights(&[9, 9, 9], CAPTURE_TAP_BALANCE), vec![1.0; 3]);
+        assert_eq!(tap_weights(&[9, 9, 9], MEASURED_TAP_BALANCE), vec![1.0; 3]);
         assert_eq!(tap_weights(&e, 0.0), vec![1.0; 5]);
     }
 
@@ -393,7 +399,7 @@ mod tests {
         let (ga, gb) = (grams(&a), grams(&b));
         let w = tap_weights(
             &ga.iter().map(Vec::len).collect::<Vec<_>>(),
-            CAPTURE_TAP_BALANCE,
+            MEASURED_TAP_BALANCE,
         );
         let n: usize = ga.iter().map(Vec::len).sum();
         let want: f64 = ga
@@ -403,7 +409,7 @@ mod tests {
             .map(|((x, y), wt)| wt * x.iter().zip(y).map(|(p, q)| (p - q).abs()).sum::<f64>())
             .sum::<f64>()
             / n as f64;
-        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, CAPTURE_TAP_BALANCE).unwrap();
+        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, MEASURED_TAP_BALANCE).unwrap();
         let (_, td, _) = loss.value_only(&a).unwrap();
         assert!((td - want).abs() <= 1e-12 * want.abs(), "{td} vs {want}");
         assert!(w[0] > 1.0 && w[1] < 1.0, "{w:?}");
