@@ -120,17 +120,19 @@ fn main() {
             continue;
         };
         let share = |p: &[f64]| share_above(p, size, r0);
-        let [ca, ch] = planes(&cont).map(|p| share(&p));
+        let (c, b) = (planes(&cont), planes(&base));
+        let up = b.each_ref().map(|p| bicubic(p, r0, size));
+        let [ca, ch] = c.each_ref().map(|p| share(p));
         let [pa, ph] = planes(&plain).map(|p| share(&p));
-        let [ba, bh] = planes(&base).map(|p| share(&bicubic(&p, r0, size)));
+        let [ba, bh] = up.each_ref().map(|p| share(p));
         // A candidate synthesis: the exact R0 maps enlarged, plus the continued maps' band
         // above R0's Nyquist (their own enlargement taken off).
-        let coarse = downsample(&cont, r0);
+        let m = planes(&downsample(&cont, r0));
         let [xa, xh] = [0usize, 1].map(|i| {
-            let (c, b, m) = (planes(&cont), planes(&base), planes(&coarse));
-            let up = bicubic(&b[i], r0, size);
             let lo = bicubic(&m[i], r0, size);
-            let blend: Vec<f64> = (0..size * size).map(|j| up[j] + c[i][j] - lo[j]).collect();
+            let blend: Vec<f64> = (0..size * size)
+                .map(|j| up[i][j] + c[i][j] - lo[j])
+                .collect();
             share(&blend)
         });
         let photo = photo_for(&photos, &folder).and_then(|p| {
@@ -140,7 +142,7 @@ fn main() {
         });
         // The same measure one octave down, at R0: how much fine detail the fit itself has.
         let octave = |p: &[f64]| share_above(p, r0, r0 / 2);
-        let [oa, oh] = planes(&base).map(|p| octave(&p));
+        let [oa, oh] = b.each_ref().map(|p| octave(p));
         let photo_r0 = photo_for(&photos, &folder).and_then(|p| {
             load_photo_file(p, r0 as u32, &PhotoLimits::default())
                 .ok()

@@ -6,7 +6,7 @@ use image::imageops::FilterType;
 use image::{ImageBuffer, Luma};
 
 use crate::Tensor;
-use crate::patterns::power_2d;
+use crate::patterns::{hann_windowed, power_2d};
 
 /// Share of the variance of `plane` (`r × r`, row-major) at frequencies outside the square
 /// passband of a `grid × grid` grid (`|fx|` or `|fy|` above `grid / 2` cycles across the
@@ -17,14 +17,7 @@ pub fn share_above(plane: &[f64], r: usize, grid: usize) -> f64 {
     if r == 0 || plane.len() != r * r {
         return 0.0;
     }
-    let hann = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / r as f64).cos();
-    let mean = plane.iter().sum::<f64>() / plane.len() as f64;
-    let windowed: Vec<f64> = plane
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (v - mean) * hann(i % r) * hann(i / r))
-        .collect();
-    let power = power_2d(&windowed, r);
+    let power = power_2d(&hann_windowed(plane, r), r);
     let limit = grid as f64 / 2.0;
     let freq = |i: usize| crate::patterns::signed_frequency(i, r).abs();
     let (mut above, mut total) = (0.0, 0.0);

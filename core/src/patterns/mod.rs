@@ -78,8 +78,8 @@ pub use continuation::Continuation;
 pub use edit::{EditError, PatternEdit, apply_edits};
 pub use error::PatternError;
 pub use generate::{
-    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_continued, generate_inputs,
-    generate_inputs_fitted, preview_png, preview_png_with, validate,
+    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, generate_inputs_fitted,
+    preview_png, preview_png_with, validate,
 };
 pub use image_input::{
     GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, image_digests,
@@ -89,5 +89,5 @@ pub use parse::{format_list, format_spec, parse_list};
 pub use proposals::{Proposal, STRUCTURE_CANDIDATES, propose};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
 pub use spectral::{BAND_CELLS, fit_amplitudes, radial_power};
-pub(crate) use spectral::{power_2d, signed_frequency};
+pub(crate) use spectral::{hann_windowed, power_2d, signed_frequency};
 pub use structure_fit::{DetailSpectrum, FittedStructure, STRUCTURE_KINDS, fit_structure};

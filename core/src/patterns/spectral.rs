@@ -132,6 +132,18 @@ pub fn radial_power(plane: &[f64], r: usize) -> Vec<f64> {
         .collect()
 }
 
+/// A square `r × r` plane with its mean removed and a 2-D Hann window applied, so that a
+/// plane which does not tile (a photo) is measured without its edges' cross of power.
+pub(crate) fn hann_windowed(plane: &[f64], r: usize) -> Vec<f64> {
+    let mean = plane.iter().sum::<f64>() / plane.len().max(1) as f64;
+    let hann = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / r as f64).cos();
+    plane
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v - mean) * hann(i % r) * hann(i / r))
+        .collect()
+}
+
 /// Band spectra measured so far, by grid size.
 type SpectraCache = std::sync::Mutex<Vec<(usize, Vec<Vec<f64>>)>>;
 
@@ -193,14 +205,7 @@ pub(crate) fn fit_plane(plane: &[f64], r: usize) -> Option<Vec<f32>> {
     if r < 16 || plane.len() != r * r {
         return None;
     }
-    let mean = plane.iter().sum::<f64>() / plane.len() as f64;
-    let hann = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / r as f64).cos();
-    let windowed: Vec<f64> = plane
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (v - mean) * hann(i % r) * hann(i / r))
-        .collect();
-    let target = radial_power(&windowed, r);
+    let target = radial_power(&hann_windowed(plane, r), r);
     if target.iter().all(|&p| p <= 1e-18) {
         return None;
     }
