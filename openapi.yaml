@@ -1409,6 +1409,11 @@ components:
             schedule:
               description: The levels the capture climbed through (absent for imports and older captures).
               $ref: '#/components/schemas/Schedule'
+            tap_balance:
+              type: number
+              minimum: 0
+              maximum: 1
+              description: How far the photo term's VGG taps were weighted from the paper's texture distance (0) towards every tap counting alike (1); absent for imports and older captures, which used 0.
             stop:
               description: Why the optimisation ended; null when it was stopped from outside.
               oneOf:

@@ -7,8 +7,8 @@
 //!   `∂TD/∂G = sign(G − G_target) / N` with N the total entry count.
 //! - The paper's TD has every w_t = 1, so the two deepest taps (512² entries each) hold 86% of
 //!   the entries and the first (64²) under 1%: fine texture barely counts and fits stay smooth
-//!   (issue 11). A balance moves part of the way towards every tap counting alike: captures
-//!   take [`CAPTURE_TAP_BALANCE`] (see [`photo_tap_balance`]), the paper's TD is 0.
+//!   (issue 11). A balance moves part of the way towards every tap counting alike: photo
+//!   terms take [`CAPTURE_TAP_BALANCE`], the paper's TD is 0.
 //! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
 //!
 //! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
@@ -34,34 +34,21 @@ pub const THUMB_SIDE: usize = 32;
 /// is what [`GramLoss::new`] takes.
 pub const TAP_BALANCE: f64 = 0.0;
 
-/// The balance of a capture's photo term (and of an edit's without guides): the paper's 0
-/// for now. [`MEASURED_TAP_BALANCE`] fits photos far better (metric.py, the ten photos at
-/// 256², 300 it., against the reference: TD ×0.55 and spectrum ×0.47 in geometric mean, where
-/// 0 gives about ×0.85 and ×0.79), but an albedo guide's edit of a material captured so moves
-/// the colour only 54% of the way (58% with the edit's photo term balanced too) where the
-/// edit tests ask for 60%: edits need their own fix before captures can take it.
-pub const CAPTURE_TAP_BALANCE: f64 = 0.0;
-
-/// The balance measured better on photo fits (see [`CAPTURE_TAP_BALANCE`]), for tests and
-/// experiments.
-pub const MEASURED_TAP_BALANCE: f64 = 0.5;
-
-/// The balance of the photo term beside guide terms: with 0.5 there, an albedo guide's edit
-/// moves the colour only 52–58% of the way instead of 95% (the photo term's shallow taps
-/// pull the colour back), so guided edits keep the paper's.
-pub const GUIDED_TAP_BALANCE: f64 = 0.0;
-
-/// The photo term's tap balance for a problem with (`guided`) or without guide terms.
-pub fn photo_tap_balance(guided: bool) -> f64 {
-    if guided {
-        GUIDED_TAP_BALANCE
-    } else {
-        CAPTURE_TAP_BALANCE
-    }
-}
+/// The balance of every photo term (captures and edits alike, so an edit fine-tunes the
+/// objective its parent was fitted to; recorded in the material's metadata). Measured on the
+/// ten photos at 256², 300 it., against the reference (metric.py): TD ×0.55 and spectrum ×0.47
+/// in geometric mean, where the paper's 0 gives about ×0.85 and ×0.79.
+pub const CAPTURE_TAP_BALANCE: f64 = 0.5;
 
 /// The tap balance of guide terms: SPEC.md's λe is set for the paper's TD, so guides keep it.
 pub const GUIDE_TAP_BALANCE: f64 = 0.0;
+
+/// Weight of a guide term's 32×32 L1 (beside its `λe·TD`): the photo term's recipe,
+/// `λe·(TD + 0.1·L1₃₂)`. SPEC.md's eq. 4 is the Gram distance alone, but a Gram does not pin a
+/// mean colour: an albedo guide's edit of a balanced capture matched the guide's Grams with the
+/// red overshooting and the blue high (54% of the way to a uniform guide's colour; 99% with
+/// this term, the edit tests).
+pub const GUIDE_L1_WEIGHT: f64 = swatch_core::guide::GUIDE_WEIGHT * L1_WEIGHT;
 
 /// Each tap's Gram weight, from the taps' entry counts: `w_t = (N / (T·N_t))^balance`, with
 /// N_t the entries of tap t, N their sum and T the tap count. Scaling a tap's Gram by w_t
@@ -362,7 +349,7 @@ mod tests {
     fn tap_weights_balance_taps_by_their_entry_counts() {
         // VGG16's taps: 64², 128², 256², 512², 512² entries.
         let e = [64 * 64, 128 * 128, 256 * 256, 512 * 512, 512 * 512];
-        let w = tap_weights(&e, MEASURED_TAP_BALANCE);
+        let w = tap_weights(&e, CAPTURE_TAP_BALANCE);
         let n: f64 = e.iter().map(|&x| x as f64).sum();
         for (wi, &ei) in w.iter().zip(&e) {
             assert!((wi - (n / (5.0 * ei as f64)).sqrt()).abs() < 1e-12);
@@ -372,7 +359,7 @@ mod tests {
             "{w:?}"
         );
         // Equal taps keep the paper's weights.
-        assert_eq!(tap_weights(&[9, 9, 9], MEASURED_TAP_BALANCE), vec![1.0; 3]);
+        assert_eq!(tap_weights(&[9, 9, 9], CAPTURE_TAP_BALANCE), vec![1.0; 3]);
         assert_eq!(tap_weights(&e, 0.0), vec![1.0; 5]);
     }
 
@@ -399,7 +386,7 @@ mod tests {
         let (ga, gb) = (grams(&a), grams(&b));
         let w = tap_weights(
             &ga.iter().map(Vec::len).collect::<Vec<_>>(),
-            MEASURED_TAP_BALANCE,
+            CAPTURE_TAP_BALANCE,
         );
         let n: usize = ga.iter().map(Vec::len).sum();
         let want: f64 = ga
@@ -409,7 +396,7 @@ mod tests {
             .map(|((x, y), wt)| wt * x.iter().zip(y).map(|(p, q)| (p - q).abs()).sum::<f64>())
             .sum::<f64>()
             / n as f64;
-        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, MEASURED_TAP_BALANCE).unwrap();
+        let mut loss = GramLoss::with_balance(Arc::clone(&vgg), &b, CAPTURE_TAP_BALANCE).unwrap();
         let (_, td, _) = loss.value_only(&a).unwrap();
         assert!((td - want).abs() <= 1e-12 * want.abs(), "{td} vs {want}");
         assert!(w[0] > 1.0 && w[1] < 1.0, "{w:?}");

@@ -9,7 +9,7 @@ use swatch_core::prior::{self, Layout};
 use swatch_core::render::{self, RenderGrad};
 use swatch_core::{Architecture, Real, Tensor};
 
-use crate::loss::{GUIDE_TAP_BALANCE, GramLoss, LossError};
+use crate::loss::{GUIDE_L1_WEIGHT, GUIDE_TAP_BALANCE, GramLoss, LossError};
 use crate::vgg::Vgg;
 
 /// The loss terms of one evaluation.
@@ -36,8 +36,9 @@ pub fn render_image<T: Real>(arch: &Architecture, params: &[T], inputs: &Tensor<
     render::render(&fwd.maps, h, s)
 }
 
-/// One guide's term of an edit's loss: `λe · TD(map, guide)` (the paper's eq. 4), the Gram
-/// distance alone (no L1 thumbnail term) against the guide's prepared Grams.
+/// One guide's term of an edit's loss: `λe · (TD + 0.1·L1₃₂)(map, guide)`, the paper's eq. 4
+/// with the photo term's thumbnail L1 (see [`crate::loss::GUIDE_L1_WEIGHT`]), against the
+/// guide's prepared Grams and thumbnail.
 #[derive(Debug)]
 pub struct GuideTerm<T> {
     /// The map it steers.
@@ -49,7 +50,7 @@ impl<T: Real> GuideTerm<T> {
     /// Prepares the term of `guide` under `vgg`.
     pub fn new(vgg: Arc<Vgg<T>>, guide: &Guide) -> Result<Self, LossError> {
         let loss = GramLoss::with_balance(vgg, &guide.image.cast(), GUIDE_TAP_BALANCE)?
-            .with_weights(GUIDE_WEIGHT, 0.0);
+            .with_weights(GUIDE_WEIGHT, GUIDE_L1_WEIGHT);
         Ok(Self {
             map: guide.map,
             loss,

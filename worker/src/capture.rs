@@ -520,6 +520,7 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
         },
         "race": f.captured.race,
         "schedule": f.prepared.schedule,
+        "tap_balance": f.prepared.tap_balance(),
         "stop": f.captured.stop,
     })
 }

@@ -387,6 +387,10 @@ async fn resumes_bit_identical(
         planned
     );
     assert_eq!(b.metadata["schedule"], a.metadata["schedule"]);
+    assert_eq!(
+        b.metadata["tap_balance"],
+        swatch_optim::loss::CAPTURE_TAP_BALANCE
+    );
     let levels = b.metadata["schedule"]["levels"].as_array().unwrap().len();
     assert_eq!(levels, if job.resolution == 128 { 2 } else { 1 });
     assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);

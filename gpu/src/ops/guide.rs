@@ -1,10 +1,10 @@
 //! An edit's guide term on the GPU (`guide.wgsl`), twin of `swatch_optim::pipeline::GuideTerm`:
 //! the guided map is copied out of the prior's maps as an RGB image, scored by a Gram-only
-//! [`GpuLoss`] against the guide (`λe · TD`), and the image gradient is added to the maps'.
+//! [`GpuLoss`] against the guide (`λe · (TD + 0.1·L1₃₂)`), and the image gradient is added to the maps'.
 
 use bytemuck::{Pod, Zeroable};
 use swatch_core::guide::{GUIDE_WEIGHT, Guide, GuideMap};
-use swatch_optim::loss::GUIDE_TAP_BALANCE;
+use swatch_optim::loss::{GUIDE_L1_WEIGHT, GUIDE_TAP_BALANCE};
 use swatch_optim::vgg::Vgg;
 
 use super::u32_of;
@@ -55,7 +55,7 @@ impl GpuGuide {
         let loss = GpuLoss::new(ctx, gpu_vgg, &guide.image)?.with_weights(
             ctx,
             GUIDE_WEIGHT as f32,
-            0.0,
+            GUIDE_L1_WEIGHT as f32,
         )?;
         let image = ctx.zeros(3 * pixels)?;
         let d_image = ctx.zeros(3 * pixels)?;
@@ -115,7 +115,7 @@ impl GpuGuide {
         Ok(())
     }
 
-    /// `[λe·TD, TD, 0]` of the last recorded evaluation.
+    /// `[λe·(TD + 0.1·L1₃₂), TD, L1₃₂]` of the last recorded evaluation.
     pub fn values(&self) -> Option<&GpuArray> {
         self.loss.values()
     }

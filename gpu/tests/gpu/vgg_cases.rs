@@ -430,7 +430,7 @@ fn cpu_vgg(vgg: &Vgg<f64>, img: &Tensor<f32>, dg: &[Vec<f64>]) -> (Vec<f64>, Vec
     // Tap t's Gram carries the loss's tap weight, as GpuVgg's pass does.
     let entries: Vec<usize> = (0..TAPS).map(|t| ws.tap(t).1.0.pow(2)).collect();
     let scales: Vec<f64> =
-        swatch_optim::loss::tap_weights(&entries, swatch_optim::loss::MEASURED_TAP_BALANCE)
+        swatch_optim::loss::tap_weights(&entries, swatch_optim::loss::CAPTURE_TAP_BALANCE)
             .iter()
             .map(|w| vgg.gram_scale() * w)
             .collect();
@@ -461,7 +461,7 @@ fn check_vgg(
 ) -> Result<VggPass, GpuError> {
     // Unequal tap weights, so the per-tap Gram scales are checked too.
     let gv =
-        GpuVgg::new(ctx, vgg, options)?.with_tap_balance(swatch_optim::loss::MEASURED_TAP_BALANCE);
+        GpuVgg::new(ctx, vgg, options)?.with_tap_balance(swatch_optim::loss::CAPTURE_TAP_BALANCE);
     let pass = gv.pass(ctx, h, w)?;
     let img = image(h, w, seed);
     let chans = gv.tap_channels();

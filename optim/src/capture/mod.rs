@@ -384,10 +384,10 @@ impl Prepared {
         }
     }
 
-    /// The photo term's tap balance: the capture's, or the paper's beside an edit's guides
-    /// (every level alike, so an edit's balance does not change with the level).
+    /// The photo term's tap balance, every level and every problem alike (see
+    /// [`crate::loss::CAPTURE_TAP_BALANCE`]).
     pub fn tap_balance(&self) -> f64 {
-        crate::loss::photo_tap_balance(!self.guides.is_empty())
+        crate::loss::CAPTURE_TAP_BALANCE
     }
 
     /// The engine's problem, starting from `state`.

@@ -84,7 +84,7 @@ pub struct Problem {
     /// Guide maps of an edit, each adding `λe · TD(map, guide)` to the loss (none for a
     /// capture).
     pub guides: Vec<Guide>,
-    /// The photo term's tap balance (see [`crate::loss::photo_tap_balance`]).
+    /// The photo term's tap balance (see [`crate::loss::CAPTURE_TAP_BALANCE`]).
     pub tap_balance: f64,
 }
 

@@ -563,6 +563,8 @@ export interface components {
                 race?: null | components["schemas"]["RaceRecord"];
                 /** @description The levels the capture climbed through (absent for imports and older captures). */
                 schedule?: components["schemas"]["Schedule"];
+                /** @description How far the photo term's VGG taps were weighted from the paper's texture distance (0) towards every tap counting alike (1); absent for imports and older captures, which used 0. */
+                tap_balance?: number;
                 /** @description Why the optimisation ended; null when it was stopped from outside. */
                 stop?: null | {
                     /** @enum {string} */
