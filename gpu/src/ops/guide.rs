@@ -1,6 +1,6 @@
 //! An edit's guide term on the GPU (`guide.wgsl`), twin of `swatch_optim::pipeline::GuideTerm`:
-//! the guided map is copied out of the prior's maps as an RGB image, scored by a Gram-only
-//! [`GpuLoss`] against the guide (`λe · (TD + 0.1·L1₃₂)`), and the image gradient is added to the maps'.
+//! the guided map is copied out of the prior's maps as an RGB image, scored by a [`GpuLoss`]
+//! against the guide (`λe · (TD + 0.1·L1₃₂)`), and the image gradient is added to the maps'.
 
 use bytemuck::{Pod, Zeroable};
 use swatch_core::guide::{GUIDE_WEIGHT, Guide, GuideMap};

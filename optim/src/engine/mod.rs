@@ -81,8 +81,8 @@ pub struct Problem {
     pub vgg: Arc<Vgg<f32>>,
     /// The starting state.
     pub state: OptimState,
-    /// Guide maps of an edit, each adding `λe · TD(map, guide)` to the loss (none for a
-    /// capture).
+    /// Guide maps of an edit, each adding `λe · (TD + 0.1·L1₃₂)(map, guide)` to the loss
+    /// (none for a capture).
     pub guides: Vec<Guide>,
     /// The photo term's tap balance (see [`crate::loss::CAPTURE_TAP_BALANCE`]).
     pub tap_balance: f64,
