@@ -161,8 +161,10 @@ struct Previews {
     last: u64,
     /// How states become materials, known once the inputs are chosen.
     materials: Option<LevelMaterials>,
-    /// Previews published by this attempt.
-    published: u32,
+    /// The next progress report publishes, whatever `every` says: the first report of the
+    /// optimisation proper (the first material when the start choice showed none, else the
+    /// chosen start's).
+    first_report: bool,
 }
 
 impl CaptureObserver<'_> {
@@ -176,7 +178,7 @@ impl CaptureObserver<'_> {
             return;
         };
         previews.last = iteration;
-        previews.published += 1;
+        previews.first_report = false;
         let material = materials.material(level, state);
         let blob = match blob::encode(&material) {
             Ok(b) => b,
@@ -297,11 +299,42 @@ impl Observer for CaptureObserver<'_> {
         }
     }
 
+    fn start_looked(
+        &mut self,
+        engine: &dyn Engine,
+        iteration: u64,
+        loss: f64,
+        materials: &LevelMaterials,
+    ) -> Control {
+        // The bar stays at 0 through the choice, as `start_tried` leaves it.
+        self.shared.set_progress(Progress {
+            iteration: 0,
+            total: self.total as u32,
+            loss: Some(loss).filter(|l| l.is_finite()),
+            eta_seconds: None,
+            preview: None,
+        });
+        if let Some(p) = &mut self.previews {
+            p.materials = Some(materials.clone());
+            // Only the preview is lost when the state cannot be read.
+            match engine.state() {
+                Ok(state) => self.publish(0, &state, iteration, Some(loss)),
+                Err(e) => tracing::warn!(error = %e, "start not shown"),
+            }
+        }
+        if self.stop_asked() {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    }
+
     fn optimise_from(&mut self, iteration: u64, loss: Option<f64>, prepared: &Prepared) {
         self.last_checkpoint = iteration;
         if let Some(p) = &mut self.previews {
             p.materials = Some(prepared.level_materials());
             p.last = iteration;
+            p.first_report = true;
         }
         self.shared.set_progress(Progress {
             iteration: iteration as u32,
@@ -328,11 +361,11 @@ impl Observer for CaptureObserver<'_> {
         if self.stop_asked() {
             return Ok(Control::Stop);
         }
-        // The first report gives the first preview (a material within seconds); then one
-        // every `every` iterations, at any level.
+        // The first report gives a preview (the first material, or the chosen start's after
+        // the start choice's look); then one every `every` iterations, at any level.
         let snapshot = self.previews.as_ref().is_some_and(|v| {
             p.iteration < self.total
-                && (v.published == 0 || (v.every > 0 && p.iteration >= v.last + v.every))
+                && (v.first_report || (v.every > 0 && p.iteration >= v.last + v.every))
         });
         if snapshot {
             self.publish(p.level, &engine.state()?, p.iteration, Some(p.loss.total));
@@ -403,7 +436,7 @@ fn optimise_blocking(
             every: u64::from(inner.config.preview_every),
             last: 0,
             materials: None,
-            published: 0,
+            first_report: false,
         }),
     };
     let maker = EngineChoice {

@@ -279,6 +279,51 @@ async fn a_pyramid_capture_publishes_its_finished_levels_and_snapshots_as_previe
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_start_choice_shows_its_first_start_before_the_choice_is_made() {
+    let env = env().await;
+    put_photo(&env, "uploads/photo.png").await;
+    let job = enqueue(
+        &env,
+        JobKind::Capture,
+        &capture_job("uploads/photo.png", 30),
+    )
+    .await;
+    let mut c = config(&env);
+    // Two starts of 6 iterations, the first shown after 3; reports every 10.
+    c.starts = capture::Starts {
+        count: 2,
+        warmup: 6,
+        min_total: 20,
+        look: 3,
+    };
+    c.preview_every = 100;
+    let w = Worker::with_store(c, env.store.clone(), env.storage.clone())
+        .await
+        .unwrap();
+    let result = material_of(&w.try_execute_one().await.unwrap());
+    let mut previews = env.store.list_previews(job, env.tenant).await.unwrap();
+    previews.sort_by_key(|p| p.metadata["iteration"].as_u64());
+    // The look at the first start's third iteration, then the first report of the chosen
+    // start's optimisation, 10 iterations after its warm-up's 6.
+    let at: Vec<u64> = previews
+        .iter()
+        .map(|p| p.metadata["iteration"].as_u64().unwrap())
+        .collect();
+    assert_eq!(at, [3, 16]);
+    let weights = |b: &[u8]| blob::decode(b).unwrap().weights;
+    let last = weights(
+        &env.store
+            .get_material(result, env.tenant)
+            .await
+            .unwrap()
+            .blob,
+    );
+    assert_ne!(weights(&previews[0].blob), weights(&previews[1].blob));
+    assert_ne!(weights(&previews[1].blob), last);
+    assert!(previews.iter().all(|p| p.loss.is_some_and(f64::is_finite)));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_pyramid_capture_resumes_bit_identical_from_either_level() {
     // 20 iterations at 64², then 20 at 128²; checkpoints at 10 (inside the first level), 20
     // (its end: the state the second starts from) and 30 (inside the second).
@@ -289,12 +334,13 @@ async fn a_pyramid_capture_resumes_bit_identical_from_either_level() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_capture_that_chose_among_starts_resumes_bit_identical_too() {
-    // Three starts of 5 iterations: the winner goes on from iteration 5, so the first
-    // checkpoint (every 10) falls at 15.
+    // Three starts of 5 iterations, the first shown after 2 (a preview): the winner goes on
+    // from iteration 5, so the first checkpoint (every 10) falls at 15.
     let starts = capture::Starts {
         count: 3,
         warmup: 5,
         min_total: 30,
+        look: 2,
     };
     resumes_bit_identical(Some(starts), capture_job("uploads/photo.png", 40), 1, 15).await;
 }

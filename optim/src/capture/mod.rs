@@ -23,7 +23,7 @@ pub use drive::{Control, Progress, optimise, optimise_into};
 pub use plateau::{Plateau, PlateauRule, StopReason};
 pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use schedule::{Level, Schedule, ScheduleKind};
-pub use starts::{Starts, choose_start, start_state};
+pub use starts::{StartEvent, Starts, choose_start, start_state};
 
 use std::path::Path;
 use std::sync::Arc;
@@ -476,6 +476,19 @@ pub trait Observer {
         Control::Continue
     }
 
+    /// The start choice's first start has run [`Starts::look`] iterations, to capture
+    /// iteration `iteration` with `loss`, its state in `engine`; `materials` turns it into a
+    /// material: a first one to show while the choice goes on.
+    fn start_looked(
+        &mut self,
+        _engine: &dyn Engine,
+        _iteration: u64,
+        _loss: f64,
+        _materials: &LevelMaterials,
+    ) -> Control {
+        Control::Continue
+    }
+
     /// The optimisation proper starts (after the start choice, or from a resumed state) at
     /// `iteration`, where the last recorded loss was `loss`; `prepared` now holds the inputs
     /// it optimises.
@@ -682,6 +695,7 @@ pub fn run(
                 },
                 None => prepared.spec.starts,
             };
+            let materials = prepared.level_materials();
             chosen_start = choose_start(
                 engine.as_mut(),
                 &prepared.arch,
@@ -689,8 +703,15 @@ pub fn run(
                 total,
                 starts,
                 &mut history,
-                |k, loss| {
-                    let c = observer.start_tried(k, starts.count, loss);
+                |event| {
+                    let c = match event {
+                        StartEvent::Look { engine, loss } => {
+                            observer.start_looked(engine, engine.iteration(), loss, &materials)
+                        }
+                        StartEvent::Tried { k, loss } => {
+                            observer.start_tried(k, starts.count, loss)
+                        }
+                    };
                     stopped = c == Control::Stop;
                     c
                 },
@@ -1052,6 +1073,7 @@ mod tests {
             count: 2,
             warmup: 2,
             min_total: 4,
+            look: 0,
         };
         let mut p = prepare(
             PhotoSource::Bytes(&png),

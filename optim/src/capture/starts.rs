@@ -15,17 +15,23 @@ pub struct Starts {
     pub warmup: u32,
     /// Captures of fewer iterations than this take the seed's own initialisation.
     pub min_total: u64,
+    /// Iterations of the first start after which its state is shown (a first preview while
+    /// the choice goes on); 0, or not below `warmup`, shows none.
+    pub look: u32,
 }
 
 impl Default for Starts {
     /// Three starts of 50 iterations, for captures of at least 500: 5% more work at 2000
     /// iterations. Fifty iterations are enough to tell a start that has found the flash
-    /// highlight from one whose roughness has saturated (which never recovers).
+    /// highlight from one whose roughness has saturated (which never recovers). The first
+    /// start is shown after 16: at 256² on two CPU cores (0.39 s an iteration) that is a
+    /// first material 7 s into the capture, where the choice's 150 iterations take a minute.
     fn default() -> Self {
         Self {
             count: 3,
             warmup: 50,
             min_total: 500,
+            look: 16,
         }
     }
 }
@@ -38,15 +44,33 @@ pub fn start_state(arch: &Architecture, seed: u64, k: u32) -> OptimState {
     )
 }
 
+/// What the start choice reports as it goes.
+pub enum StartEvent<'a> {
+    /// The first start has run `starts.look` iterations, its state in `engine` (to show).
+    Look {
+        /// The engine, at the first start's iteration `look`.
+        engine: &'a dyn Engine,
+        /// Its loss there.
+        loss: f64,
+    },
+    /// Start `k` finished its warm-up with `loss`.
+    Tried {
+        /// Which start.
+        k: u32,
+        /// Its loss at the end of the warm-up.
+        loss: f64,
+    },
+}
+
 /// For a fresh capture of `total` iterations, runs `starts.count` initialisations for
 /// `starts.warmup` iterations each and leaves the engine in the state of the one with the
 /// lowest loss, its records appended to `history`; returns which start won. Nothing happens
 /// (`None`) for short captures or an engine that has already run (a resumed checkpoint).
-/// Deterministic: the same seed picks the same start.
+/// Deterministic: the same seed picks the same start, looked at or not.
 ///
-/// `on_start(k, loss)` hears of each start as it finishes; when it answers [`Control::Stop`]
-/// the engine goes back to the seed's fresh state (so a resumed job makes the same choice)
-/// and `None` is returned.
+/// `on_event` hears of the first start's look and of each start as it finishes; when it
+/// answers [`Control::Stop`] the engine goes back to the seed's fresh state (so a resumed
+/// job makes the same choice) and `None` is returned.
 pub fn choose_start(
     engine: &mut dyn Engine,
     arch: &Architecture,
@@ -54,7 +78,7 @@ pub fn choose_start(
     total: u64,
     starts: Starts,
     history: &mut Vec<LossRecord>,
-    mut on_start: impl FnMut(u32, f64) -> Control,
+    mut on_event: impl FnMut(StartEvent<'_>) -> Control,
 ) -> Result<Option<u32>, EngineError> {
     if engine.iteration() != 0
         || starts.count < 2
@@ -67,13 +91,30 @@ pub fn choose_start(
     for k in 0..starts.count {
         engine.set_state(start_state(arch, seed, k))?;
         let mut records = Vec::new();
-        let loss = engine.run(starts.warmup, &mut records)?.total;
+        // Split in two for the look: the iterations are the same either way.
+        let look = if k == 0 && starts.look > 0 && starts.look < starts.warmup {
+            starts.look
+        } else {
+            0
+        };
+        if look > 0 {
+            let loss = engine.run(look, &mut records)?.total;
+            if on_event(StartEvent::Look {
+                engine: &*engine,
+                loss,
+            }) == Control::Stop
+            {
+                engine.set_state(start_state(arch, seed, 0))?;
+                return Ok(None);
+            }
+        }
+        let loss = engine.run(starts.warmup - look, &mut records)?.total;
         // A non-finite loss never wins; ties go to the earlier start.
         let better = loss.is_finite() && best.as_ref().is_none_or(|b| loss < b.0);
         if better {
             best = Some((loss, k, engine.state()?, records));
         }
-        if on_start(k, loss) == Control::Stop {
+        if on_event(StartEvent::Tried { k, loss }) == Control::Stop {
             engine.set_state(start_state(arch, seed, 0))?;
             return Ok(None);
         }
@@ -104,6 +145,7 @@ mod tests {
             count: 4,
             warmup: 7,
             min_total: 100,
+            look: 3,
         };
         for seed in [0u64, 5, 11] {
             let distance = |k: u32| -> f64 {
@@ -119,21 +161,53 @@ mod tests {
             let mut engine = Bowl(start_state(&arch, seed, 0));
             let mut history = Vec::new();
             let mut heard = Vec::new();
-            let won = choose_start(
-                &mut engine,
+            let won = choose_start(&mut engine, &arch, seed, 1000, starts, &mut history, |e| {
+                heard.push(match e {
+                    // The first start, at its third iteration.
+                    StartEvent::Look { engine, .. } => {
+                        assert_eq!(engine.state().unwrap(), {
+                            let mut b = Bowl(start_state(&arch, seed, 0));
+                            b.run(3, &mut Vec::new()).unwrap();
+                            b.state().unwrap()
+                        });
+                        (None, engine.iteration())
+                    }
+                    StartEvent::Tried { k, .. } => (Some(k), 0),
+                });
+                Control::Continue
+            })
+            .unwrap();
+            assert_eq!(
+                heard,
+                [
+                    (None, 3),
+                    (Some(0), 0),
+                    (Some(1), 0),
+                    (Some(2), 0),
+                    (Some(3), 0)
+                ]
+            );
+            assert_eq!(won, Some(want), "seed {seed}");
+            // Looking changes nothing: the same choice, state and records without it.
+            let mut unseen = Bowl(start_state(&arch, seed, 0));
+            let mut unseen_history = Vec::new();
+            let no_look = Starts { look: 0, ..starts };
+            let again = choose_start(
+                &mut unseen,
                 &arch,
                 seed,
                 1000,
-                starts,
-                &mut history,
-                |k, l| {
-                    heard.push((k, l));
+                no_look,
+                &mut unseen_history,
+                |e| {
+                    assert!(matches!(e, StartEvent::Tried { .. }));
                     Control::Continue
                 },
             )
             .unwrap();
-            assert_eq!(heard.iter().map(|h| h.0).collect::<Vec<_>>(), [0, 1, 2, 3]);
-            assert_eq!(won, Some(want), "seed {seed}");
+            assert_eq!(again, won);
+            assert_eq!(unseen.state().unwrap(), engine.state().unwrap());
+            assert_eq!(unseen_history, history);
             // The winner's state after its warm-up, and only its records.
             let mut alone = Bowl(start_state(&arch, seed, want));
             let mut expected = Vec::new();
@@ -157,7 +231,7 @@ mod tests {
         let mut engine = Bowl(fresh.clone());
         let mut history = Vec::new();
         assert_eq!(
-            choose_start(&mut engine, &arch, 3, 100, starts, &mut history, |_, _| {
+            choose_start(&mut engine, &arch, 3, 100, starts, &mut history, |_| {
                 Control::Continue
             })
             .unwrap(),
@@ -168,7 +242,7 @@ mod tests {
         let resumed = engine.state().unwrap();
         history.clear();
         assert_eq!(
-            choose_start(&mut engine, &arch, 3, 2000, starts, &mut history, |_, _| {
+            choose_start(&mut engine, &arch, 3, 2000, starts, &mut history, |_| {
                 Control::Continue
             })
             .unwrap(),
@@ -192,7 +266,8 @@ mod tests {
             2000,
             Starts::default(),
             &mut history,
-            |_, _| {
+            // The first start's look, then its end: a stop there.
+            |_| {
                 seen += 1;
                 if seen == 2 {
                     Control::Stop

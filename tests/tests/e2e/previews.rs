@@ -1,5 +1,6 @@
 //! A coarse-to-fine capture publishes preview materials while it runs: its events carry them,
-//! and a preview's maps are served before the capture ends.
+//! and a preview's maps are served before the capture ends. A capture at the default settings
+//! shows a first material during its start choice.
 
 use std::time::{Duration, Instant};
 
@@ -105,6 +106,74 @@ async fn a_pyramid_captures_events_carry_previews_whose_maps_are_served_meanwhil
     bounded(
         Duration::from_secs(360),
         previews_while_running(DbKind::Sqlite),
+    )
+    .await;
+}
+
+/// A capture at the default settings (256², 2000 iterations, the paper's schedule): its first
+/// preview is the first start's, 16 iterations into the start choice, long before the choice
+/// ends (150 iterations); the capture is cancelled once it is seen.
+async fn a_default_capture_shows_its_first_start(kind: DbKind) {
+    let Some(weights) = weights() else { return };
+    let Some(env) = Env::new(kind).await else {
+        return;
+    };
+    let server = start_server(&env, "server", &[]);
+    let key = server.dev_key.clone().expect("a dev key");
+    let worker = start_worker(&env, "worker", &weights, &[]);
+    let (c, base) = (client(), server.base.clone());
+    let t0 = Instant::now();
+    let form = capture_form(&flash_jpeg(512, 512), "image/jpeg", r#"{"class":"wood"}"#);
+    let (status, body) = submit(&c, &base, &key, form).await.unwrap();
+    assert_eq!(status, 202, "{body}");
+    let id = body["id"].as_str().expect("an id").to_owned();
+    let mut events = event_stream(&c, &base, &key, &id, Duration::from_secs(120))
+        .await
+        .unwrap();
+    let mut first = None;
+    while let Some((name, data)) = events.recv().await {
+        assert_eq!(name, "progress", "{data}");
+        if !data["preview"]["material"].is_null() {
+            first = Some(data);
+            break;
+        }
+    }
+    let first =
+        first.unwrap_or_else(|| panic!("no preview\nworker log:\n{}", worker.log_tail(3000)));
+    let seconds = t0.elapsed().as_secs_f64();
+    println!("{kind:?}: default capture, first preview {seconds:.1} s after upload");
+    let p = &first["preview"];
+    assert_eq!(
+        (&p["level"], &p["resolution"], &p["iteration"]),
+        (&0.into(), &256.into(), &16.into()),
+        "{first}"
+    );
+    // Still in the start choice: the bar has not moved.
+    assert_eq!(first["iteration"], 0, "{first}");
+    let r = c
+        .get(format!(
+            "{base}/v1/materials/{}/maps/render?size=64",
+            p["material"].as_str().unwrap()
+        ))
+        .bearer_auth(&key)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    let r = c
+        .delete(format!("{base}/v1/captures/{id}"))
+        .bearer_auth(&key)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_default_capture_shows_a_first_material_during_its_start_choice_on_sqlite() {
+    bounded(
+        Duration::from_secs(180),
+        a_default_capture_shows_its_first_start(DbKind::Sqlite),
     )
     .await;
 }

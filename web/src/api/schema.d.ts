@@ -508,7 +508,7 @@ export interface components {
                 material: string;
                 url: string;
             };
-            /** @description The latest preview material while the capture runs: its state at the first progress report, every few hundred iterations after, and at the end of each level of a `pyramid` schedule (at that level's resolution). It is a material like any other (maps, renders, exports); null before the first and once the capture has ended (its previews stay readable, `preview_of` set). */
+            /** @description The latest preview material while the capture runs: in a capture that chooses among starts (500 iterations or more), the first start's state 16 iterations in, a first material within seconds; then its state at the first progress report, every few hundred iterations after, and at the end of each level of a `pyramid` schedule (at that level's resolution). It is a material like any other (maps, renders, exports); null before the first and once the capture has ended (its previews stay readable, `preview_of` set). */
             preview: null | {
                 /** Format: uuid */
                 material: string;
