@@ -112,7 +112,8 @@ async fn a_pyramid_captures_events_carry_previews_whose_maps_are_served_meanwhil
 
 /// A capture at the default settings (256², 2000 iterations, the paper's schedule): its first
 /// preview is the first start's, 16 iterations into the start choice, long before the choice
-/// ends (150 iterations); the capture is cancelled once it is seen.
+/// ends (150 iterations), on a worker already running; the capture is cancelled once it is
+/// seen.
 async fn a_default_capture_shows_its_first_start(kind: DbKind) {
     let Some(weights) = weights() else { return };
     let Some(env) = Env::new(kind).await else {
@@ -122,6 +123,25 @@ async fn a_default_capture_shows_its_first_start(kind: DbKind) {
     let key = server.dev_key.clone().expect("a dev key");
     let worker = start_worker(&env, "worker", &weights, &[]);
     let (c, base) = (client(), server.base.clone());
+    // A worker already running, as in service: one tiny capture first (its start-up, the
+    // VGG's loading, is not the capture's time).
+    let warm = capture_form(
+        &flash_jpeg(64, 64),
+        "image/jpeg",
+        r#"{"class":"wood","resolution":64,"iterations":1}"#,
+    );
+    let (status, body) = submit(&c, &base, &key, warm).await.unwrap();
+    assert_eq!(status, 202, "{body}");
+    wait_capture(
+        &c,
+        &base,
+        &key,
+        body["id"].as_str().expect("an id"),
+        Duration::from_secs(60),
+        |v| v["state"] == "succeeded",
+    )
+    .await
+    .unwrap();
     let t0 = Instant::now();
     let form = capture_form(&flash_jpeg(512, 512), "image/jpeg", r#"{"class":"wood"}"#);
     let (status, body) = submit(&c, &base, &key, form).await.unwrap();
@@ -152,7 +172,7 @@ async fn a_default_capture_shows_its_first_start(kind: DbKind) {
     assert_eq!(first["iteration"], 0, "{first}");
     let r = c
         .get(format!(
-            "{base}/v1/materials/{}/maps/render?size=64",
+            "{base}/v1/materials/{}/render?size=64",
             p["material"].as_str().unwrap()
         ))
         .bearer_auth(&key)
