@@ -233,6 +233,23 @@ impl CaptureObserver<'_> {
     fn stop_asked(&self) -> bool {
         self.shared.stopped().is_some() || self.inner.shutting_down()
     }
+
+    /// A report from inside the start choice: the bar stays at 0 with the latest loss; stops
+    /// when asked to.
+    fn choosing(&mut self, loss: f64) -> Control {
+        self.shared.set_progress(Progress {
+            iteration: 0,
+            total: self.total as u32,
+            loss: Some(loss).filter(|l| l.is_finite()),
+            eta_seconds: None,
+            preview: None,
+        });
+        if self.stop_asked() {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    }
 }
 
 impl Observer for CaptureObserver<'_> {
@@ -285,18 +302,7 @@ impl Observer for CaptureObserver<'_> {
 
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
         tracing::debug!(start = k, of = count, loss, "start tried");
-        self.shared.set_progress(Progress {
-            iteration: 0,
-            total: self.total as u32,
-            loss: Some(loss).filter(|l| l.is_finite()),
-            eta_seconds: None,
-            preview: None,
-        });
-        if self.stop_asked() {
-            Control::Stop
-        } else {
-            Control::Continue
-        }
+        self.choosing(loss)
     }
 
     fn start_looked(
@@ -306,14 +312,7 @@ impl Observer for CaptureObserver<'_> {
         loss: f64,
         materials: &LevelMaterials,
     ) -> Control {
-        // The bar stays at 0 through the choice, as `start_tried` leaves it.
-        self.shared.set_progress(Progress {
-            iteration: 0,
-            total: self.total as u32,
-            loss: Some(loss).filter(|l| l.is_finite()),
-            eta_seconds: None,
-            preview: None,
-        });
+        let control = self.choosing(loss);
         if let Some(p) = &mut self.previews {
             p.materials = Some(materials.clone());
             // Only the preview is lost when the state cannot be read.
@@ -322,11 +321,7 @@ impl Observer for CaptureObserver<'_> {
                 Err(e) => tracing::warn!(error = %e, "start not shown"),
             }
         }
-        if self.stop_asked() {
-            Control::Stop
-        } else {
-            Control::Continue
-        }
+        control
     }
 
     fn optimise_from(&mut self, iteration: u64, loss: Option<f64>, prepared: &Prepared) {
