@@ -1416,6 +1416,10 @@ components:
               minimum: 0
               maximum: 1
               description: How far the photo term's VGG taps were weighted from the paper's texture distance (0) towards every tap counting alike (1); absent for imports and older captures, which used 0.
+            spectrum_weight:
+              type: number
+              minimum: 0
+              description: Weight of the photo term's spectrum part (the render's radial log power spectrum against the photo's, for grain and highlight speckle); 0 or absent (imports, older captures) when it was off.
             stop:
               description: Why the optimisation ended; null when it was stopped from outside.
               oneOf:

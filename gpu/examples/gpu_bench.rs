@@ -116,7 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &vgg,
             state,
             options,
-            swatch_optim::loss::CAPTURE_TAP_BALANCE,
+            swatch_optim::loss::PhotoTerm::CAPTURE,
             &[],
         )?;
         let setup = t0.elapsed().as_secs_f64();

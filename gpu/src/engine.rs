@@ -11,7 +11,7 @@ use swatch_core::prior::Layout;
 use swatch_core::{Architecture, Tensor};
 use swatch_optim::adam::{Adam, AdamConfig};
 use swatch_optim::engine::{Engine, EngineError, LossRecord, OptimState};
-use swatch_optim::loss::TAP_BALANCE;
+use swatch_optim::loss::PhotoTerm;
 use swatch_optim::pipeline::LossTerms;
 use swatch_optim::vgg::Vgg;
 
@@ -89,7 +89,7 @@ impl GpuEngine {
             vgg,
             state,
             VggOptions::default(),
-            TAP_BALANCE,
+            PhotoTerm::PAPER,
             &[],
         )
     }
@@ -105,7 +105,7 @@ impl GpuEngine {
         vgg: &Vgg<f32>,
         state: OptimState,
         options: VggOptions,
-        tap_balance: f64,
+        photo_term: PhotoTerm,
         guides: &[Guide],
     ) -> Result<Self, GpuError> {
         let r = inputs.h;
@@ -129,8 +129,12 @@ impl GpuEngine {
             .map_err(|e| GpuError::Shape(e.to_string()))?;
         let prior = GpuPrior::new(&ctx, &arch, r, r)?;
         let renderer = GpuRenderer::new(&ctx, r)?;
-        let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?.with_tap_balance(tap_balance);
-        let loss = GpuLoss::new(&ctx, gpu_vgg, target)?;
+        let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?.with_tap_balance(photo_term.tap_balance);
+        let loss = GpuLoss::new(&ctx, gpu_vgg, target)?.with_spectrum(
+            &ctx,
+            target,
+            photo_term.spectrum_weight as f32,
+        )?;
         let pixels = r * r;
         let d_maps = ctx.zeros(Architecture::OUTPUTS * pixels)?;
         let guides = guides
@@ -243,6 +247,7 @@ impl Engine for GpuEngine {
             total: f64::NAN,
             td: f64::NAN,
             l1: f64::NAN,
+            spectrum: f64::NAN,
         };
         if n == 0 {
             return Ok(nan);
@@ -271,6 +276,7 @@ impl Engine for GpuEngine {
             total: v.first().copied().unwrap_or(f32::NAN) as f64 + guided,
             td: v.get(1).copied().unwrap_or(f32::NAN) as f64,
             l1: v.get(2).copied().unwrap_or(f32::NAN) as f64,
+            spectrum: v.get(3).copied().unwrap_or(f32::NAN) as f64,
         };
         if !terms.total.is_finite() {
             return Err(EngineError::NonFinite(self.step));

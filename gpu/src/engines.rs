@@ -73,7 +73,7 @@ impl EngineMaker for EngineChoice {
                 &p.vgg,
                 p.state.clone(),
                 options,
-                p.tap_balance,
+                p.photo_term,
                 &p.guides,
             )
         };

@@ -154,13 +154,21 @@ shader!(
 );
 
 shader!(
+    /// The loss's spectrum term: luminance DFTs, band powers and the gradient.
+    SPECTRUM,
+    "spectrum.wgsl",
+    wgsl!("spectrum.wgsl"),
+    wgsl!("reduce_common.wgsl")
+);
+
+shader!(
     /// An edit's guide term: the map-to-image adjoint.
     GUIDE,
     "guide.wgsl"
 );
 
 /// Every shader, for tools that want to validate them all.
-pub const ALL: [&Shader; 18] = [
+pub const ALL: [&Shader; 19] = [
     &REDUCE,
     &SEPARABLE,
     &POINTWISE,
@@ -178,6 +186,7 @@ pub const ALL: [&Shader; 18] = [
     &L1,
     &PREPROCESS,
     &LOSS,
+    &SPECTRUM,
     &GUIDE,
 ];
 

@@ -24,6 +24,7 @@ use crate::maps::{GpuMaps, Shape, channels_per_part, part_limit};
 use crate::ops::conv3x3::{GpuConv3x3, Precision};
 use crate::ops::l1::{self, Operands};
 use crate::ops::resize::GpuResize;
+use crate::ops::spectrum::{self, GpuSpectrum};
 use crate::ops::{avgpool, gram, mul, preprocess};
 use crate::shaders::{Kernel, LOSS};
 use crate::{GpuArray, GpuContext, GpuError};
@@ -436,9 +437,9 @@ pub type LossValues = (f32, f32, f32);
 #[derive(Debug)]
 struct LossPass {
     pass: VggPass,
-    /// [total, TD, L1].
+    /// [total, TD, L1, S] (S 0 when the spectrum term is off).
     values: GpuArray,
-    /// Everything up to the three values.
+    /// Everything up to the four values.
     value: Plan,
     /// The values, then the image gradient into `pass.d_image`.
     gradient: Plan,
@@ -452,6 +453,8 @@ pub struct GpuLoss {
     target_thumb: GpuArray,
     td_weight: f32,
     l1_weight: f32,
+    /// The spectrum term (its weight inside), when on.
+    spectrum: Option<GpuSpectrum>,
     state: Option<LossPass>,
 }
 
@@ -513,6 +516,7 @@ impl GpuLoss {
             target_thumb,
             td_weight: TD_WEIGHT as f32,
             l1_weight: L1_WEIGHT as f32,
+            spectrum: None,
             state: None,
         };
         me.state = Some(me.loss_pass(ctx, pass)?);
@@ -528,6 +532,26 @@ impl GpuLoss {
     ) -> Result<Self, GpuError> {
         self.td_weight = td_weight;
         self.l1_weight = l1_weight;
+        if let Some(s) = self.state.take() {
+            self.state = Some(self.loss_pass(ctx, s.pass)?);
+        }
+        Ok(self)
+    }
+
+    /// The same loss plus `weight · S`, S the spectrum term against `photo` (the target, as
+    /// `swatch_optim::GramLoss::with_spectrum` has it); a weight of 0 leaves it off.
+    pub fn with_spectrum(
+        mut self,
+        ctx: &GpuContext,
+        photo: &Tensor<f32>,
+        weight: f32,
+    ) -> Result<Self, GpuError> {
+        check_tensor(photo)?;
+        self.spectrum = if weight != 0.0 {
+            Some(GpuSpectrum::new(ctx, photo, weight)?)
+        } else {
+            None
+        };
         if let Some(s) = self.state.take() {
             self.state = Some(self.loss_pass(ctx, s.pass)?);
         }
@@ -557,7 +581,7 @@ impl GpuLoss {
         let resize = GpuResize::new(ctx, 3, h, w, THUMB_SIDE)?;
         let thumb = ctx.zeros(thumb_len)?;
         let d_thumb = ctx.zeros(thumb_len)?;
-        let values = ctx.zeros(3)?;
+        let values = ctx.zeros(spectrum::VALUE_AT + 1)?;
         let partials = ctx.zeros(l1::partials_len(n_grams).max(l1::partials_len(thumb_len)))?;
         let td = Operands {
             a: pass.grams(),
@@ -573,11 +597,25 @@ impl GpuLoss {
             b_at: 0,
             n: thumb_len,
         };
-        let weights = [self.td_weight, self.l1_weight, 0.0, 0.0];
+        let spectrum = match &self.spectrum {
+            Some(s) if s.size() != (h, w) => {
+                return Err(GpuError::Shape(format!(
+                    "image is {h}×{w}; the loss was prepared for {}×{}",
+                    s.size().0,
+                    s.size().1
+                )));
+            }
+            s => s.as_ref(),
+        };
+        let s_weight = spectrum.map_or(0.0, GpuSpectrum::weight);
+        let weights = [self.td_weight, self.l1_weight, s_weight, 0.0];
         let mut value = pass.forward().clone();
         l1::forward(ctx, &mut value, td, &partials, &values, 1)?;
         resize.forward(ctx, &mut value, pass.image(), &thumb)?;
         l1::forward(ctx, &mut value, l1v, &partials, &values, 2)?;
+        if let Some(s) = spectrum {
+            s.value(ctx, &mut value, pass.image(), &values)?;
+        }
         value.push(ctx.prepare(&TOTAL, &weights, &[(1, &values)], [1, 1, 1])?);
 
         let mut gradient = value.clone();
@@ -585,6 +623,9 @@ impl GpuLoss {
         l1::backward(ctx, &mut gradient, l1v, self.l1_weight, &d_thumb, 0)?;
         gradient.extend(pass.backward());
         resize.adjoint(ctx, &mut gradient, &d_thumb, pass.d_image(), true)?;
+        if let Some(s) = spectrum {
+            s.gradient(ctx, &mut gradient, pass.d_image())?;
+        }
         Ok(LossPass {
             pass,
             values,
@@ -608,7 +649,7 @@ impl GpuLoss {
     }
 
     /// Records the loss of `image` (`3 × h × w` on the device) into `enc`: the values
-    /// `[total, TD, L1]` land in [`GpuLoss::values`] and, when `grad` is given, `∂L/∂image`
+    /// `[total, TD, L1, S]` land in [`GpuLoss::values`] and, when `grad` is given, `∂L/∂image`
     /// in it (`3·h·w` values, overwritten). The image is not checked for non-finite values.
     pub fn record(
         &mut self,
@@ -637,7 +678,7 @@ impl GpuLoss {
         Ok(())
     }
 
-    /// `[total, TD, L1]` of the last recorded evaluation (3 values), if any.
+    /// `[total, TD, L1, S]` of the last recorded evaluation (4 values), if any.
     pub fn values(&self) -> Option<&GpuArray> {
         self.state.as_ref().map(|s| &s.values)
     }
@@ -647,11 +688,16 @@ impl GpuLoss {
         self.state.as_ref().map(|s| &s.pass)
     }
 
-    fn read_values(&self, ctx: &GpuContext) -> Result<LossValues, GpuError> {
-        let v = ctx.read(
+    /// `[total, TD, L1, S]` of the last evaluation, read back.
+    fn read_all(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
+        ctx.read(
             self.values()
                 .ok_or_else(|| GpuError::Invalid("no evaluation yet".into()))?,
-        )?;
+        )
+    }
+
+    fn read_values(&self, ctx: &GpuContext) -> Result<LossValues, GpuError> {
+        let v = self.read_all(ctx)?;
         Ok((v[0], v[1], v[2]))
     }
 
@@ -681,11 +727,12 @@ impl GpuLoss {
         ctx.write(s.pass.image(), &image.data)?;
         ctx.run(&s.gradient)?;
         let g = ctx.read(s.pass.d_image())?;
-        let (total, td, l1) = self.read_values(ctx)?;
+        let v = self.read_all(ctx)?;
         Ok(LossEval {
-            total,
-            td,
-            l1,
+            total: v[0],
+            td: v[1],
+            l1: v[2],
+            spectrum: v[spectrum::VALUE_AT],
             grad: Tensor::from_vec(3, image.h, image.w, g),
         })
     }

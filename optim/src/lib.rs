@@ -16,6 +16,7 @@ pub mod engine;
 pub mod loss;
 pub mod metrics;
 pub mod pipeline;
+pub mod spectrum;
 pub mod vgg;
 
 pub use loss::{GramLoss, LossError, LossEval};

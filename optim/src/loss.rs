@@ -1,4 +1,4 @@
-//! The capture loss: `L = 1.0 · TD + 0.1 · L1₃₂`.
+//! The capture loss: `L = 1.0 · TD + 0.1 · L1₃₂ (+ w_s · S)`.
 //!
 //! - TD, the texture descriptor distance: both images go through the frozen [`Vgg`]; at each
 //!   of its five pooling taps the Gram matrix `G = s·w_t · F Fᵀ / (h·w)` is formed (s the
@@ -10,6 +10,9 @@
 //!   (issue 11). A balance moves part of the way towards every tap counting alike: photo
 //!   terms take [`CAPTURE_TAP_BALANCE`], the paper's TD is 0.
 //! - L1₃₂: both images resized to 32×32 (bilinear, align corners), mean absolute difference.
+//! - S, when a photo term turns it on ([`PhotoTerm`]): the render's radial log power spectrum
+//!   against the photo's ([`crate::spectrum`]), for grain and highlight speckle a Gram does
+//!   not pin.
 //!
 //! The target's Grams and thumbnail are computed once, in [`GramLoss::new`].
 
@@ -21,6 +24,7 @@ use swatch_core::{Real, Tensor};
 use thiserror::Error;
 
 use crate::cpu::{gram, l1, resize};
+use crate::spectrum::SpectrumLoss;
 use crate::vgg::{LayerTiming, Vgg, VggWorkspace};
 
 /// Weight of the texture descriptor term.
@@ -39,6 +43,37 @@ pub const TAP_BALANCE: f64 = 0.0;
 /// ten photos at 256², 300 it., against the reference (metric.py): TD ×0.55 and spectrum ×0.47
 /// in geometric mean, where the paper's 0 gives about ×0.85 and ×0.79.
 pub const CAPTURE_TAP_BALANCE: f64 = 0.5;
+
+/// Weight of the spectrum term in captures and edits (see [`crate::spectrum`]; 0 is off).
+/// Measured on the ten photos at 256², 300 it., against the reference (metric.py): spectrum
+/// ×0.34 in geometric mean where 0 gives ×0.47, TD unchanged (×0.56 for ×0.55), and the
+/// glossy wood whose highlight the fit filled with streaks (spectrum ×1.94) at ×0.78. Tried on
+/// two woods: 1e-3 and 1e-2 also fix the glossy one (spectrum 0.35, 0.29 for 0.81), 3e-2
+/// raises TD on both (×1.2, ×1.9).
+pub const CAPTURE_SPECTRUM_WEIGHT: f64 = 3e-3;
+
+/// How a photo term weighs its parts; captures and edits alike use [`PhotoTerm::CAPTURE`]
+/// (an edit fine-tunes the objective its parent was fitted to), recorded in the metadata.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct PhotoTerm {
+    /// The taps' balance (see [`tap_weights`]).
+    pub tap_balance: f64,
+    /// Weight of the spectrum term (see [`crate::spectrum`]); 0 leaves it off.
+    pub spectrum_weight: f64,
+}
+
+impl PhotoTerm {
+    /// The paper's: `TD + 0.1·L1₃₂`, every Gram entry alike.
+    pub const PAPER: Self = Self {
+        tap_balance: TAP_BALANCE,
+        spectrum_weight: 0.0,
+    };
+    /// Every capture's and edit's.
+    pub const CAPTURE: Self = Self {
+        tap_balance: CAPTURE_TAP_BALANCE,
+        spectrum_weight: CAPTURE_SPECTRUM_WEIGHT,
+    };
+}
 
 /// The tap balance of guide terms: SPEC.md's λe is set for the paper's TD, so guides keep it.
 pub const GUIDE_TAP_BALANCE: f64 = 0.0;
@@ -81,6 +116,18 @@ pub enum LossError {
         /// Columns.
         w: usize,
     },
+    /// The image is not the size of the photo the spectrum term was prepared for.
+    #[error("image is {h}×{w}; the loss was prepared for {want_h}×{want_w}")]
+    WrongSize {
+        /// Rows.
+        h: usize,
+        /// Columns.
+        w: usize,
+        /// The photo's rows.
+        want_h: usize,
+        /// The photo's columns.
+        want_w: usize,
+    },
     /// The image holds NaN or infinite values.
     #[error("image holds non-finite values")]
     NonFinite,
@@ -97,12 +144,14 @@ pub enum LossError {
 /// The loss value, its two terms and its gradient.
 #[derive(Clone, Debug)]
 pub struct LossEval<T> {
-    /// `TD_WEIGHT · td + L1_WEIGHT · l1`.
+    /// `TD_WEIGHT · td + L1_WEIGHT · l1`, plus the spectrum term's `w_s · S` when on.
     pub total: T,
     /// The texture descriptor distance.
     pub td: T,
     /// The 32×32 mean absolute difference.
     pub l1: T,
+    /// The spectrum term S, unweighted (0 when off).
+    pub spectrum: T,
     /// `∂total/∂image`, same shape as the image.
     pub grad: Tensor<T>,
 }
@@ -117,6 +166,8 @@ pub struct GramLoss<T> {
     target_thumb: Tensor<T>,
     td_weight: f64,
     l1_weight: f64,
+    /// The spectrum term and its weight, when on.
+    spectrum: Option<(SpectrumLoss, f64)>,
     ws: VggWorkspace<T>,
     pre: Tensor<T>,
     timings: Vec<LayerTiming>,
@@ -166,6 +217,7 @@ impl<T: Real> GramLoss<T> {
             target_thumb: resize::forward(target, THUMB_SIDE),
             td_weight: TD_WEIGHT,
             l1_weight: L1_WEIGHT,
+            spectrum: None,
             ws: VggWorkspace::new(),
             pre: Tensor::zeros(0, 0, 0),
             timings: Vec::new(),
@@ -183,11 +235,41 @@ impl<T: Real> GramLoss<T> {
         Ok(me)
     }
 
+    /// The loss a photo term `term` sets against `photo`.
+    pub fn for_photo(
+        vgg: impl Into<Arc<Vgg<T>>>,
+        photo: &Tensor<T>,
+        term: PhotoTerm,
+    ) -> Result<Self, LossError> {
+        Ok(Self::with_balance(vgg, photo, term.tap_balance)?
+            .with_spectrum(photo, term.spectrum_weight))
+    }
+
     /// The same loss with other term weights (e.g. a pure Gram loss for guided edits).
     pub fn with_weights(mut self, td_weight: f64, l1_weight: f64) -> Self {
         self.td_weight = td_weight;
         self.l1_weight = l1_weight;
         self
+    }
+
+    /// The same loss plus `weight · S`, S the spectrum term against `photo` (the target; see
+    /// [`crate::spectrum`]); a weight of 0 leaves it off.
+    pub fn with_spectrum(mut self, photo: &Tensor<T>, weight: f64) -> Self {
+        self.spectrum = (weight != 0.0).then(|| (SpectrumLoss::new(photo), weight));
+        self
+    }
+
+    /// Refuses an image the spectrum term was not prepared for.
+    fn check_spectrum_size(&self, image: &Tensor<T>) -> Result<(), LossError> {
+        match &self.spectrum {
+            Some((s, _)) if s.size() != (image.h, image.w) => Err(LossError::WrongSize {
+                h: image.h,
+                w: image.w,
+                want_h: s.size().0,
+                want_w: s.size().1,
+            }),
+            _ => Ok(()),
+        }
     }
 
     /// The network.
@@ -251,10 +333,15 @@ impl<T: Real> GramLoss<T> {
     /// Loss value and terms without the gradient: `(total, td, l1)`.
     pub fn value_only(&mut self, image: &Tensor<T>) -> Result<(T, T, T), LossError> {
         check_image(image)?;
+        self.check_spectrum_size(image)?;
         self.features(image);
         let td = self.td_of(&self.grams());
         let (_, l1v) = self.l1_of(image);
-        let total = self.td_weight * td + self.l1_weight * l1v.f64();
+        let spectrum = self
+            .spectrum
+            .as_ref()
+            .map_or(0.0, |(s, w)| w * s.value(image));
+        let total = self.td_weight * td + self.l1_weight * l1v.f64() + spectrum;
         self.timings = self.ws.timings().to_vec();
         Ok((T::c(total), T::c(td), l1v))
     }
@@ -262,6 +349,7 @@ impl<T: Real> GramLoss<T> {
     /// Loss value, terms and `∂L/∂image`.
     pub fn evaluate(&mut self, image: &Tensor<T>) -> Result<LossEval<T>, LossError> {
         check_image(image)?;
+        self.check_spectrum_size(image)?;
         self.features(image);
         let t0 = Instant::now();
         let grams = self.grams();
@@ -313,7 +401,11 @@ impl<T: Real> GramLoss<T> {
             .iter_mut()
             .zip(&up.data)
             .for_each(|(g, u)| *g += *u);
-        let total = self.td_weight * td + self.l1_weight * l1v.f64();
+        let (spectrum, s_weight) = match &self.spectrum {
+            Some((s, w)) => (s.evaluate(image, *w, &mut grad), *w),
+            None => (0.0, 0.0),
+        };
+        let total = self.td_weight * td + self.l1_weight * l1v.f64() + s_weight * spectrum;
         self.timings = self.ws.timings().to_vec();
         let extra = [
             ("gram fwd", gram_fwd),
@@ -329,6 +421,7 @@ impl<T: Real> GramLoss<T> {
             total: T::c(total),
             td: T::c(td),
             l1: l1v,
+            spectrum: T::c(spectrum),
             grad,
         })
     }
@@ -427,6 +520,41 @@ mod tests {
             };
             check_directional(&f, &x.data, &e.grad.data, 4, 30, 1e-5);
         }
+    }
+
+    #[test]
+    fn a_photo_term_with_the_spectrum_adds_it_to_the_total_and_the_gradient() {
+        let vgg = Arc::new(Vgg::<f64>::random(VggArch::Vgg16, 10, [4, 8, 8, 8, 8]));
+        let (h, w) = (32, 48);
+        let (target, x) = (image(h, w, 11), image(h, w, 12));
+        let term = PhotoTerm {
+            tap_balance: CAPTURE_TAP_BALANCE,
+            spectrum_weight: 0.3,
+        };
+        let mut loss = GramLoss::for_photo(Arc::clone(&vgg), &target, term).expect("valid");
+        let e = loss.evaluate(&x).expect("valid image");
+        let s = SpectrumLoss::new(&target).value(&x);
+        assert!(s > 0.0);
+        let rest = e.td + L1_WEIGHT * e.l1;
+        assert!((e.total - (rest + 0.3 * s)).abs() < 1e-12 * e.total);
+        assert_eq!(loss.value_only(&x).expect("valid").0, e.total);
+        let cell = std::cell::RefCell::new(&mut loss);
+        let f = |v: &[f64]| {
+            let t = Tensor::from_vec(3, h, w, v.to_vec());
+            cell.borrow_mut().value_only(&t).expect("valid").0
+        };
+        check_directional(&f, &x.data, &e.grad.data, 4, 40, 1e-5);
+        // The bands are the photo's: another size is refused, not scored against them.
+        let mut loss = GramLoss::for_photo(vgg, &target, term).expect("valid");
+        assert_eq!(
+            loss.evaluate(&image(64, 48, 13)).err(),
+            Some(LossError::WrongSize {
+                h: 64,
+                w: 48,
+                want_h: 32,
+                want_w: 48
+            })
+        );
     }
 
     #[test]

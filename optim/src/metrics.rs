@@ -1,76 +1,18 @@
-//! Quality measures that the loss does not optimise directly.
+//! Quality measures beside the loss.
 //!
 //! TD scores a flat, blurred material almost as well as the photo itself. The spectrum
 //! distance tells them apart: the L1 distance between the radially averaged log power spectra
 //! of the two images' luminance. Both images are Hann-windowed first, since a photo is not
 //! periodic and its border would otherwise add a spurious cross to its spectrum.
 
-use rustfft::FftPlanner;
-use rustfft::num_complex::Complex;
 use swatch_core::Tensor;
 
-/// Rec. 709 luminance of a 3-channel image.
-fn luminance(t: &Tensor<f32>) -> Vec<f64> {
-    let n = t.plane_len();
-    (0..n)
-        .map(|p| {
-            0.2126 * t.data[p] as f64
-                + 0.7152 * t.data[n + p] as f64
-                + 0.0722 * t.data[2 * n + p] as f64
-        })
-        .collect()
-}
+use crate::spectrum::{RadialBins, log_band_powers, luminance};
 
-/// Radially averaged log10 power spectrum of a square image's luminance, one value per
-/// integer radius from 1 to R/2 (DC excluded).
+/// Radially averaged log10 power spectrum of an image's luminance (Hann-windowed), one value
+/// per integer radius from 1 to R/2 (DC excluded).
 pub fn radial_log_spectrum(img: &Tensor<f32>) -> Vec<f64> {
-    let (h, w) = (img.h, img.w);
-    let y = luminance(img);
-    let mean = y.iter().sum::<f64>() / y.len() as f64;
-    let hann = |i: usize, n: usize| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / n as f64).cos();
-    let mut buf: Vec<Complex<f64>> = (0..h * w)
-        .map(|p| Complex::new((y[p] - mean) * hann(p / w, h) * hann(p % w, w), 0.0))
-        .collect();
-    let mut planner = FftPlanner::new();
-    let (fr, fc) = (planner.plan_fft_forward(w), planner.plan_fft_forward(h));
-    for row in buf.chunks_mut(w) {
-        fr.process(row);
-    }
-    let mut col = vec![Complex::new(0.0, 0.0); h];
-    for x in 0..w {
-        for yy in 0..h {
-            col[yy] = buf[yy * w + x];
-        }
-        fc.process(&mut col);
-        for yy in 0..h {
-            buf[yy * w + x] = col[yy];
-        }
-    }
-    let bins = h.min(w) / 2;
-    let mut sum = vec![0.0; bins + 1];
-    let mut count = vec![0usize; bins + 1];
-    for yy in 0..h {
-        for x in 0..w {
-            let fy = if yy <= h / 2 {
-                yy as f64
-            } else {
-                yy as f64 - h as f64
-            };
-            let fx = if x <= w / 2 {
-                x as f64
-            } else {
-                x as f64 - w as f64
-            };
-            let r = (fy * fy + fx * fx).sqrt().round() as usize;
-            if (1..=bins).contains(&r) {
-                sum[r] += buf[yy * w + x].norm_sqr() / (h * w) as f64;
-                count[r] += 1;
-            }
-        }
-    }
-    (1..=bins)
-        .map(|r| (sum[r] / count[r].max(1) as f64 + 1e-12).log10())
-        .collect()
+    log_band_powers(&luminance(img), &RadialBins::new(img.h, img.w), true)
 }
 
 /// Mean absolute difference of the two images' radial log power spectra (same size).

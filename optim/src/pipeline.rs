@@ -15,12 +15,16 @@ use crate::vgg::Vgg;
 /// The loss terms of one evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LossTerms {
-    /// `TD + 0.1·L1₃₂`.
+    /// `TD + 0.1·L1₃₂ + w_s·S` (and an edit's guide terms).
     pub total: f64,
     /// Gram (texture) distance.
     pub td: f64,
     /// L1 between 32×32 thumbnails.
     pub l1: f64,
+    /// The spectrum term S, unweighted (0 when the photo term has it off, and in records
+    /// made before it existed).
+    #[serde(default)]
+    pub spectrum: f64,
 }
 
 /// Splits the optimised vector into prior weights, height scale H and light scale S.
@@ -114,6 +118,7 @@ pub fn loss_and_grad_guided<T: Real>(
         total: eval.total.f64() + guided,
         td: eval.td.f64(),
         l1: eval.l1.f64(),
+        spectrum: eval.spectrum.f64(),
     };
     Ok((terms, grad))
 }

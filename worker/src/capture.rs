@@ -548,7 +548,8 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
         },
         "race": f.captured.race,
         "schedule": f.prepared.schedule,
-        "tap_balance": f.prepared.tap_balance(),
+        "tap_balance": f.prepared.photo_term().tap_balance,
+        "spectrum_weight": f.prepared.photo_term().spectrum_weight,
         "stop": f.captured.stop,
     })
 }
@@ -642,6 +643,7 @@ mod tests {
                     total: iteration as f64,
                     td: 0.0,
                     l1: 0.0,
+                    spectrum: 0.0,
                 },
             })
             .collect()

@@ -180,6 +180,7 @@ mod tests {
             total: 0.123456789,
             td: 0.1,
             l1: 0.02,
+            spectrum: 0.0,
         };
         Checkpoint {
             job,

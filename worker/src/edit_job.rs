@@ -118,7 +118,10 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
     // parent's.
     let terms = finished.captured.history.last().map(|r| r.terms);
     let loss = terms
-        .map(|t| TD_WEIGHT * t.td + L1_WEIGHT * t.l1)
+        .map(|t| {
+            let spectrum = finished.prepared.photo_term().spectrum_weight;
+            TD_WEIGHT * t.td + L1_WEIGHT * t.l1 + spectrum * t.spectrum
+        })
         .filter(|l| l.is_finite());
     let mut metadata = run_metadata(&finished, blob.len(), claimed.attempt);
     let used: Vec<_> = image_refs

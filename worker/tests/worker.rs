@@ -437,6 +437,10 @@ async fn resumes_bit_identical(
         b.metadata["tap_balance"],
         swatch_optim::loss::CAPTURE_TAP_BALANCE
     );
+    assert_eq!(
+        b.metadata["spectrum_weight"],
+        swatch_optim::loss::CAPTURE_SPECTRUM_WEIGHT
+    );
     let levels = b.metadata["schedule"]["levels"].as_array().unwrap().len();
     assert_eq!(levels, if job.resolution == 128 { 2 } else { 1 });
     assert_eq!(a.metadata["resumed_from"], serde_json::Value::Null);

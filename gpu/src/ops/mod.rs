@@ -26,6 +26,7 @@ pub mod relu;
 pub mod render;
 pub mod resize;
 pub mod separable;
+pub mod spectrum;
 
 use crate::GpuArray;
 use crate::error::GpuError;

@@ -170,7 +170,7 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
             &vgg,
             state.clone(),
             options,
-            swatch_optim::loss::TAP_BALANCE,
+            swatch_optim::loss::PhotoTerm::PAPER,
             &[],
         )?;
         let mut h = Vec::new();
@@ -191,11 +191,13 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
     Ok(())
 }
 
-/// An edit's guided fine-tune (albedo and roughness guides) on both engines: the same losses,
-/// guide terms included, and the same parameters after ten steps.
+/// An edit's guided fine-tune (albedo and roughness guides, the captures' photo term with its
+/// tap balance and spectrum part) on both engines: the same losses, guide terms included,
+/// and the same parameters after ten steps.
 pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
     use swatch_core::guide::{Guide, GuideMap, map_image};
     use swatch_optim::engine::Problem;
+    use swatch_optim::loss::PhotoTerm;
     let arch = Architecture::default();
     let r = 32;
     let vgg = Arc::new(Vgg::<f32>::random(VggArch::Vgg16, 5, [4, 8, 8, 8, 8]));
@@ -221,8 +223,9 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         vgg: vgg.clone(),
         state: state.clone(),
         guides,
-        tap_balance: swatch_optim::loss::TAP_BALANCE,
+        photo_term: PhotoTerm::CAPTURE,
     };
+    const { assert!(PhotoTerm::CAPTURE.spectrum_weight > 0.0 && PhotoTerm::CAPTURE.tap_balance > 0.0) };
     let mut cpu = CpuEngine::for_problem(problem(guides.clone())).expect("cpu engine");
     let mut plain = CpuEngine::for_problem(problem(Vec::new())).expect("cpu engine");
     let mut gpu = GpuEngine::with_options(
@@ -233,7 +236,7 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         &vgg,
         state.clone(),
         Default::default(),
-        swatch_optim::loss::TAP_BALANCE,
+        PhotoTerm::CAPTURE,
         &guides,
     )?;
     let (mut hc, mut hg, mut hp) = (Vec::new(), Vec::new(), Vec::new());

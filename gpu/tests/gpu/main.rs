@@ -182,6 +182,7 @@ gpu_tests!(vgg_cases:
     narrow_vgg_split_into_channel_parts_matches_the_cpu,
     real_width_first_block_matches_the_cpu,
     gpu_loss_matches_the_cpu_gram_loss,
+    gpu_loss_with_the_spectrum_term_matches_the_cpu,
     gpu_loss_is_bitwise_deterministic_and_scores_the_target_zero,
     gpu_loss_rejects_images_it_cannot_score,
 );

@@ -623,12 +623,96 @@ pub fn gpu_loss_is_bitwise_deterministic_and_scores_the_target_zero(
             .all(|(x, y)| x.to_bits() == y.to_bits())
     );
     let values = ctx.read(loss.values().expect("evaluated"))?;
-    assert_eq!(values, [a.total, a.td, a.l1]);
+    assert_eq!(values, [a.total, a.td, a.l1, 0.0]);
     // A pure Gram loss drops the L1 term.
     let mut pure = loss.with_weights(ctx, 1.0, 0.0)?;
     let p = pure.evaluate(ctx, &img)?;
     assert_eq!((p.total, p.td), (a.td, a.td));
     Ok(())
+}
+
+pub fn gpu_loss_with_the_spectrum_term_matches_the_cpu(ctx: &GpuContext) -> Result<(), GpuError> {
+    let vgg = Vgg::<f32>::random(VggArch::Vgg16, 270, [4, 8, 8, 8, 8]);
+    // Non-square, so rows and columns are told apart; a weight that makes the term's
+    // gradient as large as the Gram's.
+    for (h, w, weight) in [(32, 32, 0.5), (32, 48, 2.0)] {
+        let target = image(h, w, 271);
+        let img = smoothed(&image(h, w, 272));
+        let mut cpu = GramLoss::new(vgg.cast::<f64>(), &target.cast())
+            .unwrap_or_else(|e| panic!("CPU loss: {e}"))
+            .with_spectrum(&target.cast(), weight);
+        let want = cpu
+            .evaluate(&img.cast())
+            .unwrap_or_else(|e| panic!("CPU loss: {e}"));
+        let mut plain = GpuLoss::new(ctx, GpuVgg::new(ctx, &vgg, VggOptions::default())?, &target)?;
+        let without = plain.evaluate(ctx, &img)?;
+        let mut loss = GpuLoss::new(ctx, GpuVgg::new(ctx, &vgg, VggOptions::default())?, &target)?
+            .with_spectrum(ctx, &target, weight as f32)?;
+        let got = loss.evaluate(ctx, &img)?;
+        let what = format!("{h}×{w} loss with the spectrum term");
+        assert_close(
+            &format!("{what}: total"),
+            &[got.total],
+            &[want.total as f32],
+        );
+        assert_close(
+            &format!("{what}: gradient"),
+            &got.grad.data,
+            &f32s(&want.grad.data),
+        );
+        // The term is there: it moves the total and the gradient.
+        assert!(
+            got.total > without.total * 1.3,
+            "{} vs {}",
+            got.total,
+            without.total
+        );
+        let moved = got
+            .grad
+            .data
+            .iter()
+            .zip(&without.grad.data)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        let scale = without.grad.data.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+        assert!(moved > 0.2 * scale, "{moved} vs {scale}");
+        let values = ctx.read(loss.values().expect("evaluated"))?;
+        let s = values[3] as f64;
+        assert!(
+            (s * weight - (want.total - cpu_without(&vgg, &target, &img))).abs()
+                < 1e-4 * want.total
+        );
+        // An image of another size is refused, not scored against the wrong bands.
+        assert!(matches!(
+            loss.evaluate(ctx, &image(h, 2 * w, 3)),
+            Err(GpuError::Shape(_))
+        ));
+    }
+    Ok(())
+}
+
+/// A 2×2 circular box filter of `t`: its fine frequencies damped, so spectra differ.
+fn smoothed(t: &Tensor<f32>) -> Tensor<f32> {
+    let mut out = t.clone();
+    for c in 0..t.c {
+        for y in 0..t.h {
+            for x in 0..t.w {
+                let (y1, x1) = ((y + 1) % t.h, (x + 1) % t.w);
+                out.data[(c * t.h + y) * t.w + x] =
+                    0.25 * (t.at(c, y, x) + t.at(c, y1, x) + t.at(c, y, x1) + t.at(c, y1, x1));
+            }
+        }
+    }
+    out
+}
+
+/// The CPU loss's total without the spectrum term.
+fn cpu_without(vgg: &Vgg<f32>, target: &Tensor<f32>, img: &Tensor<f32>) -> f64 {
+    let mut cpu = GramLoss::new(vgg.cast::<f64>(), &target.cast())
+        .unwrap_or_else(|e| panic!("CPU loss: {e}"));
+    cpu.value_only(&img.cast())
+        .unwrap_or_else(|e| panic!("CPU loss: {e}"))
+        .0
 }
 
 pub fn gpu_loss_rejects_images_it_cannot_score(ctx: &GpuContext) -> Result<(), GpuError> {

@@ -353,7 +353,7 @@ impl Prepared {
             vgg,
             state,
             guides: self.guides.clone(),
-            tap_balance: self.tap_balance(),
+            photo_term: self.photo_term(),
         }
     }
 
@@ -380,14 +380,14 @@ impl Prepared {
             } else {
                 Vec::new()
             },
-            tap_balance: self.tap_balance(),
+            photo_term: self.photo_term(),
         }
     }
 
-    /// The photo term's tap balance, every level and every problem alike (see
-    /// [`crate::loss::CAPTURE_TAP_BALANCE`]).
-    pub fn tap_balance(&self) -> f64 {
-        crate::loss::CAPTURE_TAP_BALANCE
+    /// How the photo term weighs its parts, every level and every problem alike (see
+    /// [`crate::loss::PhotoTerm::CAPTURE`]).
+    pub fn photo_term(&self) -> crate::loss::PhotoTerm {
+        crate::loss::PhotoTerm::CAPTURE
     }
 
     /// The engine's problem, starting from `state`.
@@ -399,7 +399,7 @@ impl Prepared {
             vgg,
             state,
             guides: self.guides.clone(),
-            tap_balance: self.tap_balance(),
+            photo_term: self.photo_term(),
         }
     }
 

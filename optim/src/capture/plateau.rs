@@ -131,6 +131,7 @@ mod tests {
                 total,
                 td: total,
                 l1: 0.0,
+                spectrum: 0.0,
             },
         }
     }

@@ -17,6 +17,7 @@ impl Engine for Counter {
             total: 0.0,
             td: 0.0,
             l1: 0.0,
+            spectrum: 0.0,
         };
         for _ in 0..n {
             self.0.adam.step += 1;
@@ -25,6 +26,7 @@ impl Engine for Counter {
                 total: v,
                 td: v,
                 l1: 0.0,
+                spectrum: 0.0,
             };
             history.push(LossRecord {
                 iteration: self.0.adam.step,
@@ -73,6 +75,7 @@ impl Engine for Bowl {
                     total,
                     td: total,
                     l1: 0.0,
+                    spectrum: 0.0,
                 },
             });
         }
@@ -80,6 +83,7 @@ impl Engine for Bowl {
             total,
             td: total,
             l1: 0.0,
+            spectrum: 0.0,
         })
     }
     fn iteration(&self) -> u64 {

@@ -38,11 +38,8 @@ impl CpuEngine {
     /// The engine for `problem`: its loss prepared against the photo, and one guide term per
     /// guide map.
     pub fn for_problem(problem: Problem) -> Result<Self, EngineError> {
-        let loss = GramLoss::with_balance(
-            Arc::clone(&problem.vgg),
-            &problem.photo,
-            problem.tap_balance,
-        )?;
+        let loss =
+            GramLoss::for_photo(Arc::clone(&problem.vgg), &problem.photo, problem.photo_term)?;
         let guides = problem
             .guides
             .iter()
@@ -64,6 +61,7 @@ impl Engine for CpuEngine {
             total: f64::NAN,
             td: f64::NAN,
             l1: f64::NAN,
+            spectrum: f64::NAN,
         };
         for _ in 0..n {
             let (terms, grad) = pipeline::loss_and_grad_guided(
@@ -129,7 +127,7 @@ mod tests {
             vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
             state: initial_state(&arch, 0),
             guides: Vec::new(),
-            tap_balance: crate::loss::TAP_BALANCE,
+            photo_term: crate::loss::PhotoTerm::PAPER,
         };
         let mut engine = CpuMaker.make(problem).unwrap();
         let good = engine.state().unwrap();

@@ -84,8 +84,8 @@ pub struct Problem {
     /// Guide maps of an edit, each adding `λe · (TD + 0.1·L1₃₂)(map, guide)` to the loss
     /// (none for a capture).
     pub guides: Vec<Guide>,
-    /// The photo term's tap balance (see [`crate::loss::CAPTURE_TAP_BALANCE`]).
-    pub tap_balance: f64,
+    /// How the photo term weighs its parts (see [`crate::loss::PhotoTerm`]).
+    pub photo_term: crate::loss::PhotoTerm,
 }
 
 /// Makes the engine for a problem (the CPU one, or whichever a device choice picks).

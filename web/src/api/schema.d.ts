@@ -565,6 +565,8 @@ export interface components {
                 schedule?: components["schemas"]["Schedule"];
                 /** @description How far the photo term's VGG taps were weighted from the paper's texture distance (0) towards every tap counting alike (1); absent for imports and older captures, which used 0. */
                 tap_balance?: number;
+                /** @description Weight of the photo term's spectrum part (the render's radial log power spectrum against the photo's, for grain and highlight speckle); 0 or absent (imports, older captures) when it was off. */
+                spectrum_weight?: number;
                 /** @description Why the optimisation ended; null when it was stopped from outside. */
                 stop?: null | {
                     /** @enum {string} */
