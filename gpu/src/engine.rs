@@ -130,8 +130,9 @@ impl GpuEngine {
         let prior = GpuPrior::new(&ctx, &arch, r, r)?;
         let renderer = GpuRenderer::new(&ctx, r)?;
         let gpu_vgg = GpuVgg::new(&ctx, vgg, options)?.with_tap_balance(photo_term.tap_balance);
-        let loss = GpuLoss::new(&ctx, gpu_vgg, target)?.with_spectrum(
+        let loss = GpuLoss::with_target_spectrum(
             &ctx,
+            gpu_vgg,
             target,
             photo_term.spectrum_weight as f32,
         )?;

@@ -492,6 +492,16 @@ impl GpuLoss {
     /// Prepares the loss against `target` (3 × h × w in [0, 1]): runs it through the network
     /// once and keeps its Grams and 32×32 thumbnail on the device.
     pub fn new(ctx: &GpuContext, vgg: GpuVgg, target: &Tensor<f32>) -> Result<Self, GpuError> {
+        Self::with_target_spectrum(ctx, vgg, target, 0.0)
+    }
+
+    /// [`GpuLoss::new`] plus `weight · S` against the target (0: off), its plans built once.
+    pub fn with_target_spectrum(
+        ctx: &GpuContext,
+        vgg: GpuVgg,
+        target: &Tensor<f32>,
+        weight: f32,
+    ) -> Result<Self, GpuError> {
         check_tensor(target)?;
         let pass = vgg.pass(ctx, target.h, target.w)?;
         ctx.write(pass.image(), &target.data)?;
@@ -516,7 +526,11 @@ impl GpuLoss {
             target_thumb,
             td_weight: TD_WEIGHT as f32,
             l1_weight: L1_WEIGHT as f32,
-            spectrum: None,
+            spectrum: if weight != 0.0 {
+                Some(GpuSpectrum::new(ctx, target, weight)?)
+            } else {
+                None
+            },
             state: None,
         };
         me.state = Some(me.loss_pass(ctx, pass)?);
