@@ -1,21 +1,25 @@
 //! Detail above the optimised resolution (issue 12, item 6): for each captured material, the
 //! share of variance above the R0 grid's Nyquist frequency in its albedo (luminance) and
-//! height rendered at k·R0, beside the same share for a bicubic enlargement of its R0 maps,
-//! for the same maps without the noises' continuation, for a candidate (the R0 maps enlarged
-//! plus the continued maps' band above R0's Nyquist), and for the photo's luminance at k·R0.
+//! height rendered at k·R0 (the product's `maps_at`), beside the same share for the synthesis
+//! before its extension on the R0 maps (synthesis version 2), for the maps without the noises'
+//! continuation (the bilinear kernel rule, version 1), for a bicubic enlargement of its R0
+//! maps, and for the photo's luminance at k·R0; and each one's ratio to the photo's share,
+//! with the share of the flash re-render of the maps at k·R0 beside the photo's.
 //!
 //! `SWATCH_BENCH_DETAIL=DIR cargo bench -p swatch-core --bench detail`, DIR holding
 //! `swatch-CLASS-NAME/material.swatch` folders as `../shared/reference/compare.sh` leaves them;
 //! the photos are read from `SWATCH_PHOTOS` (default `../shared/photos`) as `CLASS/NAME.jpg` or
 //! `.png`. `SWATCH_BENCH_DETAIL_FACTOR` sets k (default 2); `SWATCH_BENCH_DETAIL_OUT=DIR` also
-//! writes each albedo and height at 4·R0 there (continued, plain and bicubic) to look at.
+//! writes each albedo and height at 4·R0 there (product, version 2, plain and bicubic) to look
+//! at.
 
 use std::path::{Path, PathBuf};
 
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
-use swatch_core::maps::{KernelRule, downsample, maps_at, synthesize_with};
+use swatch_core::maps::{KernelRule, inputs_at, maps_at, synthesize, synthesize_with};
 use swatch_core::patterns::{ImageInputs, generate_inputs};
+use swatch_core::render::render;
 use swatch_core::{Material, Tensor, blob};
 
 /// Albedo luminance and height planes of a 5-channel map stack.
@@ -28,6 +32,13 @@ fn planes(maps: &Tensor<f32>) -> [Vec<f64>; 2] {
 fn plain_maps(m: &Material, size: usize) -> Option<Tensor<f32>> {
     let inputs = generate_inputs(&m.patterns, size, &ImageInputs::new()).ok()?;
     Some(synthesize_with(m, &inputs, KernelRule::Bilinear))
+}
+
+/// The maps at `size` as synthesis version 2 made them: continued inputs and the detail
+/// kernel rule, not extended on the R0 maps.
+fn continued_maps(m: &Material, size: usize) -> Option<Tensor<f32>> {
+    let inputs = inputs_at(m, size, &ImageInputs::new()).ok()?;
+    Some(synthesize(m, &inputs))
 }
 
 fn photo_for(photos: &Path, folder: &str) -> Option<PathBuf> {
@@ -58,6 +69,19 @@ fn write_png(dir: &Path, name: &str, plane: &[f64], side: usize, srgb: bool) {
         .collect();
     let img = image::GrayImage::from_raw(side as u32, side as u32, bytes);
     if let Some(img) = img {
+        let _ = img.save(dir.join(name));
+    }
+}
+
+/// A 3-channel image in [0, 1] (display-referred, as the renderer gives it) as an 8-bit PNG.
+fn write_rgb(dir: &Path, name: &str, t: &Tensor<f32>) {
+    let n = t.h * t.w;
+    let bytes: Vec<u8> = (0..n)
+        .flat_map(|i| {
+            (0..3).map(move |c| (t.data[c * n + i].clamp(0.0, 1.0) * 255.0).round() as u8)
+        })
+        .collect();
+    if let Some(img) = image::RgbImage::from_raw(t.w as u32, t.h as u32, bytes) {
         let _ = img.save(dir.join(name));
     }
 }
@@ -95,10 +119,13 @@ fn main() {
     );
     println!(
         "{:<26} {:>5} {:>17} {:>17} {:>17} {:>17} {:>7}",
-        "material", "R0", "continued", "plain", "bicubic", "R0 + detail", "photo"
+        "material", "R0", "product", "version 2", "plain", "bicubic", "photo"
     );
-    let mut ratios = (Vec::new(), Vec::new());
-    let mut blend_ratios = (Vec::new(), Vec::new());
+    // Per column (product, version 2, plain, bicubic): ratios to the bicubic share and to the
+    // photo's, albedo and height.
+    let mut to_bicubic = vec![(Vec::new(), Vec::new()); 4];
+    let mut to_photo = vec![(Vec::new(), Vec::new()); 4];
+    let mut render_to_photo = (Vec::new(), Vec::new());
     for folder in folders {
         let path = Path::new(&dir).join(&folder).join("material.swatch");
         let Some(material) = std::fs::read(&path)
@@ -111,8 +138,9 @@ fn main() {
         let r0 = material.r0 as usize;
         let size = k * r0;
         let images = ImageInputs::new();
-        let (Ok(cont), Some(plain), Ok(base)) = (
+        let (Ok(product), Some(v2), Some(plain), Ok(base)) = (
             maps_at(&material, size, &images),
+            continued_maps(&material, size),
             plain_maps(&material, size),
             maps_at(&material, r0, &images),
         ) else {
@@ -120,21 +148,14 @@ fn main() {
             continue;
         };
         let share = |p: &[f64]| share_above(p, size, r0);
-        let (c, b) = (planes(&cont), planes(&base));
+        let b = planes(&base);
         let up = b.each_ref().map(|p| bicubic(p, r0, size));
-        let [ca, ch] = c.each_ref().map(|p| share(p));
-        let [pa, ph] = planes(&plain).map(|p| share(&p));
-        let [ba, bh] = up.each_ref().map(|p| share(p));
-        // A candidate synthesis: the exact R0 maps enlarged, plus the continued maps' band
-        // above R0's Nyquist (their own enlargement taken off).
-        let m = planes(&downsample(&cont, r0));
-        let [xa, xh] = [0usize, 1].map(|i| {
-            let lo = bicubic(&m[i], r0, size);
-            let blend: Vec<f64> = (0..size * size)
-                .map(|j| up[i][j] + c[i][j] - lo[j])
-                .collect();
-            share(&blend)
-        });
+        let columns: [[f64; 2]; 4] = [
+            planes(&product).map(|p| share(&p)),
+            planes(&v2).map(|p| share(&p)),
+            planes(&plain).map(|p| share(&p)),
+            up.each_ref().map(|p| share(p)),
+        ];
         let photo = photo_for(&photos, &folder).and_then(|p| {
             load_photo_file(p, size as u32, &PhotoLimits::default())
                 .ok()
@@ -154,59 +175,80 @@ fn main() {
             100.0 * oh,
             photo_r0.map_or("-".into(), |p| format!("{:.2}%", 100.0 * p))
         );
-        let pct = |a: f64, b: f64| format!("{:>7.3}% |{:>6.3}%", 100.0 * a, 100.0 * b);
+        // What the photo's own share is comparable with: the flash re-render of the maps at
+        // k·R0 (the height's detail shows there through the normals).
+        let lit = |maps: &Tensor<f32>| {
+            let img = render(maps, material.height_scale, material.light_scale);
+            share(&luminance(&img, 0))
+        };
+        let (rp, rv) = (lit(&product), lit(&v2));
+        println!(
+            "  re-render at {k}·R0, luminance: product {:.3}%, version 2 {:.3}%",
+            100.0 * rp,
+            100.0 * rv
+        );
+        if let Some(p) = photo.filter(|p| *p > 0.0) {
+            render_to_photo.0.push(rp / p);
+            render_to_photo.1.push(rv / p);
+        }
+        let pct = |[a, b]: [f64; 2]| format!("{:>7.3}% |{:>6.3}%", 100.0 * a, 100.0 * b);
         println!(
             "{folder:<26} {r0:>5} {} {} {} {} {:>6}",
-            pct(ca, ch),
-            pct(pa, ph),
-            pct(ba, bh),
-            pct(xa, xh),
+            pct(columns[0]),
+            pct(columns[1]),
+            pct(columns[2]),
+            pct(columns[3]),
             photo.map_or("-".into(), |p| format!("{:.2}%", 100.0 * p))
         );
-        ratios.0.push(ca / ba.max(1e-12));
-        ratios.1.push(ch / bh.max(1e-12));
-        blend_ratios.0.push(xa / ba.max(1e-12));
-        blend_ratios.1.push(xh / bh.max(1e-12));
+        let bic = columns[3];
+        for (i, [a, h]) in columns.iter().enumerate() {
+            to_bicubic[i].0.push(a / bic[0].max(1e-12));
+            to_bicubic[i].1.push(h / bic[1].max(1e-12));
+            if let Some(p) = photo.filter(|p| *p > 0.0) {
+                to_photo[i].0.push(a / p);
+                to_photo[i].1.push(h / p);
+            }
+        }
         if let Some(out) = &look {
             let big = 4 * r0;
             let _ = std::fs::create_dir_all(out);
-            if let (Ok(c4), Some(p4)) =
-                (maps_at(&material, big, &images), plain_maps(&material, big))
-            {
-                let name = folder.trim_start_matches("swatch-");
-                let [a, h] = planes(&c4);
-                write_png(out, &format!("{name}-albedo-continued.png"), &a, big, true);
-                write_png(out, &format!("{name}-height-continued.png"), &h, big, false);
-                let [a, h] = planes(&p4);
-                write_png(out, &format!("{name}-albedo-plain.png"), &a, big, true);
-                write_png(out, &format!("{name}-height-plain.png"), &h, big, false);
-                let [a, h] = planes(&base);
-                write_png(
-                    out,
-                    &format!("{name}-albedo-bicubic.png"),
-                    &bicubic(&a, r0, big),
-                    big,
-                    true,
-                );
-                write_png(
-                    out,
-                    &format!("{name}-height-bicubic.png"),
-                    &bicubic(&h, r0, big),
-                    big,
-                    false,
-                );
+            let name = folder.trim_start_matches("swatch-");
+            let sets = [
+                ("product", maps_at(&material, big, &images).ok()),
+                ("v2", continued_maps(&material, big)),
+                ("plain", plain_maps(&material, big)),
+            ];
+            for (label, maps) in sets {
+                if let Some(maps) = maps {
+                    let img = render(&maps, material.height_scale, material.light_scale);
+                    write_rgb(out, &format!("{name}-render-{label}.png"), &img);
+                    let [a, h] = planes(&maps);
+                    write_png(out, &format!("{name}-albedo-{label}.png"), &a, big, true);
+                    write_png(out, &format!("{name}-height-{label}.png"), &h, big, false);
+                }
             }
+            let [a, h] = b.each_ref().map(|p| bicubic(p, r0, big));
+            write_png(out, &format!("{name}-albedo-bicubic.png"), &a, big, true);
+            write_png(out, &format!("{name}-height-bicubic.png"), &h, big, false);
         }
     }
     let gmean = |v: &[f64]| (v.iter().map(|x| x.ln()).sum::<f64>() / v.len().max(1) as f64).exp();
+    for (i, label) in ["product", "version 2", "plain", "bicubic"]
+        .iter()
+        .enumerate()
+    {
+        println!(
+            "geometric mean, {label:<9}: / bicubic albedo ×{:.2} height ×{:.2}; \
+             / photo albedo ×{:.3} height ×{:.3}",
+            gmean(&to_bicubic[i].0),
+            gmean(&to_bicubic[i].1),
+            gmean(&to_photo[i].0),
+            gmean(&to_photo[i].1)
+        );
+    }
     println!(
-        "geometric mean, continued / bicubic: albedo ×{:.2}, height ×{:.2}",
-        gmean(&ratios.0),
-        gmean(&ratios.1)
-    );
-    println!(
-        "geometric mean, R0 + detail / bicubic: albedo ×{:.2}, height ×{:.2}",
-        gmean(&blend_ratios.0),
-        gmean(&blend_ratios.1)
+        "geometric mean, re-render / photo: product ×{:.3}, version 2 ×{:.3}",
+        gmean(&render_to_photo.0),
+        gmean(&render_to_photo.1)
     );
 }

@@ -273,8 +273,8 @@ pub enum SynthError {
 }
 
 /// The material's 5 maps at `size` on the GPU, as `swatch_core::maps::maps_at` makes them on
-/// the CPU: inputs regenerated at `max(size, R0)`, kernels resampled above R0,
-/// area-downsampled below it.
+/// the CPU: inputs regenerated at `max(size, R0)`, kernels resampled and the result extended
+/// on the R0 maps above R0 (`swatch_core::maps::extend`, on the CPU), area-downsampled below it.
 pub fn maps_at(
     ctx: &GpuContext,
     material: &Material,
@@ -291,6 +291,10 @@ pub fn maps_at(
     let maps = synthesize(ctx, material, &inputs, options)?;
     Ok(if size < r0 {
         downsample(&maps, size)
+    } else if size > r0 {
+        let low = swatch_core::maps::inputs_at(material, r0, images)?;
+        let base = synthesize(ctx, material, &low, options)?;
+        swatch_core::maps::extend(&base, maps)
     } else {
         maps
     })

@@ -1,12 +1,14 @@
 //! Map synthesis: the material maps at any resolution from a fitted material.
 //!
 //! At the optimised resolution R0 this is the prior's forward pass. Above it, the inputs are
-//! regenerated at the new resolution and each depth-wise kernel is resampled (see [`kernel`]);
-//! below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with
+//! regenerated at the new resolution and each depth-wise kernel is resampled (see [`kernel`]),
+//! and the result is rebuilt on the R0 maps with its detail scaled to continue their spectrum
+//! (see [`extend`]); below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with
 //! a halo, so memory stays bounded at 8192² whatever the kernel size. [`MapRequest`] names one
 //! map at one size in one format, as the API and the render jobs ask for it.
 
 pub mod detail;
+mod extend;
 pub mod kernel;
 mod request;
 mod separable;
@@ -17,6 +19,7 @@ use std::ops::Range;
 use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
+pub use extend::{DETAIL_GAIN_MAX, extend};
 pub use kernel::{KernelRule, Resampled};
 pub use request::{
     DEFAULT_SIZE, DrawError, EncodedMap, MapRequest, MapRequestError, Target, content_type, draw,
@@ -27,7 +30,9 @@ pub use set::{MapFormat, MapKind, MapSet};
 /// Version of the synthesis rules (inputs and kernels above R0): part of every cached
 /// render's key, so a render made under older rules is not served for a new request.
 /// 2: the noises' detail continued and [`KernelRule::Detail`] above R0.
-pub const SYNTHESIS_VERSION: u32 = 2;
+/// 3: above R0, the R0 maps plus the synthesis's detail scaled to continue their spectrum
+/// ([`extend`]).
+pub const SYNTHESIS_VERSION: u32 = 3;
 
 /// Largest map side we synthesise.
 pub const MAX_SIZE: usize = crate::limits::MAX_MAP_SIZE as usize;
@@ -178,7 +183,7 @@ pub fn inputs_at(
 }
 
 /// The material's 5 maps at `size`: inputs regenerated at `max(size, R0)`, kernels resampled
-/// above R0, area-downsampled below it.
+/// and the result [`extend`]ed on the R0 maps above R0, area-downsampled below it.
 pub fn maps_at(
     material: &Material,
     size: usize,
@@ -193,6 +198,9 @@ pub fn maps_at(
     let maps = synthesize(material, &inputs);
     Ok(if size < r0 {
         downsample(&maps, size)
+    } else if size > r0 {
+        let base = synthesize(material, &inputs_at(material, r0, images)?);
+        extend(&base, maps)
     } else {
         maps
     })

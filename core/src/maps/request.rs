@@ -147,7 +147,7 @@ impl MapRequest {
         }
     }
 
-    /// The cache variant: `albedo-512-png-s2`, `normal-4096-png16-s2-dx`, `render-1024-png-s2`
+    /// The cache variant: `albedo-512-png-s3`, `normal-4096-png16-s3-dx`, `render-1024-png-s3`
     /// (`s2`: the synthesis rules' version, [`super::SYNTHESIS_VERSION`]). The normal
     /// convention is part of it only for normal maps, so other maps share one entry.
     pub fn variant(&self) -> String {
@@ -286,19 +286,19 @@ mod tests {
             (r.size, r.format, r.normal),
             (1024, MapFormat::Png, NormalConvention::OpenGl)
         );
-        assert_eq!(r.variant(), "albedo-1024-png-s2");
+        assert_eq!(r.variant(), "albedo-1024-png-s3");
         assert_eq!(r.content_type(), "image/png");
     }
 
     #[test]
     fn only_normal_maps_carry_the_convention_in_their_variant() {
         let n = parse("normal", Some("512"), Some("png16"), Some("dx")).unwrap();
-        assert_eq!(n.variant(), "normal-512-png16-s2-dx");
+        assert_eq!(n.variant(), "normal-512-png16-s3-dx");
         let h = parse("height", None, None, Some("dx")).unwrap();
-        assert_eq!(h.variant(), "height-1024-png-s2");
+        assert_eq!(h.variant(), "height-1024-png-s3");
         assert_eq!(
             parse("render", Some("64"), None, None).unwrap().variant(),
-            "render-64-png-s2"
+            "render-64-png-s3"
         );
     }
 

@@ -1,0 +1,385 @@
+//! Maps above the optimised resolution R0: the fitted maps themselves, plus detail past their
+//! Nyquist frequency that continues their own spectrum.
+//!
+//! Synthesis at `R > R0` (continued inputs, resampled kernels) blurs what the fit has: its
+//! band below R0's Nyquist is a softened copy of the R0 maps, and above it the fitted kernels
+//! pass little. So each map is rebuilt in the frequency domain: inside R0's square passband it
+//! is the R0 map exactly (ideal periodic interpolation, so it tiles and downsamples back to
+//! the fitted map); outside it, the synthesis's own coefficients (its phases: the inputs'
+//! structure carried through the network) are kept, and for the albedo and roughness lifted
+//! radius by radius so that their power reaches at least the R0 map's spectrum extrapolated as
+//! a power law fitted over its top two octaves (the height's are kept as they are, see
+//! [`HEIGHT`]).
+
+use std::sync::Arc;
+
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlanner};
+
+use crate::Tensor;
+
+/// Largest amplitude gain applied to the synthesis's detail: a map whose detail band is near
+/// silent gets a faint continuation, not amplified rounding noise. Fitted kernels pass a
+/// tenth or so of their inputs' detail (issue 12's measurements), hence room above 10. The
+/// smallest is 1: the synthesis's own detail is kept where it already exceeds the law.
+pub const DETAIL_GAIN_MAX: f64 = 16.0;
+
+/// The height's channel in the maps: its detail is kept as the synthesis made it, not lifted.
+/// Through the normals a height's fine detail is amplified by its frequency, and a lifted one
+/// turned a black leather's re-render at 4·R0 into sparkle (38% of its variance above R0's
+/// Nyquist at 2·R0, the photo's 6%; without the lift 4%).
+const HEIGHT: usize = 0;
+
+/// Steepest and flattest log-log slopes of power against radius the extrapolation accepts
+/// (white noise is 0; natural textures lie around −2 to −3).
+const SLOPE_RANGE: (f64, f64) = (-4.0, 0.0);
+
+/// `continued` (`c × R × R`, synthesised at `R ≥ R0`) rebuilt in place on the fitted maps
+/// `base` (`c × R0 × R0`): `base` inside R0's passband, the continued detail outside it (see
+/// the module's docs); values clamped to the maps' range [0, 1]. `continued` is returned as it
+/// is when it is not larger than `base` or the shapes do not fit.
+pub fn extend(base: &Tensor<f32>, mut continued: Tensor<f32>) -> Tensor<f32> {
+    let (r0, r) = (base.h, continued.h);
+    if r <= r0 || base.c != continued.c || base.w != r0 || continued.w != r || r0 < 8 {
+        return continued;
+    }
+    let small = Plan::new(r0);
+    let big = Plan::new(r);
+    for ch in 0..continued.c {
+        let lift = !(continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT);
+        let plane = extend_plane(base.plane(ch), continued.plane(ch), (&small, &big), lift);
+        continued.plane_mut(ch).copy_from_slice(&plane);
+    }
+    continued
+}
+
+/// Forward and inverse FFTs of one square size.
+struct Plan {
+    n: usize,
+    forward: Arc<dyn Fft<f32>>,
+    inverse: Arc<dyn Fft<f32>>,
+}
+
+impl Plan {
+    fn new(n: usize) -> Self {
+        let mut planner = FftPlanner::new();
+        Self {
+            n,
+            forward: planner.plan_fft_forward(n),
+            inverse: planner.plan_fft_inverse(n),
+        }
+    }
+
+    /// In-place unnormalised 2-D transform of an `n × n` grid.
+    fn run(&self, data: &mut [Complex<f32>], inverse: bool) {
+        let (fft, n) = (
+            if inverse {
+                &self.inverse
+            } else {
+                &self.forward
+            },
+            self.n,
+        );
+        fft.process(data);
+        let mut col = vec![Complex::new(0.0, 0.0); n];
+        for x in 0..n {
+            for (y, c) in col.iter_mut().enumerate() {
+                *c = data[y * n + x];
+            }
+            fft.process(&mut col);
+            for (y, c) in col.iter().enumerate() {
+                data[y * n + x] = *c;
+            }
+        }
+    }
+
+    /// The plane's spectrum.
+    fn spectrum(&self, plane: &[f32]) -> Vec<Complex<f32>> {
+        let mut data: Vec<Complex<f32>> = plane.iter().map(|&v| Complex::new(v, 0.0)).collect();
+        self.run(&mut data, false);
+        data
+    }
+}
+
+/// Signed frequency (cycles across the tile) of FFT index `i` on an `n` grid.
+fn frequency(i: usize, n: usize) -> f64 {
+    if i <= n / 2 {
+        i as f64
+    } else {
+        i as f64 - n as f64
+    }
+}
+
+/// Power per coefficient, `|F|² / n⁴`, averaged over integer radii (index `round(|k|)`): the
+/// same for a field sampled at any `n`. Only coefficients outside the square passband of half
+/// width `skip` count (0: all of them).
+fn radial_power(spectrum: &[Complex<f32>], n: usize, bins: usize, skip: f64) -> Vec<f64> {
+    let (mut sum, mut count) = (vec![0.0; bins], vec![0usize; bins]);
+    let scale = 1.0 / (n as f64).powi(4);
+    for (i, c) in spectrum.iter().enumerate() {
+        let (fx, fy) = (frequency(i % n, n), frequency(i / n, n));
+        if fx.abs() < skip && fy.abs() < skip {
+            continue;
+        }
+        let b = fx.hypot(fy).round() as usize;
+        if b < bins {
+            sum[b] += c.norm_sqr() as f64 * scale;
+            count[b] += 1;
+        }
+    }
+    sum.iter()
+        .zip(&count)
+        .map(|(s, &k)| if k > 0 { s / k as f64 } else { 0.0 })
+        .collect()
+}
+
+/// Least-squares line through `(ln r, ln P(r))` over `r` in `[r0 / 8, r0 / 2)`, the top two
+/// octaves, as `(intercept, slope)` with the slope clamped to [`SLOPE_RANGE`]; `None` when the
+/// map has no power there. (Over the middle octaves alone, `[r0 / 16, r0 / 4]`, the law is
+/// flatter than the fitted kernels' roll-off towards R0's Nyquist and overshoots: a rusty
+/// metal's albedo got 53% of its variance above R0's Nyquist at 2·R0 where its photo has 3%.)
+fn power_law(power: &[f64], r0: usize) -> Option<(f64, f64)> {
+    let points: Vec<(f64, f64)> = (r0 / 8..r0.div_ceil(2))
+        .filter(|&b| b >= 1 && power[b] > 0.0)
+        .map(|b| ((b as f64).ln(), power[b].ln()))
+        .collect();
+    if points.len() < 3 {
+        return None;
+    }
+    let n = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+    });
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let slope = slope.clamp(SLOPE_RANGE.0, SLOPE_RANGE.1);
+    Some((my - slope * mx, slope))
+}
+
+/// One plane: `base` (`r0²`) inside its passband, `continued`'s (`r²`) detail outside, lifted
+/// to the base's extrapolated spectrum when `lift`.
+fn extend_plane(
+    base: &[f32],
+    continued: &[f32],
+    (small, big): (&Plan, &Plan),
+    lift: bool,
+) -> Vec<f32> {
+    let (r0, r) = (small.n, big.n);
+    let low = small.spectrum(base);
+    let mut data = big.spectrum(continued);
+    let bins = (r as f64 * std::f64::consts::FRAC_1_SQRT_2).ceil() as usize + 2;
+    let limit = r0 as f64 / 2.0;
+    let have = radial_power(&data, r, bins, limit);
+    let fit = power_law(&radial_power(&low, r0, r0, 0.0), r0);
+    let gain: Vec<f32> = (0..bins)
+        .map(|b| match fit {
+            Some((a, s)) if lift && b > 0 && have[b] > 0.0 => {
+                let want = (a + s * (b as f64).ln()).exp();
+                (want / have[b]).sqrt().clamp(1.0, DETAIL_GAIN_MAX) as f32
+            }
+            _ => 1.0,
+        })
+        .collect();
+    let scale = ((r * r) as f64 / (r0 * r0) as f64) as f32;
+    for (i, c) in data.iter_mut().enumerate() {
+        let (fx, fy) = (frequency(i % r, r), frequency(i / r, r));
+        if fx.abs() < limit && fy.abs() < limit {
+            let at = |f: f64| (f.rem_euclid(r0 as f64)) as usize;
+            *c = low[at(fy) * r0 + at(fx)] * scale;
+        } else {
+            let b = (fx.hypot(fy).round() as usize).min(bins - 1);
+            *c *= gain[b];
+        }
+    }
+    big.run(&mut data, true);
+    let norm = 1.0 / (r * r) as f32;
+    data.iter().map(|c| (c.re * norm).clamp(0.0, 1.0)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::maps::detail::share_above;
+
+    /// A tileable plane of `r²` with power ∝ radius^slope at integer frequencies up to
+    /// `top`, seeded phases, around 0.5 with a spread of about 0.1.
+    fn power_law_plane(r: usize, slope: f64, top: usize, seed: u64) -> Vec<f32> {
+        let plan = Plan::new(r);
+        let mut data = vec![Complex::new(0.0f32, 0.0); r * r];
+        let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for y in 0..r {
+            for x in 0..r {
+                let (fx, fy) = (frequency(x, r), frequency(y, r));
+                let k = fx.hypot(fy);
+                if k < 1.0 || fx.abs() > top as f64 || fy.abs() > top as f64 {
+                    continue;
+                }
+                let phase = std::f64::consts::TAU * next();
+                let amp = k.powf(slope / 2.0);
+                data[y * r + x] = Complex::from_polar(amp as f32, phase as f32);
+            }
+        }
+        plan.run(&mut data, true);
+        // Real part of a random-phase spectrum: a real field with the same radial law.
+        let re: Vec<f64> = data.iter().map(|c| c.re as f64).collect();
+        let mean = re.iter().sum::<f64>() / re.len() as f64;
+        let sd = (re.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / re.len() as f64).sqrt();
+        re.iter()
+            .map(|v| (0.5 + 0.1 * (v - mean) / sd) as f32)
+            .collect()
+    }
+
+    /// An `r × r` plane seen on an `n × n` grid: its spectrum cut to the smaller passband.
+    fn truncate(plane: &[f32], r: usize, n: usize) -> Vec<f32> {
+        let spec = Plan::new(r).spectrum(plane);
+        let mut data = vec![Complex::new(0.0f32, 0.0); n * n];
+        for (i, c) in data.iter_mut().enumerate() {
+            let (fx, fy) = (frequency(i % n, n), frequency(i / n, n));
+            if fx.abs() < n as f64 / 2.0 && fy.abs() < n as f64 / 2.0 {
+                let at = |f: f64| f.rem_euclid(r as f64) as usize;
+                *c = spec[at(fy) * r + at(fx)];
+            }
+        }
+        Plan::new(n).run(&mut data, true);
+        let norm = 1.0 / (r * r) as f32;
+        data.iter().map(|c| c.re * norm).collect()
+    }
+
+    /// The plane with its coefficients outside an `n` grid's square passband times `factor`.
+    fn scale_above(plane: &[f32], r: usize, n: usize, factor: f32) -> Vec<f32> {
+        let plan = Plan::new(r);
+        let mut spec = plan.spectrum(plane);
+        for (i, c) in spec.iter_mut().enumerate() {
+            let (fx, fy) = (frequency(i % r, r), frequency(i / r, r));
+            if fx.abs() >= n as f64 / 2.0 || fy.abs() >= n as f64 / 2.0 {
+                *c *= factor;
+            }
+        }
+        plan.run(&mut spec, true);
+        let norm = 1.0 / (r * r) as f32;
+        spec.iter().map(|c| c.re * norm).collect()
+    }
+
+    fn as_f64(p: &[f32]) -> Vec<f64> {
+        p.iter().map(|&v| v as f64).collect()
+    }
+
+    #[test]
+    fn inside_the_fitted_passband_the_map_is_the_fitted_map() {
+        let (r0, r) = (32, 64);
+        let base = power_law_plane(r0, -2.5, r0 / 2, 1);
+        let continued = power_law_plane(r, -2.5, r / 2, 2);
+        let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
+        let out = extend(&t(&base, r0), t(&continued, r));
+        // Truncating the output's spectrum back to R0's passband gives the base again.
+        let big = Plan::new(r);
+        let small = Plan::new(r0);
+        let spec = big.spectrum(&out.data);
+        let want = small.spectrum(&base);
+        let lift = (r * r / (r0 * r0)) as f32;
+        let mut worst = 0.0f32;
+        for y in 0..r0 {
+            for x in 0..r0 {
+                let (fx, fy) = (frequency(x, r0), frequency(y, r0));
+                if fx.abs() >= r0 as f64 / 2.0 || fy.abs() >= r0 as f64 / 2.0 {
+                    continue;
+                }
+                let at = |f: f64| f.rem_euclid(r as f64) as usize;
+                let got = spec[at(fy) * r + at(fx)] / lift;
+                worst = worst.max((got - want[y * r0 + x]).norm());
+            }
+        }
+        // Spectra sum r0² samples of ~0.5; the clamp to [0, 1] never bites at this spread.
+        assert!(worst < 1e-3, "passband differs by {worst}");
+        assert!(out.data.iter().all(|v| (0.0..=1.0).contains(v)));
+    }
+
+    #[test]
+    fn detail_continues_the_fitted_power_law_past_its_nyquist() {
+        let (r0, r) = (64, 128);
+        for slope in [-1.5, -3.0] {
+            // The truth: one field with detail at every scale, seen at R and at R0.
+            let truth = power_law_plane(r, slope, r / 2, 7);
+            let base = truncate(&truth, r, r0);
+            // A synthesis whose detail has the right phases but a tenth of the amplitude.
+            let detail_poor = scale_above(&truth, r, r0, 0.1);
+            const { assert!(1.0 / 0.1 < DETAIL_GAIN_MAX) };
+            let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
+            let out = extend(&t(&base, r0), t(&detail_poor, r));
+            let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
+            let (want, got, poor) = (share(&truth), share(&out.data), share(&detail_poor));
+            assert!(
+                got > 0.7 * want && got < 1.3 * want,
+                "slope {slope}: share {got} vs truth {want}"
+            );
+            // A tenth of the amplitude is a hundredth of the power.
+            assert!(got > 20.0 * poor, "slope {slope}: {got} vs {poor}");
+        }
+    }
+
+    #[test]
+    fn the_height_keeps_the_synthesis_detail_and_the_albedo_is_lifted() {
+        let (r0, r) = (32, 64);
+        let o = crate::Architecture::OUTPUTS;
+        let truth = power_law_plane(r, -2.0, r / 2, 9);
+        let poor = scale_above(&truth, r, r0, 0.2);
+        let base_plane = truncate(&truth, r, r0);
+        let stack = |p: &[f32], n: usize| {
+            Tensor::from_vec(o, n, n, (0..o).flat_map(|_| p.iter().copied()).collect())
+        };
+        let out = extend(&stack(&base_plane, r0), stack(&poor, r));
+        let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
+        let (height, albedo) = (share(out.plane(HEIGHT)), share(out.plane(1)));
+        // The height's detail is the synthesis's: the same share as `poor` (its passband is
+        // `truth`'s exactly, as `poor`'s is).
+        assert!(
+            (height - share(&poor)).abs() < 1e-3 * share(&poor) + 1e-9,
+            "{height}"
+        );
+        assert!(albedo > 10.0 * height, "albedo {albedo} height {height}");
+    }
+
+    #[test]
+    fn the_extended_map_tiles() {
+        let (r0, r) = (32, 128);
+        let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
+        let out = extend(
+            &t(&power_law_plane(r0, -2.0, r0 / 2, 3), r0),
+            t(&power_law_plane(r, -2.0, r / 2, 4), r),
+        );
+        let p = &out.data;
+        let step = |a: usize, b: usize| (p[a] - p[b]).abs() as f64;
+        let (mut inner, mut seam) = (0.0, 0.0);
+        for y in 0..r {
+            for x in 0..r - 1 {
+                inner += step(y * r + x, y * r + x + 1);
+            }
+            seam += step(y * r + r - 1, y * r);
+        }
+        let ratio = (seam / r as f64) / (inner / (r * (r - 1)) as f64);
+        assert!(ratio < 1.3, "seam ratio {ratio}");
+    }
+
+    #[test]
+    fn a_silent_detail_band_stays_near_silent_and_shapes_that_do_not_fit_pass_through() {
+        let (r0, r) = (32, 64);
+        let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
+        let base = t(&power_law_plane(r0, -2.0, r0 / 2, 5), r0);
+        // No power above R0's Nyquist: the gain's bound keeps it that way.
+        let smooth = t(&power_law_plane(r, -2.0, r0 / 2 - 1, 6), r);
+        let out = extend(&base, smooth);
+        assert!(share_above(&as_f64(&out.data), r, r0) < 1e-6);
+        // Not larger, or not the same channels: returned as it is.
+        assert_eq!(extend(&base, base.clone()).data, base.data);
+        let three = Tensor::zeros(3, r, r);
+        assert_eq!(extend(&base, three.clone()).data, three.data);
+    }
+}
