@@ -1,5 +1,5 @@
-//! Map synthesis on the CPU: seconds to regenerate the patterns and run the resampled prior
-//! at each size, for materials optimised at 64² and 256² (kernels resampled by up to 128×);
+//! Map synthesis on the CPU: seconds to regenerate the patterns, run the resampled prior and
+//! extend the result on the R0 maps at each size, for materials optimised at 64² and 256² (kernels resampled by up to 128×);
 //! then every pattern kind at 1024² on one thread, at its defaults and at its costliest
 //! parameters.
 //!
@@ -7,7 +7,7 @@
 
 use std::time::Instant;
 
-use swatch_core::maps::synthesize;
+use swatch_core::maps::{extend, synthesize};
 use swatch_core::patterns::{
     ImageInputs, MaterialClass, PatternKind, PatternSpec, class_defaults, generate, generate_inputs,
 };
@@ -43,15 +43,22 @@ fn main() {
             let t1 = Instant::now();
             let maps = synthesize(&material, &inputs);
             let t2 = Instant::now();
+            // Above R0 the product rebuilds the maps on the R0 ones (`maps::extend`).
+            let base = generate_inputs(&material.patterns, r0 as usize, &ImageInputs::new())
+                .map(|low| synthesize(&material, &low));
+            let extended = base.map(|b| extend(&b, maps.clone()));
+            let t3 = Instant::now();
             let side = swatch_core::maps::kernel::resampled_radius(2, size as f64 / r0 as f64);
             println!(
                 "r0 {r0:>3} -> {size:>4}x{size:<4} ({:>3}-tap kernels): prior {:.2} s, patterns {:.2} s, \
-                 total {:.2} s (mean {:.4})",
+                 extension {:.2} s, total {:.2} s (mean {:.4})",
                 2 * side + 1,
                 (t2 - t1).as_secs_f64(),
                 (t1 - t0).as_secs_f64(),
-                (t2 - t0).as_secs_f64(),
-                maps.data.iter().map(|&v| v as f64).sum::<f64>() / maps.data.len() as f64
+                (t3 - t2).as_secs_f64(),
+                (t3 - t0).as_secs_f64(),
+                extended.map_or(f64::NAN, |m| m.data.iter().map(|&v| v as f64).sum::<f64>()
+                    / m.data.len() as f64)
             );
         }
     }

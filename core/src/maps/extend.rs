@@ -13,6 +13,7 @@
 
 use std::sync::Arc;
 
+use rayon::prelude::*;
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
@@ -70,7 +71,8 @@ impl Plan {
         }
     }
 
-    /// In-place unnormalised 2-D transform of an `n × n` grid.
+    /// In-place unnormalised 2-D transform of an `n × n` grid: rows, then (transposed) columns,
+    /// each row on its own thread (the same result for any thread count).
     fn run(&self, data: &mut [Complex<f32>], inverse: bool) {
         let (fft, n) = (
             if inverse {
@@ -80,17 +82,19 @@ impl Plan {
             },
             self.n,
         );
-        fft.process(data);
-        let mut col = vec![Complex::new(0.0, 0.0); n];
-        for x in 0..n {
-            for (y, c) in col.iter_mut().enumerate() {
-                *c = data[y * n + x];
-            }
-            fft.process(&mut col);
-            for (y, c) in col.iter().enumerate() {
-                data[y * n + x] = *c;
-            }
-        }
+        let rows = |d: &mut [Complex<f32>]| d.par_chunks_mut(n).for_each(|row| fft.process(row));
+        let transpose = |from: &[Complex<f32>], to: &mut [Complex<f32>]| {
+            to.par_chunks_mut(n).enumerate().for_each(|(x, row)| {
+                for (y, c) in row.iter_mut().enumerate() {
+                    *c = from[y * n + x];
+                }
+            })
+        };
+        rows(data);
+        let mut scratch = vec![Complex::new(0.0, 0.0); n * n];
+        transpose(data, &mut scratch);
+        rows(&mut scratch);
+        transpose(&scratch, data);
     }
 
     /// The plane's spectrum.

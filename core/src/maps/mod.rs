@@ -194,8 +194,7 @@ pub fn maps_at(
     }
     let r0 = material.r0 as usize;
     let work = size.max(r0);
-    let inputs = inputs_at(material, work, images)?;
-    let maps = synthesize(material, &inputs);
+    let maps = synthesize(material, &inputs_at(material, work, images)?);
     Ok(if size < r0 {
         downsample(&maps, size)
     } else if size > r0 {
