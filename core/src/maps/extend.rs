@@ -18,6 +18,7 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
 use crate::Tensor;
+use crate::patterns::signed_frequency as frequency;
 
 /// Largest amplitude gain applied to the synthesis's detail: a map whose detail band is near
 /// silent gets a faint continuation, not amplified rounding noise. Fitted kernels pass a
@@ -102,15 +103,6 @@ impl Plan {
         let mut data: Vec<Complex<f32>> = plane.iter().map(|&v| Complex::new(v, 0.0)).collect();
         self.run(&mut data, false);
         data
-    }
-}
-
-/// Signed frequency (cycles across the tile) of FFT index `i` on an `n` grid.
-fn frequency(i: usize, n: usize) -> f64 {
-    if i <= n / 2 {
-        i as f64
-    } else {
-        i as f64 - n as f64
     }
 }
 
