@@ -430,12 +430,11 @@ impl<T: Real> GramLoss<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cpu::testutil::{check_directional, rand_vec};
+    use crate::cpu::testutil::{check_directional, rand_image};
     use crate::vgg::VggArch;
 
     fn image(h: usize, w: usize, seed: u64) -> Tensor<f64> {
-        let v: Vec<f64> = rand_vec(3 * h * w, seed, 0.5);
-        Tensor::from_vec(3, h, w, v.iter().map(|x| 0.5 + x).collect())
+        rand_image(h, w, seed, 0.5)
     }
 
     #[test]

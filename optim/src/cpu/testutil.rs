@@ -16,6 +16,13 @@ pub fn rand_tensor<T: Real>(c: usize, h: usize, w: usize, seed: u64) -> Tensor<T
     Tensor::from_vec(c, h, w, rand_vec(c * h * w, seed, 1.0))
 }
 
+/// An RGB image of values uniform in `[0.5 − spread, 0.5 + spread]` (photos and renders of
+/// the loss tests).
+pub fn rand_image(h: usize, w: usize, seed: u64, spread: f64) -> Tensor<f64> {
+    let v: Vec<f64> = rand_vec(3 * h * w, seed, spread);
+    Tensor::from_vec(3, h, w, v.iter().map(|x| 0.5 + x).collect())
+}
+
 /// `Σ a·b`.
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
