@@ -1417,7 +1417,8 @@ mod tests {
         let mut climb = Climb::default();
         let whole = run(&mut p, vgg(), &CpuMaker, None, 4, &mut climb).unwrap();
         assert!(whole.complete);
-        // A quarter of the 40 iterations at each level.
+        // A quarter of the 40 iterations at 64², at 128² a fifth raised to the ten a level has at
+        // least.
         assert_eq!(whole.state.iteration(), 20);
         assert_eq!(whole.stop, Some(StopReason::Budget { iteration: 20 }));
         assert_eq!(climb.levels, [(0, 64)]);

@@ -39,10 +39,13 @@ pub struct Schedule {
     pub stop: Option<PlateauRule>,
 }
 
-/// Share of a pyramid's iterations run at each level, the last one's a ceiling: at R0/4,
-/// R0/2 and R0, a quarter each of 2000 costs 31% of the paper's 2000 at R0 (an iteration
-/// costs about the pixels it has), the aim being its quality in at most a third of its time.
+/// Share of a pyramid's iterations run at each level below R0: at R0/4 and R0/2 an iteration
+/// costs about a sixteenth and a quarter of one at R0 (it costs about the pixels it has).
 const LEVEL_SHARE: f64 = 0.25;
+/// Share run at R0 at most. The paper's 2000 at 256² took 598 s on the CPU engine, a quarter
+/// of them at each of 64², 128² and 256² took 207 s (×0.35, 150 s of it at R0): a fifth at R0
+/// keeps the pyramid under a third of the paper's time.
+const LAST_LEVEL_SHARE: f64 = 0.2;
 /// Fewer iterations per level than this, and a pyramid is one level.
 const MIN_LEVEL_ITERATIONS: u64 = 10;
 /// A pyramid's levels below R0, at most.
@@ -94,7 +97,8 @@ impl Schedule {
                     levels.clear();
                     iterations
                 } else {
-                    each
+                    ((iterations as f64 * LAST_LEVEL_SHARE).round() as u64)
+                        .max(MIN_LEVEL_ITERATIONS)
                 };
                 levels.push(Level {
                     resolution,
@@ -171,8 +175,8 @@ mod tests {
         let res: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
         assert_eq!(res, [64, 128, 256]);
         let its: Vec<u64> = s.levels.iter().map(|l| l.iterations).collect();
-        assert_eq!(its, [500, 500, 500]);
-        assert_eq!(s.total(), 1500);
+        assert_eq!(its, [500, 500, 400]);
+        assert_eq!(s.total(), 1400);
         assert_eq!(s.stop.unwrap().floor, PYRAMID_FLOOR);
         // 64 is the smallest resolution; 96 has no valid half.
         for (r0, want) in [
@@ -186,7 +190,8 @@ mod tests {
             let got: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
             assert_eq!(got, want, "R0 {r0}");
             let one = want.len() == 1;
-            assert_eq!(s.total(), if one { 1000 } else { 250 * want.len() as u64 });
+            let coarse = 250 * (want.len() as u64 - 1);
+            assert_eq!(s.total(), if one { 1000 } else { coarse + 200 });
         }
         // Too few iterations to share: one level.
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 30);
@@ -198,8 +203,8 @@ mod tests {
     #[test]
     fn levels_follow_from_the_step_and_a_race_comes_off_the_first() {
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
-        assert_eq!(s.ends(0), [500, 1000, 1500]);
-        assert_eq!(s.ends(100), [400, 900, 1400]);
+        assert_eq!(s.ends(0), [500, 1000, 1400]);
+        assert_eq!(s.ends(100), [400, 900, 1300]);
         assert_eq!(s.level_at(0, 0), 0);
         assert_eq!(s.level_at(499, 0), 0);
         assert_eq!(s.level_at(500, 0), 1);
