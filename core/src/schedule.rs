@@ -8,12 +8,13 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "snake_case")]
 pub enum ScheduleKind {
     /// The paper's: every iteration at R0, SPEC.md's learning rate, no early stop.
-    #[default]
     Paper,
     /// The paper's levels, stopping on a plateau of the smoothed loss.
     Plateau,
     /// Coarse to fine: a quarter of the iterations at R0/4 and at R0/2 (where they are valid
-    /// resolutions), then at most a quarter at R0, ending earlier on a plateau.
+    /// resolutions), then at most a fifth at R0, ending earlier on a plateau. The default:
+    /// the paper's quality in about a third of its time.
+    #[default]
     Pyramid,
 }
 
@@ -61,6 +62,6 @@ mod tests {
         assert_eq!(ScheduleKind::parse("fast"), None);
         assert!("fast".parse::<ScheduleKind>().is_err());
         assert_eq!("pyramid".parse(), Ok(ScheduleKind::Pyramid));
-        assert_eq!(ScheduleKind::default(), ScheduleKind::Paper);
+        assert_eq!(ScheduleKind::default(), ScheduleKind::Pyramid);
     }
 }

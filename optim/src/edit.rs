@@ -13,7 +13,9 @@ use swatch_core::limits::{self, LimitError};
 use swatch_core::patterns::{self, EditError as PatternEditError, ImageInputs, PatternEdit};
 use swatch_core::{Architecture, Material};
 
-use crate::capture::{self, CaptureError, CaptureSpec, PhotoSource, Prepared, Starts};
+use crate::capture::{
+    self, CaptureError, CaptureSpec, PhotoSource, Prepared, ScheduleKind, Starts,
+};
 
 /// What an edit asks for.
 #[derive(Clone, Debug, PartialEq)]
@@ -130,6 +132,9 @@ pub fn prepare(
             count: 1,
             ..Starts::default()
         },
+        // A fine-tune of a few dozen iterations at the parent's R0: nothing to climb to, and
+        // too short for a plateau.
+        schedule: ScheduleKind::Paper,
         // Unused with explicit patterns.
         ..CaptureSpec::new(patterns::MaterialClass::Stone)
     };

@@ -64,7 +64,8 @@ mod edits {
     use swatch_core::{Architecture, Material, Tensor, export};
     use swatch_optim::Vgg;
     use swatch_optim::capture::{
-        self, CaptureSpec, Captured, Control, PhotoSource, Prepared, Progress, Starts, Watch,
+        self, CaptureSpec, Captured, Control, PhotoSource, Prepared, Progress, ScheduleKind,
+        Starts, Watch,
     };
     use swatch_optim::edit::{self, EditSpec, GuideFile};
     use swatch_optim::engine::{CpuMaker, initial_state};
@@ -135,6 +136,8 @@ mod edits {
                 count: 1,
                 ..Starts::default()
             },
+            // Every one of the 500 iterations: the edits are judged against this loss.
+            schedule: ScheduleKind::Paper,
             ..CaptureSpec::new(MaterialClass::Stone)
         };
         let p = capture::prepare(PhotoSource::Bytes(photo), spec, &ImageInputs::new()).unwrap();

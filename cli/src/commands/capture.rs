@@ -40,11 +40,12 @@ pub struct Args {
     /// Seeds the prior's initialisation and the default noises.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Iteration schedule: `paper` runs every iteration at R0; `plateau` stops once the
-    /// smoothed loss has fallen by under 1% over 200 iterations (never before 400);
-    /// `pyramid` runs a quarter of the iterations at R0/4, a quarter at R0/2, then at most a
-    /// quarter at R0, stopping earlier on a plateau (never before 200 there).
-    #[arg(long, default_value = "paper", value_parser = ["paper", "plateau", "pyramid"])]
+    /// Iteration schedule: `pyramid` (the default) runs a quarter of the iterations at R0/4, a
+    /// quarter at R0/2, then at most a fifth at R0, stopping earlier on a plateau (never before
+    /// 200 there); `paper` runs every iteration at R0; `plateau` stops once the smoothed loss
+    /// has fallen by under 1% over 200 iterations (never before 400).
+    #[arg(long, default_value = capture::ScheduleKind::default().name(),
+          value_parser = ["paper", "plateau", "pyramid"])]
     schedule: String,
     /// VGG weights (safetensors); imported on first use when absent.
     #[arg(long)]

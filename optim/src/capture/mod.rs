@@ -857,10 +857,12 @@ mod tests {
         export::png_rgb8(&t).unwrap()
     }
 
+    /// A 64² capture of `iterations`, every one run (the pyramid's tests ask for it).
     fn spec(iterations: u32) -> CaptureSpec {
         CaptureSpec {
             resolution: 64,
             iterations,
+            schedule: ScheduleKind::Paper,
             ..CaptureSpec::new(MaterialClass::Stone)
         }
     }

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 
 use swatch_e2e::*;
 
-/// A pyramid capture at 128²: 80 iterations at 64², then 80 at 128², where the worker
+/// A pyramid capture at 128²: 80 iterations at 64², then 64 at 128², where the worker
 /// snapshots every 20: previews at 80, 100, 120 and 140.
 const PYRAMID: &str = r#"{"class":"wood","resolution":128,"iterations":320,"schedule":"pyramid"}"#;
 
@@ -110,10 +110,10 @@ async fn a_pyramid_captures_events_carry_previews_whose_maps_are_served_meanwhil
     .await;
 }
 
-/// A capture at the default settings (256², 2000 iterations, the paper's schedule): its first
-/// preview is the first start's, 16 iterations into the start choice, long before the choice
-/// ends (150 iterations), on a worker already running; the capture is cancelled once it is
-/// seen.
+/// A capture at the default settings (256², 2000 iterations, the pyramid from 64²): its first
+/// preview is the first start's, 16 iterations into the start choice at 64², long before the
+/// choice ends (150 iterations), on a worker already running; the capture is cancelled once it
+/// is seen.
 async fn a_default_capture_shows_its_first_start(kind: DbKind) {
     let Some(weights) = weights() else { return };
     let Some(env) = Env::new(kind).await else {
@@ -165,7 +165,7 @@ async fn a_default_capture_shows_its_first_start(kind: DbKind) {
     let p = &first["preview"];
     assert_eq!(
         (&p["level"], &p["resolution"], &p["iteration"]),
-        (&0.into(), &256.into(), &16.into()),
+        (&0.into(), &64.into(), &16.into()),
         "{first}"
     );
     // Still in the start choice: the bar has not moved.
