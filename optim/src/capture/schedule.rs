@@ -39,12 +39,12 @@ pub struct Schedule {
     pub stop: Option<PlateauRule>,
 }
 
-/// Share of a pyramid's iterations run at each level below R0: at R0/4 and R0/2 an iteration
-/// costs about a sixteenth and a quarter of one at R0 (it costs about the pixels it has).
+/// Share of a pyramid's iterations run at each level below R0: on the CPU engine an iteration
+/// at R0/4 and R0/2 costs about an eighth and 0.3 of one at R0 (its pixels, plus fixed costs).
 const LEVEL_SHARE: f64 = 0.25;
-/// Share run at R0 at most. The paper's 2000 at 256² took 598 s on the CPU engine, a quarter
-/// of them at each of 64², 128² and 256² took 207 s (×0.35, 150 s of it at R0): a fifth at R0
-/// keeps the pyramid under a third of the paper's time.
+/// Share run at R0 at most. With a quarter at each of 64², 128² and 256² a pyramid of 2000 took
+/// ×0.35 of the paper's time on the CPU engine (most of it at R0); with a fifth at R0 it takes
+/// ×0.32 (black leather: 407 s against ~1257 s on two cores), at about the paper's quality.
 const LAST_LEVEL_SHARE: f64 = 0.2;
 /// Fewer iterations per level than this, and a pyramid is one level.
 const MIN_LEVEL_ITERATIONS: u64 = 10;
