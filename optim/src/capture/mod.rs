@@ -21,6 +21,7 @@ pub(crate) mod test_engines;
 
 pub use drive::{Control, Progress, optimise, optimise_into};
 pub use plateau::{Plateau, PlateauRule, StopReason};
+use race::RaceEvent;
 pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use schedule::{Level, Schedule, ScheduleKind};
 pub use starts::{StartEvent, Starts, choose_start, start_state};
@@ -275,7 +276,16 @@ fn arch_for(patterns: &[PatternSpec]) -> Architecture {
 impl Prepared {
     /// The race's plan for this capture (`None` when it has no candidates to race).
     pub fn race_plan(&self) -> Option<RacePlan> {
-        RacePlan::for_capture(self.schedule.first_iterations(), self.candidates.len())
+        let coarse = self
+            .schedule
+            .levels
+            .first()
+            .is_some_and(|l| l.resolution < self.spec.resolution);
+        RacePlan::for_capture(
+            self.schedule.first_iterations(),
+            self.candidates.len(),
+            coarse,
+        )
     }
 
     /// Iterations taken off the winner's for the race: the losers' beyond what the start
@@ -476,9 +486,10 @@ pub trait Observer {
         Control::Continue
     }
 
-    /// The start choice's first start has run [`Starts::look`] iterations, to capture
-    /// iteration `iteration` with `loss`, its state in `engine`; `materials` turns it into a
-    /// material: a first one to show while the choice goes on.
+    /// The start choice's first start (or the race's first candidate) has run
+    /// [`Starts::look`] iterations, to capture iteration `iteration` with `loss`, its state in
+    /// `engine`; `materials` turns it into a material: a first one to show while the choice
+    /// (or the race) goes on.
     fn start_looked(
         &mut self,
         _engine: &dyn Engine,
@@ -640,17 +651,27 @@ pub fn run(
         if let Some(plan) = prepared.race_plan() {
             let won = {
                 let p = &*prepared;
+                // The first candidate is the capture's patterns until the race is decided.
+                let materials = p.level_materials();
                 race::race(
                     p.candidates.len(),
                     &plan,
+                    p.spec.starts.look,
                     |i, state| {
                         let state = state.unwrap_or_else(|| {
                             start_state(&p.candidates[i].arch, p.spec.seed, i as u32)
                         });
                         maker.make(p.candidate_problem(i, vgg.clone(), state))
                     },
-                    |step| {
-                        let c = observer.race_ran(step, &p.candidates[step.candidate].name);
+                    |event| {
+                        let c = match event {
+                            RaceEvent::Look { engine, loss } => {
+                                observer.start_looked(engine, engine.iteration(), loss, &materials)
+                            }
+                            RaceEvent::Ran(step) => {
+                                observer.race_ran(step, &p.candidates[step.candidate].name)
+                            }
+                        };
                         stopped = c == Control::Stop;
                         c
                     },
@@ -1128,13 +1149,30 @@ mod tests {
     #[test]
     fn a_race_keeps_the_best_candidate_and_its_cost_comes_out_of_the_iterations() {
         let mut p = raced(200);
+        // Inside the first round's unscored part (rounds of 16 here).
+        p.spec.starts.look = 4;
         let plan = p.race_plan().unwrap();
         let count = p.candidates.len();
         let mut ran = Vec::new();
-        struct Record<'a>(&'a mut Vec<(usize, String, u64)>, Vec<u64>);
+        struct Record<'a>(
+            &'a mut Vec<(usize, String, u64)>,
+            Vec<u64>,
+            Vec<(u64, String)>,
+        );
         impl Observer for Record<'_> {
             fn race_ran(&mut self, step: &RaceStep, name: &str) -> Control {
                 self.0.push((step.round, name.to_string(), step.work));
+                Control::Continue
+            }
+            fn start_looked(
+                &mut self,
+                engine: &dyn Engine,
+                iteration: u64,
+                _: f64,
+                materials: &LevelMaterials,
+            ) -> Control {
+                let m = materials.material(0, &engine.state().unwrap());
+                self.2.push((iteration, patterns::format_list(&m.patterns)));
                 Control::Continue
             }
             fn progress(
@@ -1148,9 +1186,12 @@ mod tests {
                 Ok(Control::Continue)
             }
         }
-        let mut obs = Record(&mut ran, Vec::new());
+        let first = patterns::format_list(&p.candidates[0].patterns);
+        let mut obs = Record(&mut ran, Vec::new(), Vec::new());
         let out = run(&mut p, vgg(), &CpuMaker, None, 20, &mut obs).unwrap();
         let shown = obs.1;
+        // A first material while the race goes on: the first candidate's, at its look.
+        assert_eq!(obs.2, vec![(4, first)]);
         assert!(out.complete);
         assert_eq!(
             shown.last(),

@@ -26,6 +26,9 @@ const SCORE_TAIL: u32 = 5;
 /// the win unless clearly beaten there.
 pub const CHALLENGE_MARGIN: f64 = 0.05;
 
+/// Longest round at a level coarser than the capture's resolution.
+const MAX_COARSE_ROUND: u32 = 150;
+
 /// The race's schedule: iterations every surviving candidate runs in each round; after each
 /// round the better half (rounded up) goes on.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -35,21 +38,31 @@ pub struct RacePlan {
 }
 
 impl RacePlan {
-    /// The default plan for `candidates` sets in a capture of `total` iterations: as many
-    /// rounds as halvings leave one, each `total / 12` iterations (10 to 50) long; `None`
-    /// when there is nothing to race or the capture is too short.
-    pub fn for_capture(total: u64, candidates: usize) -> Option<Self> {
+    /// The default plan for `candidates` sets racing over a first level of `total`
+    /// iterations: as many rounds as halvings leave one. At the capture's own resolution each
+    /// round is `total / 12` iterations (10 to 50) long. At a coarser first level (a pyramid's
+    /// 64², a sixteenth of a 256² iteration's cost) the winner races through half the level
+    /// (rounds up to 150 long): a few dozen iterations' loss tells how fast a set finds the
+    /// colour, not where it ends, and later in the fit the loss ranks the sets better.
+    /// `None` when there is nothing to race or the level is too short.
+    pub fn for_capture(total: u64, candidates: usize, coarse: bool) -> Option<Self> {
         if candidates < 2 || total < MIN_RACE_TOTAL {
             return None;
         }
-        let mut rounds = Vec::new();
+        let mut count = 0u64;
         let mut left = candidates;
-        let per = (total / 12).clamp(10, 50) as u32;
         while left > 1 {
-            rounds.push(per);
+            count += 1;
             left = left.div_ceil(2);
         }
-        Some(Self { rounds })
+        let per = if coarse {
+            (total / (2 * count)).clamp(10, u64::from(MAX_COARSE_ROUND))
+        } else {
+            (total / 12).clamp(10, 50)
+        } as u32;
+        Some(Self {
+            rounds: vec![per; count as usize],
+        })
     }
 
     /// How many candidates run in round `r` of a race of `candidates`.
@@ -131,6 +144,20 @@ pub struct RaceStep {
     pub work_total: u64,
 }
 
+/// What a race tells as it runs.
+pub(crate) enum RaceEvent<'a> {
+    /// The first candidate has run `look` iterations of its first round, its state in
+    /// `engine` (to show while the race goes on).
+    Look {
+        /// The engine, at the first candidate's iteration `look`.
+        engine: &'a dyn Engine,
+        /// Its loss there.
+        loss: f64,
+    },
+    /// A candidate finished its run in a round.
+    Ran(&'a RaceStep),
+}
+
 /// The winner of a finished race.
 pub(crate) struct Won {
     /// Its index.
@@ -147,14 +174,17 @@ pub(crate) struct Won {
 
 /// Runs `plan` over `count` candidates. `make(i, state)` gives the engine of candidate `i`
 /// set to `state` (its own fresh start when `None`); only one engine lives at a time, so a
-/// race needs no more memory than a capture. `on_step` hears of every run and may stop the
-/// race (then `None`). Deterministic: ties keep the earlier candidate, and a candidate whose
-/// loss is not finite never goes on while another's is.
+/// race needs no more memory than a capture. `on_event` hears of the first candidate's look
+/// after `look` iterations (none when 0 or not inside its first round) and of every run, and
+/// may stop the race (then `None`). Deterministic: ties keep the earlier candidate, a
+/// candidate whose loss is not finite never goes on while another's is, and looking changes
+/// nothing.
 pub(crate) fn race(
     count: usize,
     plan: &RacePlan,
+    look: u32,
     mut make: impl FnMut(usize, Option<OptimState>) -> Result<Box<dyn Engine>, EngineError>,
-    mut on_step: impl FnMut(&RaceStep) -> Control,
+    mut on_event: impl FnMut(RaceEvent<'_>) -> Control,
 ) -> Result<Option<Won>, EngineError> {
     let mut states: Vec<Option<OptimState>> = vec![None; count];
     let mut histories: Vec<Vec<LossRecord>> = vec![Vec::new(); count];
@@ -170,7 +200,23 @@ pub(crate) fn race(
         for &i in &alive {
             let mut engine = make(i, states[i].take())?;
             let tail = SCORE_TAIL.min(n);
-            engine.run(n - tail, &mut histories[i])?;
+            // Split in two for the look: the iterations are the same either way.
+            let look = if round == 0 && i == 0 && look > 0 && look < n - tail {
+                look
+            } else {
+                0
+            };
+            if look > 0 {
+                let loss = engine.run(look, &mut histories[i])?.total;
+                let event = RaceEvent::Look {
+                    engine: engine.as_ref(),
+                    loss,
+                };
+                if on_event(event) == Control::Stop {
+                    return Ok(None);
+                }
+            }
+            engine.run(n - tail - look, &mut histories[i])?;
             let mut sum = 0.0;
             for _ in 0..tail {
                 sum += engine.run(1, &mut histories[i])?.total;
@@ -187,7 +233,7 @@ pub(crate) fn race(
                 work,
                 work_total,
             };
-            if on_step(&step) == Control::Stop {
+            if on_event(RaceEvent::Ran(&step)) == Control::Stop {
                 return Ok(None);
             }
             ranked.push((
@@ -257,17 +303,39 @@ mod tests {
 
     #[test]
     fn plans_halve_to_one_and_count_their_work() {
-        assert_eq!(RacePlan::for_capture(2000, 1), None);
-        assert_eq!(RacePlan::for_capture(100, 4), None);
-        let p = RacePlan::for_capture(300, 4).unwrap();
+        assert_eq!(RacePlan::for_capture(2000, 1, false), None);
+        assert_eq!(RacePlan::for_capture(100, 4, false), None);
+        assert_eq!(RacePlan::for_capture(100, 4, true), None);
+        let p = RacePlan::for_capture(300, 4, false).unwrap();
         assert_eq!(p.rounds, vec![25, 25]);
         assert_eq!(p.work(4), 4 * 25 + 2 * 25);
         assert_eq!(p.winner_iterations(), 50);
         assert_eq!(p.losers_work(4), 100);
-        let p = RacePlan::for_capture(2000, 5).unwrap();
+        let p = RacePlan::for_capture(2000, 5, false).unwrap();
         assert_eq!(p.rounds, vec![50, 50, 50]);
         assert_eq!(p.work(5), 50 * (5 + 3 + 2));
-        assert_eq!(RacePlan::for_capture(150, 2).unwrap().rounds, vec![12]);
+        assert_eq!(
+            RacePlan::for_capture(150, 2, false).unwrap().rounds,
+            vec![12]
+        );
+        // At a coarse first level the winner races through half of it: a 2000-iteration
+        // pyramid's 500 at 64², four candidates in two rounds of 125; longer levels cap the
+        // rounds.
+        let p = RacePlan::for_capture(500, 4, true).unwrap();
+        assert_eq!(p.rounds, vec![125, 125]);
+        assert_eq!(p.winner_iterations(), 250);
+        assert_eq!(
+            RacePlan::for_capture(500, 5, true).unwrap().rounds,
+            vec![83; 3]
+        );
+        assert_eq!(
+            RacePlan::for_capture(2000, 4, true).unwrap().rounds,
+            vec![150; 2]
+        );
+        assert_eq!(
+            RacePlan::for_capture(150, 2, true).unwrap().rounds,
+            vec![75]
+        );
     }
 
     #[test]
@@ -277,21 +345,27 @@ mod tests {
         let plan = RacePlan { rounds: vec![6, 6] };
         let mut made = Vec::new();
         let mut stepped = Vec::new();
+        let mut looked = Vec::new();
         let won = race(
             4,
             &plan,
+            0,
             |i, s| {
                 made.push((i, s.as_ref().map(|s| s.iteration())));
                 Ok(Box::new(Bowl(s.unwrap_or_else(|| state(starts[i])))))
             },
-            |step| {
-                stepped.push((step.round, step.candidate, step.work));
+            |event| {
+                match event {
+                    RaceEvent::Ran(step) => stepped.push((step.round, step.candidate, step.work)),
+                    RaceEvent::Look { engine, .. } => looked.push(engine.iteration()),
+                }
                 Control::Continue
             },
         )
         .unwrap()
         .unwrap();
         assert_eq!(won.index, 2);
+        assert!(looked.is_empty());
         // Round 0 runs all four from fresh; round 1 the better two (candidate 0 among them
         // on its own merit) from their states.
         assert_eq!(
@@ -312,6 +386,47 @@ mod tests {
         assert_eq!(won.scores[1].len(), 1);
         assert_eq!(won.scores[2].len(), 2);
         assert!(won.scores[2][1].unwrap() < won.scores[0][1].unwrap());
+
+        // Looking at the first candidate (inside its first round, before the scored tail)
+        // changes nothing: the same winner, state and scores.
+        let plan = RacePlan {
+            rounds: vec![10, 10],
+        };
+        let run = |look: u32, looked: &mut Vec<(u64, f64)>| {
+            race(
+                4,
+                &plan,
+                look,
+                |i, s| Ok(Box::new(Bowl(s.unwrap_or_else(|| state(starts[i]))))),
+                |event| {
+                    if let RaceEvent::Look { engine, loss } = event {
+                        looked.push((engine.iteration(), loss));
+                    }
+                    Control::Continue
+                },
+            )
+            .unwrap()
+            .unwrap()
+        };
+        let mut looked = Vec::new();
+        let plain = run(0, &mut looked);
+        assert!(looked.is_empty());
+        let seen = run(2, &mut looked);
+        assert_eq!(looked.len(), 1);
+        assert_eq!(looked[0].0, 2);
+        // The first candidate's own loss after two iterations.
+        let own = Bowl(state(starts[0]))
+            .run(2, &mut Vec::new())
+            .unwrap()
+            .total;
+        assert_eq!(looked[0].1, own);
+        assert_eq!(seen.index, plain.index);
+        assert_eq!(seen.state.params, plain.state.params);
+        assert_eq!(seen.scores, plain.scores);
+        // A look at or past the scored tail is not taken.
+        looked.clear();
+        run(5, &mut looked);
+        assert!(looked.is_empty());
     }
 
     #[test]
@@ -320,17 +435,33 @@ mod tests {
         let out = race(
             3,
             &plan,
+            0,
             |_, s| Ok(Box::new(Bowl(s.unwrap_or_else(|| state(2.0))))),
-            |step| {
-                if step.candidate == 1 {
-                    Control::Stop
-                } else {
-                    Control::Continue
-                }
+            |event| match event {
+                RaceEvent::Ran(step) if step.candidate == 1 => Control::Stop,
+                _ => Control::Continue,
             },
         )
         .unwrap();
         assert!(out.is_none());
+        // A stop at the look too.
+        let mut made = 0;
+        let out = race(
+            3,
+            &RacePlan { rounds: vec![8] },
+            2,
+            |_, s| {
+                made += 1;
+                Ok(Box::new(Bowl(s.unwrap_or_else(|| state(2.0)))))
+            },
+            |event| match event {
+                RaceEvent::Look { .. } => Control::Stop,
+                RaceEvent::Ran(_) => Control::Continue,
+            },
+        )
+        .unwrap();
+        assert!(out.is_none());
+        assert_eq!(made, 1);
     }
 
     #[test]
@@ -339,6 +470,7 @@ mod tests {
         let won = race(
             2,
             &plan,
+            0,
             |i, s| {
                 let p = if i == 0 { f32::NAN } else { 5.0 };
                 Ok(Box::new(Bowl(s.unwrap_or_else(|| state(p)))))
@@ -361,6 +493,7 @@ mod tests {
         let won = race(
             4,
             &plan,
+            0,
             |i, s| {
                 made.push(i);
                 Ok(Box::new(Bowl(s.unwrap_or_else(|| state(starts[i])))))
@@ -377,6 +510,7 @@ mod tests {
         let won = race(
             3,
             &RacePlan { rounds: vec![4, 4] },
+            0,
             |i, s| Ok(Box::new(Bowl(s.unwrap_or_else(|| state(near[i]))))),
             |_| Control::Continue,
         )
