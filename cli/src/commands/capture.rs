@@ -97,6 +97,16 @@ struct Bar {
     bar: ProgressBar,
 }
 
+/// Prints `line` above `bar`, or to stderr where no terminal shows the bar (a script, a
+/// log), which would drop it.
+fn say(bar: &ProgressBar, line: impl AsRef<str>) {
+    if bar.is_hidden() {
+        eprintln!("{}", line.as_ref());
+    } else {
+        bar.println(line);
+    }
+}
+
 impl Observer for Bar {
     fn race_ran(&mut self, step: &RaceStep, name: &str) -> Control {
         self.bar
@@ -111,7 +121,7 @@ impl Observer for Bar {
     }
 
     fn race_decided(&mut self, record: &RaceRecord) {
-        self.bar.println(race_summary(record));
+        say(&self.bar, race_summary(record));
     }
 
     fn level_finished(
@@ -121,10 +131,13 @@ impl Observer for Bar {
         _: &dyn Engine,
         iteration: u64,
     ) -> Result<(), EngineError> {
-        self.bar.println(format!(
-            "level {index} ({r}²) done at iteration {iteration}",
-            r = level.resolution
-        ));
+        say(
+            &self.bar,
+            format!(
+                "level {index} ({r}²) done at iteration {iteration}",
+                r = level.resolution
+            ),
+        );
         Ok(())
     }
 
@@ -272,10 +285,13 @@ pub fn fit_and_write(
     .context("optimising")?;
     let bar = observer.bar;
     if let Some(k) = out.chosen_start {
-        bar.println(format!(
-            "start {k} of {} chosen after {} iterations each",
-            starts.count, starts.warmup
-        ));
+        say(
+            &bar,
+            format!(
+                "start {k} of {} chosen after {} iterations each",
+                starts.count, starts.warmup
+            ),
+        );
     }
     bar.finish();
     let seconds = started.elapsed().as_secs_f64();
