@@ -276,15 +276,10 @@ fn arch_for(patterns: &[PatternSpec]) -> Architecture {
 impl Prepared {
     /// The race's plan for this capture (`None` when it has no candidates to race).
     pub fn race_plan(&self) -> Option<RacePlan> {
-        let coarse = self
-            .schedule
-            .levels
-            .first()
-            .is_some_and(|l| l.resolution < self.spec.resolution);
         RacePlan::for_capture(
             self.schedule.first_iterations(),
             self.candidates.len(),
-            coarse,
+            self.schedule.starts_coarse(),
         )
     }
 

@@ -49,12 +49,8 @@ impl RacePlan {
         if candidates < 2 || total < MIN_RACE_TOTAL {
             return None;
         }
-        let mut count = 0u64;
-        let mut left = candidates;
-        while left > 1 {
-            count += 1;
-            left = left.div_ceil(2);
-        }
+        // Halvings (rounded up) that leave one: ceil(log2(candidates)).
+        let count = u64::from(candidates.next_power_of_two().trailing_zeros());
         let per = if coarse {
             (total / (2 * count)).clamp(10, u64::from(MAX_COARSE_ROUND))
         } else {

@@ -146,6 +146,14 @@ impl Schedule {
     pub fn first_iterations(&self) -> u64 {
         self.levels.first().map_or(0, |l| l.iterations)
     }
+
+    /// Whether the first level is coarser than the last (R0), as a pyramid's is.
+    pub fn starts_coarse(&self) -> bool {
+        match (self.levels.first(), self.levels.last()) {
+            (Some(first), Some(last)) => first.resolution < last.resolution,
+            _ => false,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -162,6 +170,7 @@ mod tests {
         );
         assert_eq!(s.levels[0].lr, AdamConfig::default().lr);
         assert!(s.stop.is_none());
+        assert!(!s.starts_coarse());
         assert!(
             Schedule::plan(ScheduleKind::Plateau, 256, 2000)
                 .stop
@@ -172,6 +181,7 @@ mod tests {
     #[test]
     fn a_pyramid_climbs_by_halves_through_valid_resolutions() {
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
+        assert!(s.starts_coarse());
         let res: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
         assert_eq!(res, [64, 128, 256]);
         let its: Vec<u64> = s.levels.iter().map(|l| l.iterations).collect();
