@@ -294,6 +294,7 @@ fn write_blob(dir: &Path) -> PathBuf {
         height_scale: 20.0,
         light_scale: 1.0,
         patterns: class_defaults(MaterialClass::Wood, 4),
+        detail: None,
     };
     let path = dir.join("oak.swatch");
     std::fs::write(&path, swatch_core::blob::encode(&m).expect("encode")).expect("write blob");

@@ -1,10 +1,13 @@
 //! Detail above the optimised resolution (issue 12, item 6): for each captured material, the
 //! share of variance above the R0 grid's Nyquist frequency in its albedo (luminance) and
-//! height rendered at k·R0 (the product's `maps_at`), beside the same share for the synthesis
-//! before its extension on the R0 maps (synthesis version 2), for the maps without the noises'
-//! continuation (the bilinear kernel rule, version 1), for a bicubic enlargement of its R0
-//! maps, and for the photo's luminance at k·R0; and each one's ratio to the photo's share,
-//! with the share of the flash re-render of the maps at k·R0 beside the photo's.
+//! height rendered at k·R0 (the product's `maps_at`, continuing the photo's detail law),
+//! beside the same share for the maps extended without the law (continuing their own
+//! spectrum, synthesis version 3), for the synthesis before its extension on the R0 maps
+//! (version 2), for a bicubic enlargement of its R0 maps, and for the photo's luminance at
+//! k·R0; and each one's ratio to the photo's share, with the share of the flash re-render of
+//! the maps at k·R0 beside the photo's (and of the maps with the height lifted by the law too,
+//! which the product does not do). A material captured before the law existed gets the law
+//! measured from its photo, as a capture does.
 //!
 //! `SWATCH_BENCH_DETAIL=DIR cargo bench -p swatch-core --bench detail`, DIR holding
 //! `swatch-CLASS-NAME/material.swatch` folders as `../shared/reference/compare.sh` leaves them;
@@ -15,10 +18,13 @@
 
 use std::path::{Path, PathBuf};
 
+use swatch_core::image_io::DecodedPhoto;
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
-use swatch_core::maps::{KernelRule, inputs_at, maps_at, synthesize, synthesize_with};
-use swatch_core::patterns::{ImageInputs, generate_inputs};
+use swatch_core::maps::{
+    DetailLaw, MEASURE_MAX_FACTOR, extend_with, inputs_at, maps_at, synthesize,
+};
+use swatch_core::patterns::ImageInputs;
 use swatch_core::render::render;
 use swatch_core::{Material, Tensor, blob};
 
@@ -27,11 +33,30 @@ fn planes(maps: &Tensor<f32>) -> [Vec<f64>; 2] {
     [luminance(maps, 1), channel(maps, 0)]
 }
 
-/// The maps at `size` as they were made before continuation: the inputs only resampled and
-/// the kernels carried by SPEC.md's bilinear rule.
-fn plain_maps(m: &Material, size: usize) -> Option<Tensor<f32>> {
-    let inputs = generate_inputs(&m.patterns, size, &ImageInputs::new()).ok()?;
-    Some(synthesize_with(m, &inputs, KernelRule::Bilinear))
+/// The maps at `size` extended on the R0 maps with `law` (none: their own spectrum), the
+/// height lifted too when `lift_height`.
+fn extended_maps(
+    m: &Material,
+    size: usize,
+    law: Option<&DetailLaw>,
+    lift_height: bool,
+) -> Option<Tensor<f32>> {
+    let base = continued_maps(m, m.r0 as usize)?;
+    Some(extend_with(
+        &base,
+        continued_maps(m, size)?,
+        law,
+        lift_height,
+    ))
+}
+
+/// The photo's law above R0, measured as a capture measures it.
+fn measured_law(photo: &Path, r0: u32) -> Option<DetailLaw> {
+    let decoded = DecodedPhoto::read_file(photo, &PhotoLimits::default()).ok()?;
+    let side = decoded.side().min(MEASURE_MAX_FACTOR * r0);
+    (side > r0)
+        .then(|| DetailLaw::measure(&decoded.square(side).ok()?, r0 as usize))
+        .flatten()
 }
 
 /// The maps at `size` as synthesis version 2 made them: continued inputs and the detail
@@ -119,29 +144,47 @@ fn main() {
     );
     println!(
         "{:<26} {:>5} {:>17} {:>17} {:>17} {:>17} {:>7}",
-        "material", "R0", "product", "version 2", "plain", "bicubic", "photo"
+        "material", "R0", "product", "no law", "version 2", "bicubic", "photo"
     );
-    // Per column (product, version 2, plain, bicubic): ratios to the bicubic share and to the
+    // Per column (product, no law, version 2, bicubic): ratios to the bicubic share and to the
     // photo's, albedo and height.
     let mut to_bicubic = vec![(Vec::new(), Vec::new()); 4];
     let mut to_photo = vec![(Vec::new(), Vec::new()); 4];
-    let mut render_to_photo = (Vec::new(), Vec::new());
+    let mut render_to_photo = (Vec::new(), Vec::new(), Vec::new());
     for folder in folders {
         let path = Path::new(&dir).join(&folder).join("material.swatch");
-        let Some(material) = std::fs::read(&path)
+        let Some(mut material) = std::fs::read(&path)
             .ok()
             .and_then(|b| blob::decode(&b).ok())
         else {
             println!("{folder}: no readable material.swatch");
             continue;
         };
+        let photo_path = photo_for(&photos, &folder);
+        if material.detail.is_none() {
+            material.detail = photo_path
+                .as_ref()
+                .and_then(|p| measured_law(p, material.r0));
+        }
+        let law = material.detail.clone();
+        println!(
+            "{folder}: detail law {}",
+            law.as_ref().map_or("none".into(), |l| format!(
+                "from radius {}, half-octave bands {:?}",
+                l.at,
+                l.levels
+                    .iter()
+                    .map(|v| format!("{v:.2e}"))
+                    .collect::<Vec<_>>()
+            ))
+        );
         let r0 = material.r0 as usize;
         let size = k * r0;
         let images = ImageInputs::new();
-        let (Ok(product), Some(v2), Some(plain), Ok(base)) = (
+        let (Ok(product), Some(no_law), Some(v2), Ok(base)) = (
             maps_at(&material, size, &images),
+            extended_maps(&material, size, None, false),
             continued_maps(&material, size),
-            plain_maps(&material, size),
             maps_at(&material, r0, &images),
         ) else {
             println!("{folder}: cannot synthesise its maps");
@@ -152,11 +195,11 @@ fn main() {
         let up = b.each_ref().map(|p| bicubic(p, r0, size));
         let columns: [[f64; 2]; 4] = [
             planes(&product).map(|p| share(&p)),
+            planes(&no_law).map(|p| share(&p)),
             planes(&v2).map(|p| share(&p)),
-            planes(&plain).map(|p| share(&p)),
             up.each_ref().map(|p| share(p)),
         ];
-        let photo = photo_for(&photos, &folder).and_then(|p| {
+        let photo = photo_path.as_ref().and_then(|p| {
             load_photo_file(p, size as u32, &PhotoLimits::default())
                 .ok()
                 .map(|t| share(&luminance(&t, 0)))
@@ -164,7 +207,7 @@ fn main() {
         // The same measure one octave down, at R0: how much fine detail the fit itself has.
         let octave = |p: &[f64]| share_above(p, r0, r0 / 2);
         let [oa, oh] = b.each_ref().map(|p| octave(p));
-        let photo_r0 = photo_for(&photos, &folder).and_then(|p| {
+        let photo_r0 = photo_path.as_ref().and_then(|p| {
             load_photo_file(p, r0 as u32, &PhotoLimits::default())
                 .ok()
                 .map(|t| octave(&luminance(&t, 0)))
@@ -181,15 +224,21 @@ fn main() {
             let img = render(maps, material.height_scale, material.light_scale);
             share(&luminance(&img, 0))
         };
-        let (rp, rv) = (lit(&product), lit(&v2));
+        let lifted = extended_maps(&material, size, law.as_ref(), true);
+        let (rp, rn, rh) = (lit(&product), lit(&no_law), lifted.as_ref().map(lit));
+        let height_lifted = lifted.as_ref().map(|m| share(&channel(m, 0)));
         println!(
-            "  re-render at {k}·R0, luminance: product {:.3}%, version 2 {:.3}%",
+            "  re-render at {k}·R0, luminance: product {:.3}%, no law {:.3}%, height lifted \
+             too {} (its height {})",
             100.0 * rp,
-            100.0 * rv
+            100.0 * rn,
+            rh.map_or("-".into(), |v| format!("{:.3}%", 100.0 * v)),
+            height_lifted.map_or("-".into(), |v| format!("{:.3}%", 100.0 * v)),
         );
         if let Some(p) = photo.filter(|p| *p > 0.0) {
             render_to_photo.0.push(rp / p);
-            render_to_photo.1.push(rv / p);
+            render_to_photo.1.push(rn / p);
+            render_to_photo.2.push(rh.unwrap_or(0.0).max(1e-12) / p);
         }
         let pct = |[a, b]: [f64; 2]| format!("{:>7.3}% |{:>6.3}%", 100.0 * a, 100.0 * b);
         println!(
@@ -215,8 +264,11 @@ fn main() {
             let name = folder.trim_start_matches("swatch-");
             let sets = [
                 ("product", maps_at(&material, big, &images).ok()),
-                ("v2", continued_maps(&material, big)),
-                ("plain", plain_maps(&material, big)),
+                ("nolaw", extended_maps(&material, big, None, false)),
+                (
+                    "liftheight",
+                    extended_maps(&material, big, law.as_ref(), true),
+                ),
             ];
             for (label, maps) in sets {
                 if let Some(maps) = maps {
@@ -233,7 +285,7 @@ fn main() {
         }
     }
     let gmean = |v: &[f64]| (v.iter().map(|x| x.ln()).sum::<f64>() / v.len().max(1) as f64).exp();
-    for (i, label) in ["product", "version 2", "plain", "bicubic"]
+    for (i, label) in ["product", "no law", "version 2", "bicubic"]
         .iter()
         .enumerate()
     {
@@ -247,8 +299,10 @@ fn main() {
         );
     }
     println!(
-        "geometric mean, re-render / photo: product ×{:.3}, version 2 ×{:.3}",
+        "geometric mean, re-render / photo: product ×{:.3}, no law ×{:.3}, height lifted too \
+         ×{:.3}",
         gmean(&render_to_photo.0),
-        gmean(&render_to_photo.1)
+        gmean(&render_to_photo.1),
+        gmean(&render_to_photo.2)
     );
 }

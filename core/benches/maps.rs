@@ -33,6 +33,7 @@ fn main() {
             height_scale: 10.0,
             light_scale: 1.0,
             patterns: class_defaults(MaterialClass::Wood, 0),
+            detail: None,
         };
         for &size in &sizes {
             let t0 = Instant::now();
@@ -46,7 +47,7 @@ fn main() {
             // Above R0 the product rebuilds the maps on the R0 ones (`maps::extend`).
             let base = generate_inputs(&material.patterns, r0 as usize, &ImageInputs::new())
                 .map(|low| synthesize(&material, &low));
-            let extended = base.map(|b| extend(&b, maps.clone()));
+            let extended = base.map(|b| extend(&b, maps.clone(), material.detail.as_ref()));
             let t3 = Instant::now();
             let side = swatch_core::maps::kernel::resampled_radius(2, size as f64 / r0 as f64);
             println!(

@@ -6,7 +6,7 @@
 //! |---|---|
 //! | magic | `b"SWCH"` |
 //! | format version | u16 (= 1) |
-//! | flags | u16 (= 0) |
+//! | flags | u16: bit 0 set when a detail law follows the patterns; other bits 0 |
 //! | inputs, channels, kernel | 3 × u16 |
 //! | R0 | u32 |
 //! | weight count, weights | u32, f32 × count |
@@ -14,12 +14,14 @@
 //! | pattern count | u8 |
 //! | per pattern: tag 1 (procedural) | u8 kind code, u64 seed, u8 param count, f32 × count |
 //! | per pattern: tag 2 (image) | 32-byte SHA-256 |
+//! | detail law (flag bit 0 only) | u16 reference radius, u8 band count, f32 × count |
 //! | CRC-32 of every preceding byte | u32 |
 //!
 //! Blobs arrive from users, so [`decode`] checks every length against the bytes that are
 //! actually there before it allocates, validates every field, and never panics.
 //! [`encode`] refuses the same invalid materials, so every blob it writes decodes.
 
+use crate::maps::{DetailLaw, MAX_BANDS};
 use crate::patterns::{PatternKind, PatternSpec};
 use crate::{Architecture, Material};
 use thiserror::Error;
@@ -33,6 +35,9 @@ pub const MAX_BLOB_BYTES: usize = 64 * 1024;
 /// Most parameters one procedural pattern may carry (the count is stored as a u8).
 pub const MAX_PATTERN_PARAMS: usize = 32;
 
+/// Flag bit: a [`DetailLaw`] follows the patterns. Blobs without it are read as before, so
+/// every blob written before the law existed still decodes.
+const FLAG_DETAIL: u16 = 1;
 const TAG_PROCEDURAL: u8 = 1;
 const TAG_IMAGE: u8 = 2;
 /// Magic, version, flags, three arch fields, R0, weight count.
@@ -134,6 +139,11 @@ fn validate(m: &Material) -> Result<(), BlobError> {
             check_params(*kind, params)?;
         }
     }
+    if let Some(law) = &m.detail
+        && !law.is_valid()
+    {
+        return Err(invalid(format!("detail law {law:?} out of range")));
+    }
     Ok(())
 }
 
@@ -147,7 +157,8 @@ fn encoded_len(m: &Material) -> usize {
             PatternSpec::Image { .. } => 1 + 32,
         })
         .sum();
-    HEADER_BYTES + 4 * m.weights.len() + 8 + 1 + patterns + CRC_BYTES
+    let detail = m.detail.as_ref().map_or(0, |l| 2 + 1 + 4 * l.levels.len());
+    HEADER_BYTES + 4 * m.weights.len() + 8 + 1 + patterns + detail + CRC_BYTES
 }
 
 /// Serialises a material; fails on the same materials [`decode`] would reject.
@@ -160,7 +171,8 @@ pub fn encode(m: &Material) -> Result<Vec<u8>, BlobError> {
     let mut out = Vec::with_capacity(len);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&0u16.to_le_bytes());
+    let flags = if m.detail.is_some() { FLAG_DETAIL } else { 0 };
+    out.extend_from_slice(&flags.to_le_bytes());
     for v in [m.arch.inputs, m.arch.channels, m.arch.kernel] {
         out.extend_from_slice(&v.to_le_bytes());
     }
@@ -188,6 +200,14 @@ pub fn encode(m: &Material) -> Result<Vec<u8>, BlobError> {
                 out.push(TAG_IMAGE);
                 out.extend_from_slice(sha256);
             }
+        }
+    }
+    if let Some(law) = &m.detail {
+        out.extend_from_slice(&law.at.to_le_bytes());
+        // Validated above: at most MAX_BANDS levels.
+        out.push(law.levels.len() as u8);
+        for v in &law.levels {
+            out.extend_from_slice(&v.to_le_bytes());
         }
     }
     let crc = crc32fast::hash(&out);
@@ -287,7 +307,7 @@ pub fn decode(bytes: &[u8]) -> Result<Material, BlobError> {
 /// Reads every field after the version; structural checks only, validation comes later.
 fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
     let flags = r.u16()?;
-    if flags != 0 {
+    if flags & !FLAG_DETAIL != 0 {
         return Err(invalid(format!("unknown flags {flags:#06x}")));
     }
     let arch = Architecture {
@@ -328,6 +348,19 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
             tag => return Err(invalid(format!("unknown pattern tag {tag}"))),
         });
     }
+    let detail = if flags & FLAG_DETAIL != 0 {
+        let at = r.u16()?;
+        let count = r.u8()? as usize;
+        if count > MAX_BANDS {
+            return Err(invalid(format!("detail law of {count} bands")));
+        }
+        Some(DetailLaw {
+            at,
+            levels: r.f32s(count)?,
+        })
+    } else {
+        None
+    };
     Ok(Material {
         arch,
         r0,
@@ -335,6 +368,7 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
         height_scale,
         light_scale,
         patterns,
+        detail,
     })
 }
 
@@ -377,6 +411,18 @@ mod tests {
             height_scale: 0.37,
             light_scale: 1.9,
             patterns: (1..=5).map(|c| procedural(c, 1000 + c as u64)).collect(),
+            detail: None,
+        }
+    }
+
+    /// The default material with a photo's detail law, as a capture writes it.
+    fn with_detail_law() -> Material {
+        Material {
+            detail: Some(DetailLaw {
+                at: 128,
+                levels: vec![3.5e-6, 2.0e-6, 1.1e-6],
+            }),
+            ..default_material()
         }
     }
 
@@ -396,9 +442,25 @@ mod tests {
 
     #[test]
     fn a_material_survives_a_round_trip() {
-        for m in [default_material(), with_image_input()] {
+        for m in [default_material(), with_image_input(), with_detail_law()] {
             let bytes = encode(&m).unwrap();
             assert_eq!(decode(&bytes).unwrap(), m);
+        }
+    }
+
+    #[test]
+    fn a_detail_law_costs_a_few_bytes_and_a_blob_without_one_keeps_its_old_layout() {
+        let (plain, law) = (default_material(), with_detail_law());
+        let (a, b) = (encode(&plain).unwrap(), encode(&law).unwrap());
+        assert_eq!(b.len(), a.len() + 2 + 1 + 3 * 4);
+        assert!(b.len() < 6 * 1024);
+        // The flags field (bytes 6..8) is all that tells them apart before the patterns.
+        assert_eq!(&a[6..8], &[0, 0]);
+        assert_eq!(&b[6..8], &[1, 0]);
+        assert_eq!(a[8..a.len() - 4], b[8..a.len() - 4]);
+        // Every truncation of the longer blob is still an error.
+        for n in a.len() - 4..b.len() {
+            assert!(decode(&b[..n]).is_err(), "prefix of {n} bytes decoded");
         }
     }
 
@@ -493,6 +555,7 @@ mod tests {
             height_scale: 1.0,
             light_scale: 1.0,
             patterns: (0..16).map(|i| procedural(1 + i % 11, i as u64)).collect(),
+            detail: None,
         };
         assert_eq!(encode(&m), Err(BlobError::TooLarge));
     }
@@ -517,9 +580,33 @@ mod tests {
                 "too many params",
                 Box::new(|m| m.patterns[1] = too_many_params()),
             ),
+            (
+                "law level",
+                Box::new(|m| {
+                    if let Some(l) = &mut m.detail {
+                        l.levels[1] = 2.0
+                    }
+                }),
+            ),
+            (
+                "law nan",
+                Box::new(|m| {
+                    if let Some(l) = &mut m.detail {
+                        l.levels[0] = f32::NAN
+                    }
+                }),
+            ),
+            (
+                "law bands",
+                Box::new(|m| {
+                    if let Some(l) = &mut m.detail {
+                        l.levels = vec![1e-6; MAX_BANDS + 1]
+                    }
+                }),
+            ),
         ];
         for (what, edit) in cases {
-            let mut m = default_material();
+            let mut m = with_detail_law();
             edit(&mut m);
             assert!(
                 matches!(encode(&m), Err(BlobError::Invalid(_))),
@@ -554,7 +641,7 @@ mod tests {
         let m = default_material();
         let good = encode(&m).unwrap();
         let edits: Vec<(&str, BytesEdit)> = vec![
-            ("flags", Box::new(|b| b[6] = 1)),
+            ("flags", Box::new(|b| b[6] = 2)),
             (
                 "inputs 0",
                 Box::new(|b| b[8..10].copy_from_slice(&0u16.to_le_bytes())),
@@ -598,6 +685,32 @@ mod tests {
                 decode(&b).err()
             );
         }
+    }
+
+    #[test]
+    fn decode_rejects_an_out_of_range_detail_law() {
+        let good = encode(&with_detail_law()).unwrap();
+        let last = good.len() - CRC_BYTES - 4;
+        for (at, value) in [
+            (last, 2.0f32),
+            (last, -1.0),
+            (last - 4, 0.0),
+            (last - 8, f32::NAN),
+        ] {
+            let mut b = good.clone();
+            b[at..at + 4].copy_from_slice(&value.to_le_bytes());
+            fix_crc(&mut b);
+            assert!(
+                matches!(decode(&b), Err(BlobError::Invalid(_))),
+                "{value} at {at}: {:?}",
+                decode(&b).err()
+            );
+        }
+        // A band count over the limit is refused before its levels are read.
+        let mut b = good.clone();
+        b[last - 9] = (MAX_BANDS + 1) as u8;
+        fix_crc(&mut b);
+        assert!(matches!(decode(&b), Err(BlobError::Invalid(_))));
     }
 
     #[test]

@@ -98,39 +98,81 @@ pub fn load_photo(
     limits: &PhotoLimits,
 ) -> Result<Tensor<f32>, ImageIoError> {
     check_res(res)?;
-    if bytes.len() > limits.max_bytes {
-        return Err(ImageIoError::FileTooLarge {
-            len: bytes.len() as u64,
-            max: limits.max_bytes,
-        });
-    }
-    if is_heif(bytes) {
-        return Err(ImageIoError::Unsupported(
-            "HEIC/HEIF photos are not accepted: send a JPEG or PNG (an iPhone shoots JPEG with \
-             Settings > Camera > Formats > Most Compatible)"
-                .into(),
-        ));
-    }
-    let format = match image::guess_format(bytes) {
-        Ok(f @ (ImageFormat::Png | ImageFormat::Jpeg)) => f,
-        Ok(other) => {
-            return Err(ImageIoError::Unsupported(format!(
-                "{other:?} files are not accepted"
-            )));
+    DecodedPhoto::decode(bytes, limits)?.square(res)
+}
+
+/// A decoded photo, to be sampled as its centred square at any size: a capture takes it at R0
+/// to optimise against and at its own resolution to measure its fine detail.
+pub struct DecodedPhoto {
+    img: DynamicImage,
+    orientation: Orientation,
+}
+
+impl DecodedPhoto {
+    /// Decodes a JPEG or PNG within `limits` (every check of [`load_photo`]).
+    pub fn decode(bytes: &[u8], limits: &PhotoLimits) -> Result<Self, ImageIoError> {
+        if bytes.len() > limits.max_bytes {
+            return Err(ImageIoError::FileTooLarge {
+                len: bytes.len() as u64,
+                max: limits.max_bytes,
+            });
         }
-        Err(_) => return Err(ImageIoError::NotAnImage),
-    };
-    match format {
-        ImageFormat::Png => precheck_png(bytes)?,
-        _ => precheck_jpeg(bytes)?,
+        if is_heif(bytes) {
+            return Err(ImageIoError::Unsupported(
+                "HEIC/HEIF photos are not accepted: send a JPEG or PNG (an iPhone shoots JPEG with \
+                 Settings > Camera > Formats > Most Compatible)"
+                    .into(),
+            ));
+        }
+        let format = match image::guess_format(bytes) {
+            Ok(f @ (ImageFormat::Png | ImageFormat::Jpeg)) => f,
+            Ok(other) => {
+                return Err(ImageIoError::Unsupported(format!(
+                    "{other:?} files are not accepted"
+                )));
+            }
+            Err(_) => return Err(ImageIoError::NotAnImage),
+        };
+        match format {
+            ImageFormat::Png => precheck_png(bytes)?,
+            _ => precheck_jpeg(bytes)?,
+        }
+
+        // Third-party decoders see hostile bytes here; should one of them panic, report a
+        // corrupt file instead of taking the caller (a server thread) down.
+        let decoded = std::panic::catch_unwind(|| decode(bytes, format, limits))
+            .unwrap_or_else(|_| Err(ImageIoError::Corrupt("the decoder failed".into())));
+        let (img, orientation) = decoded?;
+        Ok(Self { img, orientation })
     }
 
-    // Third-party decoders see hostile bytes here; should one of them panic, report a corrupt
-    // file instead of taking the caller (a server thread) down.
-    let decoded = std::panic::catch_unwind(|| decode(bytes, format, limits))
-        .unwrap_or_else(|_| Err(ImageIoError::Corrupt("the decoder failed".into())));
-    let (img, orientation) = decoded?;
-    Ok(square_rgb(&img, orientation, res as usize))
+    /// [`DecodedPhoto::decode`] on a file, read no further than [`PhotoLimits::max_bytes`].
+    pub fn read_file(path: impl AsRef<Path>, limits: &PhotoLimits) -> Result<Self, ImageIoError> {
+        let file = std::fs::File::open(path)?;
+        let len = file.metadata()?.len();
+        if len > limits.max_bytes as u64 {
+            return Err(ImageIoError::FileTooLarge {
+                len,
+                max: limits.max_bytes,
+            });
+        }
+        let mut bytes = Vec::with_capacity(len as usize);
+        // The file may grow after the size check: never read more than one byte past the limit.
+        file.take(limits.max_bytes as u64 + 1)
+            .read_to_end(&mut bytes)?;
+        Self::decode(&bytes, limits)
+    }
+
+    /// Side of the photo's centred square in its own pixels.
+    pub fn side(&self) -> u32 {
+        self.img.width().min(self.img.height())
+    }
+
+    /// The centred square as a `3 × res × res` RGB tensor in [0, 1], orientation applied.
+    pub fn square(&self, res: u32) -> Result<Tensor<f32>, ImageIoError> {
+        check_res(res)?;
+        Ok(square_rgb(&self.img, self.orientation, res as usize))
+    }
 }
 
 /// Decodes within `limits` and returns the stored image and its EXIF orientation.
@@ -176,19 +218,7 @@ pub fn load_photo_file(
     limits: &PhotoLimits,
 ) -> Result<Tensor<f32>, ImageIoError> {
     check_res(res)?;
-    let file = std::fs::File::open(path)?;
-    let len = file.metadata()?.len();
-    if len > limits.max_bytes as u64 {
-        return Err(ImageIoError::FileTooLarge {
-            len,
-            max: limits.max_bytes,
-        });
-    }
-    let mut bytes = Vec::with_capacity(len as usize);
-    // The file may grow after the size check: never read more than one byte past the limit.
-    file.take(limits.max_bytes as u64 + 1)
-        .read_to_end(&mut bytes)?;
-    load_photo(&bytes, res, limits)
+    DecodedPhoto::read_file(path, limits)?.square(res)
 }
 
 /// Whether `bytes` start as an ISO-BMFF file of the HEIF family (HEIC, HEIF, HEIF sequences):

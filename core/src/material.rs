@@ -55,6 +55,9 @@ pub struct Material {
     pub light_scale: f32,
     /// One spec per input map, in input order.
     pub patterns: Vec<PatternSpec>,
+    /// The photo's detail law above R0, which maps rendered above R0 continue to (`None`:
+    /// they continue the maps' own spectrum; a photo no larger than R0 has none).
+    pub detail: Option<crate::maps::DetailLaw>,
 }
 
 #[cfg(test)]

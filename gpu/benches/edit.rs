@@ -78,6 +78,7 @@ fn parent(r0: u32) -> Material {
         height_scale: params[n - 2],
         light_scale: params[n - 1],
         patterns,
+        detail: None,
     }
 }
 

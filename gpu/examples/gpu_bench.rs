@@ -163,6 +163,7 @@ fn maps(ctx: &GpuContext, sizes: &[usize]) -> Result<(), Box<dyn std::error::Err
         height_scale: 10.0,
         light_scale: 1.0,
         patterns: class_defaults(MaterialClass::Wood, 0),
+        detail: None,
     };
     let warm = generate_inputs(&material.patterns, 256, &ImageInputs::new())?;
     synth::synthesize(ctx, &material, &warm, SynthOptions::default())?;

@@ -294,7 +294,7 @@ pub fn maps_at(
     } else if size > r0 {
         let low = swatch_core::maps::inputs_at(material, r0, images)?;
         let base = synthesize(ctx, material, &low, options)?;
-        swatch_core::maps::extend(&base, maps)
+        swatch_core::maps::extend(&base, maps, material.detail.as_ref())
     } else {
         maps
     })

@@ -671,6 +671,7 @@ pub fn material_blob(seed: u64) -> Vec<u8> {
         height_scale: state.params[n],
         light_scale: state.params[n + 1],
         patterns: class_defaults(MaterialClass::Stone, 0),
+        detail: None,
     };
     blob::encode(&material).expect("a valid material encodes")
 }

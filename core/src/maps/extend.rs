@@ -7,8 +7,10 @@
 //! is the R0 map exactly (ideal periodic interpolation, so it tiles and downsamples back to
 //! the fitted map); outside it, the synthesis's own coefficients (its phases: the inputs'
 //! structure carried through the network) are kept, and for the albedo and roughness lifted
-//! radius by radius so that their power reaches at least the R0 map's spectrum extrapolated as
-//! a power law fitted over its top two octaves (the height's are kept as they are, see
+//! radius by radius so that their power reaches at least the photo's [`DetailLaw`] times the
+//! R0 map's variance (so the map has, relative to what it holds below R0's Nyquist, the detail
+//! the photo has), or, for a material without a law, the R0 map's own spectrum extrapolated as
+//! a power law fitted over its top two octaves. The height's are kept as they are (see
 //! [`HEIGHT`]).
 
 use std::sync::Arc;
@@ -17,6 +19,7 @@ use rayon::prelude::*;
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
+use super::law::DetailLaw;
 use crate::Tensor;
 use crate::patterns::signed_frequency as frequency;
 
@@ -29,7 +32,8 @@ pub const DETAIL_GAIN_MAX: f64 = 16.0;
 /// The height's channel in the maps: its detail is kept as the synthesis made it, not lifted.
 /// Through the normals a height's fine detail is amplified by its frequency, and a lifted one
 /// turned a black leather's re-render at 4·R0 into sparkle (38% of its variance above R0's
-/// Nyquist at 2·R0, the photo's 6%; without the lift 4%).
+/// Nyquist at 2·R0, the photo's 6%; without the lift 4%). Lifted to the photo's law it does
+/// the same (35.5% against the photo's 6.4%, the unlifted 17.4%).
 const HEIGHT: usize = 0;
 
 /// Steepest and flattest log-log slopes of power against radius the extrapolation accepts
@@ -40,7 +44,17 @@ const SLOPE_RANGE: (f64, f64) = (-4.0, 0.0);
 /// `base` (`c × R0 × R0`): `base` inside R0's passband, the continued detail outside it (see
 /// the module's docs); values clamped to the maps' range [0, 1]. `continued` is returned as it
 /// is when it is not larger than `base` or the shapes do not fit.
-pub fn extend(base: &Tensor<f32>, mut continued: Tensor<f32>) -> Tensor<f32> {
+pub fn extend(base: &Tensor<f32>, continued: Tensor<f32>, law: Option<&DetailLaw>) -> Tensor<f32> {
+    extend_with(base, continued, law, false)
+}
+
+/// [`extend`], with the height lifted like the other maps when `lift_height`.
+pub fn extend_with(
+    base: &Tensor<f32>,
+    mut continued: Tensor<f32>,
+    law: Option<&DetailLaw>,
+    lift_height: bool,
+) -> Tensor<f32> {
     let (r0, r) = (base.h, continued.h);
     if r <= r0 || base.c != continued.c || base.w != r0 || continued.w != r || r0 < 8 {
         return continued;
@@ -48,8 +62,13 @@ pub fn extend(base: &Tensor<f32>, mut continued: Tensor<f32>) -> Tensor<f32> {
     let small = Plan::new(r0);
     let big = Plan::new(r);
     for ch in 0..continued.c {
-        let lift = !(continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT);
-        let plane = extend_plane(base.plane(ch), continued.plane(ch), (&small, &big), lift);
+        let lift = lift_height || !(continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT);
+        let plane = extend_plane(
+            base.plane(ch),
+            continued.plane(ch),
+            (&small, &big),
+            lift.then_some(law),
+        );
         continued.plane_mut(ch).copy_from_slice(&plane);
     }
     continued
@@ -129,6 +148,16 @@ fn radial_power(spectrum: &[Complex<f32>], n: usize, bins: usize, skip: f64) -> 
         .collect()
 }
 
+/// Variance of a plane from its spectrum: the power of every coefficient but the mean's.
+fn variance_of(spectrum: &[Complex<f32>], n: usize) -> f64 {
+    let scale = 1.0 / (n as f64).powi(4);
+    spectrum
+        .iter()
+        .skip(1)
+        .map(|c| c.norm_sqr() as f64 * scale)
+        .sum()
+}
+
 /// Least-squares line through `(ln r, ln P(r))` over `r` in `[r0 / 8, r0 / 2)`, the top two
 /// octaves, as `(intercept, slope)` with the slope clamped to [`SLOPE_RANGE`]; `None` when the
 /// map has no power there. (Over the middle octaves alone, `[r0 / 16, r0 / 4]`, the law is
@@ -155,12 +184,13 @@ fn power_law(power: &[f64], r0: usize) -> Option<(f64, f64)> {
 }
 
 /// One plane: `base` (`r0²`) inside its passband, `continued`'s (`r²`) detail outside, lifted
-/// to the base's extrapolated spectrum when `lift`.
+/// when `lift` is given: to the photo's law where there is one (relative to the base's
+/// variance), else to the base's own spectrum extrapolated.
 fn extend_plane(
     base: &[f32],
     continued: &[f32],
     (small, big): (&Plan, &Plan),
-    lift: bool,
+    lift: Option<Option<&DetailLaw>>,
 ) -> Vec<f32> {
     let (r0, r) = (small.n, big.n);
     let low = small.spectrum(base);
@@ -168,14 +198,27 @@ fn extend_plane(
     let bins = (r as f64 * std::f64::consts::FRAC_1_SQRT_2).ceil() as usize + 2;
     let limit = r0 as f64 / 2.0;
     let have = radial_power(&data, r, bins, limit);
-    let fit = power_law(&radial_power(&low, r0, r0, 0.0), r0);
+    let own = radial_power(&low, r0, r0, 0.0);
+    let want: Box<dyn Fn(f64) -> f64> = match lift {
+        None => Box::new(|_| 0.0),
+        Some(Some(law)) => {
+            let variance = variance_of(&low, r0);
+            let law = law.clone();
+            Box::new(move |k| variance * law.relative_power(k))
+        }
+        Some(None) => match power_law(&own, r0) {
+            Some((a, s)) => Box::new(move |k: f64| (a + s * k.ln()).exp()),
+            None => Box::new(|_| 0.0),
+        },
+    };
     let gain: Vec<f32> = (0..bins)
-        .map(|b| match fit {
-            Some((a, s)) if lift && b > 0 && have[b] > 0.0 => {
-                let want = (a + s * (b as f64).ln()).exp();
-                (want / have[b]).sqrt().clamp(1.0, DETAIL_GAIN_MAX) as f32
+        .map(|b| {
+            if b == 0 || have[b] <= 0.0 {
+                return 1.0;
             }
-            _ => 1.0,
+            (want(b as f64) / have[b])
+                .sqrt()
+                .clamp(1.0, DETAIL_GAIN_MAX) as f32
         })
         .collect();
     let scale = ((r * r) as f64 / (r0 * r0) as f64) as f32;
@@ -274,7 +317,7 @@ mod tests {
         let base = power_law_plane(r0, -2.5, r0 / 2, 1);
         let continued = power_law_plane(r, -2.5, r / 2, 2);
         let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
-        let out = extend(&t(&base, r0), t(&continued, r));
+        let out = extend(&t(&base, r0), t(&continued, r), None);
         // Truncating the output's spectrum back to R0's passband gives the base again.
         let big = Plan::new(r);
         let small = Plan::new(r0);
@@ -309,7 +352,7 @@ mod tests {
             let detail_poor = scale_above(&truth, r, r0, 0.1);
             const { assert!(1.0 / 0.1 < DETAIL_GAIN_MAX) };
             let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
-            let out = extend(&t(&base, r0), t(&detail_poor, r));
+            let out = extend(&t(&base, r0), t(&detail_poor, r), None);
             let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
             let (want, got, poor) = (share(&truth), share(&out.data), share(&detail_poor));
             assert!(
@@ -322,6 +365,27 @@ mod tests {
     }
 
     #[test]
+    fn with_a_photo_law_the_detail_follows_the_photo_not_the_smoother_fit() {
+        let (r0, r) = (64, 128);
+        let t = |p: &[f32], n| Tensor::from_vec(1, n, n, p.to_vec());
+        let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
+        // The photo has detail at every scale; the fit holds only a smoother field's (steeper
+        // spectrum), and its synthesis a tenth of the photo's detail amplitude.
+        let photo = power_law_plane(r, -1.5, r / 2, 11);
+        let smooth_fit = truncate(&power_law_plane(r, -3.0, r / 2, 11), r, r0);
+        let poor = scale_above(&photo, r, r0, 0.1);
+        let law = DetailLaw::measure(&Tensor::from_vec(3, r, r, photo.repeat(3)), r0).unwrap();
+        let with = extend(&t(&smooth_fit, r0), t(&poor, r), Some(&law));
+        let without = extend(&t(&smooth_fit, r0), t(&poor, r), None);
+        let (want, got, own) = (share(&photo), share(&with.data), share(&without.data));
+        assert!(
+            got > 0.5 * want && got < 2.0 * want,
+            "share {got} vs photo {want}"
+        );
+        assert!(got > 3.0 * own, "with the law {got}, without {own}");
+    }
+
+    #[test]
     fn the_height_keeps_the_synthesis_detail_and_the_albedo_is_lifted() {
         let (r0, r) = (32, 64);
         let o = crate::Architecture::OUTPUTS;
@@ -331,7 +395,7 @@ mod tests {
         let stack = |p: &[f32], n: usize| {
             Tensor::from_vec(o, n, n, (0..o).flat_map(|_| p.iter().copied()).collect())
         };
-        let out = extend(&stack(&base_plane, r0), stack(&poor, r));
+        let out = extend(&stack(&base_plane, r0), stack(&poor, r), None);
         let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
         let (height, albedo) = (share(out.plane(HEIGHT)), share(out.plane(1)));
         // The height's detail is the synthesis's: the same share as `poor` (its passband is
@@ -350,6 +414,7 @@ mod tests {
         let out = extend(
             &t(&power_law_plane(r0, -2.0, r0 / 2, 3), r0),
             t(&power_law_plane(r, -2.0, r / 2, 4), r),
+            None,
         );
         let p = &out.data;
         let step = |a: usize, b: usize| (p[a] - p[b]).abs() as f64;
@@ -371,11 +436,11 @@ mod tests {
         let base = t(&power_law_plane(r0, -2.0, r0 / 2, 5), r0);
         // No power above R0's Nyquist: the gain's bound keeps it that way.
         let smooth = t(&power_law_plane(r, -2.0, r0 / 2 - 1, 6), r);
-        let out = extend(&base, smooth);
+        let out = extend(&base, smooth, None);
         assert!(share_above(&as_f64(&out.data), r, r0) < 1e-6);
         // Not larger, or not the same channels: returned as it is.
-        assert_eq!(extend(&base, base.clone()).data, base.data);
+        assert_eq!(extend(&base, base.clone(), None).data, base.data);
         let three = Tensor::zeros(3, r, r);
-        assert_eq!(extend(&base, three.clone()).data, three.data);
+        assert_eq!(extend(&base, three.clone(), None).data, three.data);
     }
 }

@@ -2,14 +2,16 @@
 //!
 //! At the optimised resolution R0 this is the prior's forward pass. Above it, the inputs are
 //! regenerated at the new resolution and each depth-wise kernel is resampled (see [`kernel`]),
-//! and the result is rebuilt on the R0 maps with its detail scaled to continue their spectrum
-//! (see [`extend`]); below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with
-//! a halo, so memory stays bounded at 8192² whatever the kernel size. [`MapRequest`] names one
-//! map at one size in one format, as the API and the render jobs ask for it.
+//! and the result is rebuilt on the R0 maps with its detail scaled to the photo's detail law,
+//! measured at capture time and stored with the material (see [`extend`] and [`DetailLaw`]);
+//! below it, maps are made at R0 and area-downsampled. Work proceeds in horizontal bands with a
+//! halo, so memory stays bounded at 8192² whatever the kernel size. [`MapRequest`] names one map
+//! at one size in one format, as the API and the render jobs ask for it.
 
 pub mod detail;
 mod extend;
 pub mod kernel;
+mod law;
 mod request;
 mod separable;
 mod set;
@@ -19,8 +21,9 @@ use std::ops::Range;
 use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
-pub use extend::{DETAIL_GAIN_MAX, extend};
+pub use extend::{DETAIL_GAIN_MAX, extend, extend_with};
 pub use kernel::{KernelRule, Resampled};
+pub use law::{DetailLaw, MAX_BANDS, MEASURE_MAX_FACTOR};
 pub use request::{
     DEFAULT_SIZE, DrawError, EncodedMap, MapRequest, MapRequestError, Target, content_type, draw,
     encode, strong_etag,
@@ -199,7 +202,7 @@ pub fn maps_at(
         downsample(&maps, size)
     } else if size > r0 {
         let base = synthesize(material, &inputs_at(material, r0, images)?);
-        extend(&base, maps)
+        extend(&base, maps, material.detail.as_ref())
     } else {
         maps
     })

@@ -266,6 +266,7 @@ mod tests {
             height_scale: 10.0,
             light_scale: 1.0,
             patterns: class_defaults(MaterialClass::Stone, 3),
+            detail: None,
         }
     }
 

@@ -11,6 +11,7 @@ fn material(r0: u32, seed: u64) -> Material {
         height_scale: 10.0,
         light_scale: 1.0,
         patterns: Vec::new(),
+        detail: None,
     }
 }
 

@@ -15,6 +15,7 @@ fn material(height_scale: f32) -> Material {
         height_scale,
         light_scale: 1.0,
         patterns: class_defaults(MaterialClass::Stone, 5),
+        detail: None,
     }
 }
 

@@ -39,6 +39,7 @@ fn material() -> (Material, MapSet) {
         height_scale: 24.0,
         light_scale: 1.0,
         patterns: class_defaults(MaterialClass::Stone, 11),
+        detail: None,
     };
     let maps = maps_at(&m, SIZE as usize, &ImageInputs::new()).expect("maps");
     let set = MapSet::new(&m, &maps);

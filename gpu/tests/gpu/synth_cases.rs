@@ -18,6 +18,7 @@ fn material(r0: u32, seed: u64) -> Material {
         height_scale: 10.0,
         light_scale: 1.0,
         patterns: class_defaults(MaterialClass::Wood, seed),
+        detail: None,
     }
 }
 

@@ -31,9 +31,10 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use swatch_core::guide::Guide;
-use swatch_core::image_io::{ImageIoError, load_photo, load_photo_file};
+use swatch_core::image_io::{DecodedPhoto, ImageIoError};
 use swatch_core::limits::{self, LimitError};
 use swatch_core::maps::downsample;
+use swatch_core::maps::{DetailLaw, MEASURE_MAX_FACTOR};
 use swatch_core::patterns::{
     self, ImageInputs, MaterialClass, PatternChoice, PatternError, PatternSpec,
 };
@@ -174,6 +175,8 @@ pub struct Prepared {
     pub photo: Tensor<f32>,
     /// The photo at each level of the schedule below the last (area-averaged from R0).
     pub coarse_photos: Vec<Tensor<f32>>,
+    /// The photo's detail law above R0, stored with every material the capture makes.
+    pub detail: Option<DetailLaw>,
     /// The levels the optimisation climbs through.
     pub schedule: Schedule,
     /// The parameters to start from instead of a seeded initialisation (an edit starts from
@@ -192,10 +195,12 @@ pub fn prepare(
 ) -> Result<Prepared, CaptureError> {
     spec.check()?;
     let limits = limits::photo_limits();
-    let photo = match photo {
-        PhotoSource::Bytes(b) => load_photo(b, spec.resolution, &limits)?,
-        PhotoSource::File(p) => load_photo_file(p, spec.resolution, &limits)?,
+    let decoded = match photo {
+        PhotoSource::Bytes(b) => DecodedPhoto::decode(b, &limits)?,
+        PhotoSource::File(p) => DecodedPhoto::read_file(p, &limits)?,
     };
+    let photo = decoded.square(spec.resolution)?;
+    let detail = detail_law(&decoded, spec.resolution)?;
     let res = spec.resolution as usize;
     let schedule = Schedule::plan(spec.schedule, spec.resolution, u64::from(spec.iterations));
     let coarse_res: Vec<usize> = schedule.levels[..schedule.levels.len() - 1]
@@ -259,10 +264,21 @@ pub fn prepare(
         coarse,
         photo,
         coarse_photos,
+        detail,
         schedule,
         start: None,
         guides: Vec::new(),
     })
+}
+
+/// The photo's detail law above R0 (`res`), measured on its centred square at its own
+/// resolution (at most [`MEASURE_MAX_FACTOR`]·R0); `None` for a photo with no pixels to spare.
+fn detail_law(photo: &DecodedPhoto, res: u32) -> Result<Option<DetailLaw>, CaptureError> {
+    let side = photo.side().min(MEASURE_MAX_FACTOR * res);
+    if side <= res {
+        return Ok(None);
+    }
+    Ok(DetailLaw::measure(&photo.square(side)?, res as usize))
 }
 
 /// The prior's architecture for `patterns`.
@@ -414,17 +430,21 @@ impl Prepared {
             arch: self.arch,
             patterns: self.patterns.clone(),
             resolutions: self.schedule.levels.iter().map(|l| l.resolution).collect(),
+            detail: self.detail.clone(),
         }
     }
 
     /// The material an optimisation state of this capture describes.
     pub fn material(&self, state: &OptimState) -> Material {
-        material(
-            self.arch,
-            self.spec.resolution,
-            state,
-            self.patterns.clone(),
-        )
+        Material {
+            detail: self.detail.clone(),
+            ..material(
+                self.arch,
+                self.spec.resolution,
+                state,
+                self.patterns.clone(),
+            )
+        }
     }
 }
 
@@ -435,6 +455,7 @@ pub struct LevelMaterials {
     arch: Architecture,
     patterns: Vec<PatternSpec>,
     resolutions: Vec<u32>,
+    detail: Option<DetailLaw>,
 }
 
 impl LevelMaterials {
@@ -443,11 +464,14 @@ impl LevelMaterials {
     pub fn material(&self, level: usize, state: &OptimState) -> Material {
         let last = self.resolutions.last().copied().unwrap_or(0);
         let r0 = self.resolutions.get(level).copied().unwrap_or(last);
-        material(self.arch, r0, state, self.patterns.clone())
+        Material {
+            detail: self.detail.clone(),
+            ..material(self.arch, r0, state, self.patterns.clone())
+        }
     }
 }
 
-/// The material described by an optimisation state.
+/// The material described by an optimisation state (with no detail law).
 pub fn material(
     arch: Architecture,
     r0: u32,
@@ -462,6 +486,7 @@ pub fn material(
         height_scale: h,
         light_scale: s,
         patterns,
+        detail: None,
     }
 }
 
@@ -983,6 +1008,36 @@ mod tests {
         let m = p.material(&out.state);
         assert_eq!(m.patterns, p.patterns);
         assert_eq!(m.weights.len() + 2, out.state.params.len());
+        // A 64 px photo at R0 = 64 has no pixels above the grid: no detail law.
+        assert_eq!((p.detail, m.detail), (None, None));
+    }
+
+    #[test]
+    fn a_photo_larger_than_r0_gives_every_material_of_the_capture_its_detail_law() {
+        let mut t = Tensor::zeros(3, 160, 160);
+        for (i, v) in t.data.iter_mut().enumerate() {
+            *v = ((i * 7919) % 251) as f32 / 251.0;
+        }
+        let png = export::png_rgb8(&t).unwrap();
+        let q = CaptureSpec {
+            schedule: ScheduleKind::Pyramid,
+            ..spec(8)
+        };
+        let p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+        let law = p
+            .detail
+            .clone()
+            .expect("a 160 px photo has detail above a 64 grid");
+        assert_eq!(law.at, 32);
+        let state = initial_state(&p.arch, 1);
+        assert_eq!(p.material(&state).detail, Some(law.clone()));
+        assert_eq!(
+            p.level_materials().material(0, &state).detail,
+            Some(law.clone())
+        );
+        let m = p.material(&state);
+        let back = swatch_core::blob::decode(&swatch_core::blob::encode(&m).unwrap()).unwrap();
+        assert_eq!(back.detail, Some(law));
     }
 
     #[test]

@@ -225,6 +225,7 @@ pub fn test_material() -> Material {
         height_scale: state.params[n],
         light_scale: state.params[n + 1],
         patterns: class_defaults(MaterialClass::Stone, 0),
+        detail: None,
     }
 }
 
