@@ -29,6 +29,13 @@ use crate::patterns::signed_frequency as frequency;
 /// smallest is 1: the synthesis's own detail is kept where it already exceeds the law.
 pub const DETAIL_GAIN_MAX: f64 = 16.0;
 
+/// Smallest and largest amplitude gains towards a photo's [`DetailLaw`]. Below 1, because a
+/// synthesis can carry more detail than the photo (a granite's albedo had 26% of its variance
+/// above R0's Nyquist at 2·R0, its photo 12%); up to twice [`DETAIL_GAIN_MAX`], because the
+/// law is measured, not extrapolated (a brick road's synthesis held a hundredth of its
+/// photo's detail power).
+pub const LAW_GAIN_RANGE: (f64, f64) = (1.0 / 16.0, 2.0 * DETAIL_GAIN_MAX);
+
 /// The height's channel in the maps: its detail is kept as the synthesis made it, not lifted.
 /// Through the normals a height's fine detail is amplified by its frequency, and a lifted one
 /// turned a black leather's re-render at 4·R0 into sparkle (38% of its variance above R0's
@@ -183,6 +190,9 @@ fn power_law(power: &[f64], r0: usize) -> Option<(f64, f64)> {
     Some((my - slope * mx, slope))
 }
 
+/// Wanted power per coefficient at a radius.
+type PowerAt = Box<dyn Fn(f64) -> f64>;
+
 /// One plane: `base` (`r0²`) inside its passband, `continued`'s (`r²`) detail outside, lifted
 /// when `lift` is given: to the photo's law where there is one (relative to the base's
 /// variance), else to the base's own spectrum extrapolated.
@@ -199,16 +209,37 @@ fn extend_plane(
     let limit = r0 as f64 / 2.0;
     let have = radial_power(&data, r, bins, limit);
     let own = radial_power(&low, r0, r0, 0.0);
-    let want: Box<dyn Fn(f64) -> f64> = match lift {
-        None => Box::new(|_| 0.0),
+    // The wanted power per radius and the gain's bounds: a photo's law is a measurement, so
+    // the synthesis's detail is also lowered to it; the maps' own extrapolation only lifts.
+    let (want, range): (PowerAt, (f64, f64)) = match lift {
+        None => (Box::new(|_| 0.0), (1.0, 1.0)),
         Some(Some(law)) => {
             let variance = variance_of(&low, r0);
             let law = law.clone();
-            Box::new(move |k| variance * law.relative_power(k))
+            // Past the photo's measured bands, the steeper of its slope and the map's own:
+            // the flatter photo law alone lifted a granite's far band (4·R0) into the
+            // synthesis's squiggles.
+            let (last, own_slope) = (law.last_centre(), power_law(&own, r0).map(|p| p.1));
+            let slope = own_slope.map_or(law.slope(), |s| s.min(law.slope()));
+            let edge = law.relative_power(last);
+            (
+                Box::new(move |k| {
+                    variance
+                        * if k <= last {
+                            law.relative_power(k)
+                        } else {
+                            edge * (k / last).powf(slope)
+                        }
+                }),
+                LAW_GAIN_RANGE,
+            )
         }
         Some(None) => match power_law(&own, r0) {
-            Some((a, s)) => Box::new(move |k: f64| (a + s * k.ln()).exp()),
-            None => Box::new(|_| 0.0),
+            Some((a, s)) => (
+                Box::new(move |k: f64| (a + s * k.ln()).exp()),
+                (1.0, DETAIL_GAIN_MAX),
+            ),
+            None => (Box::new(|_| 0.0), (1.0, 1.0)),
         },
     };
     let gain: Vec<f32> = (0..bins)
@@ -216,9 +247,7 @@ fn extend_plane(
             if b == 0 || have[b] <= 0.0 {
                 return 1.0;
             }
-            (want(b as f64) / have[b])
-                .sqrt()
-                .clamp(1.0, DETAIL_GAIN_MAX) as f32
+            (want(b as f64) / have[b]).sqrt().clamp(range.0, range.1) as f32
         })
         .collect();
     let scale = ((r * r) as f64 / (r0 * r0) as f64) as f32;
@@ -383,6 +412,22 @@ mod tests {
             "share {got} vs photo {want}"
         );
         assert!(got > 3.0 * own, "with the law {got}, without {own}");
+        // A synthesis with four times the photo's detail amplitude is lowered to the photo's.
+        let rich = scale_above(&photo, r, r0, 4.0);
+        let base = truncate(&photo, r, r0);
+        let lowered = extend(&t(&base, r0), t(&rich, r), Some(&law));
+        let (got, kept) = (
+            share(&lowered.data),
+            share(&extend(&t(&base, r0), t(&rich, r), None).data),
+        );
+        assert!(
+            got > 0.5 * want && got < 2.0 * want,
+            "share {got} vs photo {want}"
+        );
+        assert!(
+            kept > 2.0 * want,
+            "without the law the detail stays: {kept} vs {want}"
+        );
     }
 
     #[test]

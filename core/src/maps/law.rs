@@ -69,9 +69,15 @@ impl DetailLaw {
         (ln(n - 1) + self.slope() * (k / self.centre(n - 1)).ln()).exp()
     }
 
+    /// Radius of the last band's centre: past it the law is extrapolated, not measured.
+    pub fn last_centre(&self) -> f64 {
+        self.centre(self.levels.len().saturating_sub(1))
+    }
+
     /// Least-squares slope of log level against log radius over the bands, in
-    /// [`SLOPE_RANGE`] (0 for a single band).
-    fn slope(&self) -> f64 {
+    /// [`SLOPE_RANGE`] (0 for a single band): how [`DetailLaw::relative_power`] continues past
+    /// the last band.
+    pub fn slope(&self) -> f64 {
         let points: Vec<(f64, f64)> = (0..self.levels.len())
             .map(|i| (self.centre(i).ln(), f64::from(self.levels[i]).ln()))
             .collect();
