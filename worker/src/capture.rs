@@ -551,6 +551,11 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
         "tap_balance": f.prepared.photo_term().tap_balance,
         "spectrum_weight": f.prepared.photo_term().spectrum_weight,
         "stop": f.captured.stop,
+        // The photo's detail above R0 that maps rendered larger continue (also in the blob).
+        "detail_law": f.prepared.detail.as_ref().map(|l| json!({
+            "from_radius": l.at,
+            "band_levels": l.levels,
+        })),
     })
 }
 

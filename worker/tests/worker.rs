@@ -434,6 +434,18 @@ async fn resumes_bit_identical(
         planned
     );
     assert_eq!(b.metadata["schedule"], a.metadata["schedule"]);
+    // The 96 px photo has detail above a 64² grid, none above 128²: its law is recorded (the
+    // same on resume) where it has one.
+    let bands = b.metadata["detail_law"]["band_levels"]
+        .as_array()
+        .map(Vec::len);
+    assert_eq!(
+        bands.is_some_and(|n| n > 0),
+        job.resolution < 96,
+        "{}",
+        b.metadata["detail_law"]
+    );
+    assert_eq!(b.metadata["detail_law"], a.metadata["detail_law"]);
     assert_eq!(
         b.metadata["tap_balance"],
         swatch_optim::loss::CAPTURE_TAP_BALANCE
