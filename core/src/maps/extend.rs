@@ -19,7 +19,7 @@ use rayon::prelude::*;
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
-use super::law::DetailLaw;
+use super::law::{DetailLaw, log_log_line};
 use crate::Tensor;
 use crate::patterns::signed_frequency as frequency;
 
@@ -42,10 +42,6 @@ pub const LAW_GAIN_RANGE: (f64, f64) = (1.0 / 16.0, 2.0 * DETAIL_GAIN_MAX);
 /// Nyquist at 2·R0, the photo's 6%; without the lift 4%). Lifted to the photo's law it does
 /// the same (35.5% against the photo's 6.4%, the unlifted 17.4%).
 const HEIGHT: usize = 0;
-
-/// Steepest and flattest log-log slopes of power against radius the extrapolation accepts
-/// (white noise is 0; natural textures lie around −2 to −3).
-const SLOPE_RANGE: (f64, f64) = (-4.0, 0.0);
 
 /// `continued` (`c × R × R`, synthesised at `R ≥ R0`) rebuilt in place on the fitted maps
 /// `base` (`c × R0 × R0`): `base` inside R0's passband, the continued detail outside it (see
@@ -166,7 +162,7 @@ fn variance_of(spectrum: &[Complex<f32>], n: usize) -> f64 {
 }
 
 /// Least-squares line through `(ln r, ln P(r))` over `r` in `[r0 / 8, r0 / 2)`, the top two
-/// octaves, as `(intercept, slope)` with the slope clamped to [`SLOPE_RANGE`]; `None` when the
+/// octaves, as `(intercept, slope)` with the slope clamped to [`super::law::SLOPE_RANGE`]; `None` when the
 /// map has no power there. (Over the middle octaves alone, `[r0 / 16, r0 / 4]`, the law is
 /// flatter than the fitted kernels' roll-off towards R0's Nyquist and overshoots: a rusty
 /// metal's albedo got 53% of its variance above R0's Nyquist at 2·R0 where its photo has 3%.)
@@ -175,19 +171,7 @@ fn power_law(power: &[f64], r0: usize) -> Option<(f64, f64)> {
         .filter(|&b| b >= 1 && power[b] > 0.0)
         .map(|b| ((b as f64).ln(), power[b].ln()))
         .collect();
-    if points.len() < 3 {
-        return None;
-    }
-    let n = points.len() as f64;
-    let (mx, my) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
-    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
-        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
-    });
-    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-    let slope = slope.clamp(SLOPE_RANGE.0, SLOPE_RANGE.1);
-    Some((my - slope * mx, slope))
+    (points.len() >= 3).then(|| log_log_line(&points))
 }
 
 /// Wanted power per coefficient at a radius.

@@ -35,6 +35,22 @@ const TOP: f64 = 0.9;
 /// Fewest coefficients a band must average over to be kept.
 const MIN_COEFFICIENTS: usize = 16;
 
+/// Least-squares line through `(ln r, ln P)` points as `(intercept, slope)`, the slope clamped
+/// to [`SLOPE_RANGE`] and the intercept refitted through the points' mean with it (slope 0
+/// for fewer than two distinct radii).
+pub(crate) fn log_log_line(points: &[(f64, f64)]) -> (f64, f64) {
+    let m = points.len().max(1) as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / m, b + y / m));
+    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+    });
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let slope = slope.clamp(SLOPE_RANGE.0, SLOPE_RANGE.1);
+    (my - slope * mx, slope)
+}
+
 /// The photo's relative detail power above R0's Nyquist, band by band (see the module's docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DetailLaw {
@@ -81,15 +97,7 @@ impl DetailLaw {
         let points: Vec<(f64, f64)> = (0..self.levels.len())
             .map(|i| (self.centre(i).ln(), f64::from(self.levels[i]).ln()))
             .collect();
-        let m = points.len() as f64;
-        let (mx, my) = points
-            .iter()
-            .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / m, b + y / m));
-        let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
-            (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
-        });
-        let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-        slope.clamp(SLOPE_RANGE.0, SLOPE_RANGE.1)
+        log_log_line(&points).1
     }
 
     /// Whether the fields are in range (1 to [`MAX_BANDS`] levels, each finite in (0, 1], a
@@ -153,8 +161,6 @@ mod tests {
     /// A gray `3 × n × n` photo with power ∝ radius^slope at every frequency, seeded phases,
     /// around 0.5 with a spread of about 0.1.
     fn power_law_photo(n: usize, slope: f64, seed: u64) -> Tensor<f32> {
-        let mut planner = rustfft::FftPlanner::<f64>::new();
-        let fft = planner.plan_fft_inverse(n);
         let mut data = vec![rustfft::num_complex::Complex::new(0.0, 0.0); n * n];
         let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
         let mut next = || {
@@ -172,19 +178,7 @@ mod tests {
                 );
             }
         }
-        for row in data.chunks_mut(n) {
-            fft.process(row);
-        }
-        let mut col = vec![rustfft::num_complex::Complex::new(0.0, 0.0); n];
-        for x in 0..n {
-            for y in 0..n {
-                col[y] = data[y * n + x];
-            }
-            fft.process(&mut col);
-            for y in 0..n {
-                data[y * n + x] = col[y];
-            }
-        }
+        crate::patterns::fft_2d(&mut data, n, rustfft::FftDirection::Inverse);
         let re: Vec<f64> = data.iter().map(|c| c.re).collect();
         let sd = (re.iter().map(|v| v * v).sum::<f64>() / re.len() as f64).sqrt();
         let plane: Vec<f32> = re.iter().map(|v| (0.5 + 0.1 * v / sd) as f32).collect();

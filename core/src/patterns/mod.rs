@@ -88,6 +88,8 @@ pub use image_input::{
 pub use parse::{format_list, format_spec, parse_list};
 pub use proposals::{Proposal, STRUCTURE_CANDIDATES, propose};
 pub use spec::{ParamDef, PatternKind, PatternSpec};
+#[cfg(test)]
+pub(crate) use spectral::fft_2d;
 pub use spectral::{BAND_CELLS, fit_amplitudes, radial_power};
 pub(crate) use spectral::{hann_windowed, power_2d, signed_frequency};
 pub use structure_fit::{DetailSpectrum, FittedStructure, STRUCTURE_KINDS, fit_structure};

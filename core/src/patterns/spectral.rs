@@ -69,7 +69,7 @@ pub(crate) fn power_2d(plane: &[f64], r: usize) -> Vec<f64> {
 }
 
 /// An in-place 2-D FFT of a square `r × r` grid (unnormalised).
-fn fft_2d(data: &mut [Complex<f64>], r: usize, direction: FftDirection) {
+pub(crate) fn fft_2d(data: &mut [Complex<f64>], r: usize, direction: FftDirection) {
     let fft = FftPlanner::new().plan_fft(r, direction);
     for row in data.chunks_mut(r) {
         fft.process(row);
