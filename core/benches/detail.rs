@@ -21,9 +21,7 @@ use std::path::{Path, PathBuf};
 use swatch_core::image_io::DecodedPhoto;
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
-use swatch_core::maps::{
-    DetailLaw, MEASURE_MAX_FACTOR, extend_with, inputs_at, maps_at, synthesize,
-};
+use swatch_core::maps::{DetailLaw, extend_with, inputs_at, maps_at, synthesize};
 use swatch_core::patterns::ImageInputs;
 use swatch_core::render::render;
 use swatch_core::{Material, Tensor, blob};
@@ -53,10 +51,7 @@ fn extended_maps(
 /// The photo's law above R0, measured as a capture measures it.
 fn measured_law(photo: &Path, r0: u32) -> Option<DetailLaw> {
     let decoded = DecodedPhoto::read_file(photo, &PhotoLimits::default()).ok()?;
-    let side = decoded.side().min(MEASURE_MAX_FACTOR * r0);
-    (side > r0)
-        .then(|| DetailLaw::measure(&decoded.square(side).ok()?, r0 as usize))
-        .flatten()
+    DetailLaw::of_photo(&decoded, r0).ok().flatten()
 }
 
 /// The maps at `size` as synthesis version 2 made them: continued inputs and the detail

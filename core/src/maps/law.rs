@@ -111,6 +111,20 @@ impl DetailLaw {
                 .all(|l| l.is_finite() && *l > 0.0 && *l <= MAX_LEVEL)
     }
 
+    /// The law of a decoded photo for a capture at `r0`, measured on its centred square at its
+    /// own resolution (at most [`MEASURE_MAX_FACTOR`]·R0); `None` for a photo with no pixels
+    /// to spare.
+    pub fn of_photo(
+        photo: &crate::image_io::DecodedPhoto,
+        r0: u32,
+    ) -> Result<Option<Self>, crate::image_io::ImageIoError> {
+        let side = photo.side().min(MEASURE_MAX_FACTOR * r0);
+        if side <= r0 {
+            return Ok(None);
+        }
+        Ok(Self::measure(&photo.square(side)?, r0 as usize))
+    }
+
     /// Measures the law of `photo` (`3 × n × n`, RGB in [0, 1]) above the Nyquist frequency of
     /// an `r0` grid, on its Hann-windowed luminance. `None` when the photo is too small to
     /// have a band above the grid, not square, or flat inside the grid's passband.

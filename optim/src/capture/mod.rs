@@ -33,8 +33,8 @@ use std::time::Instant;
 use swatch_core::guide::Guide;
 use swatch_core::image_io::{DecodedPhoto, ImageIoError};
 use swatch_core::limits::{self, LimitError};
+use swatch_core::maps::DetailLaw;
 use swatch_core::maps::downsample;
-use swatch_core::maps::{DetailLaw, MEASURE_MAX_FACTOR};
 use swatch_core::patterns::{
     self, ImageInputs, MaterialClass, PatternChoice, PatternError, PatternSpec,
 };
@@ -200,7 +200,7 @@ pub fn prepare(
         PhotoSource::File(p) => DecodedPhoto::read_file(p, &limits)?,
     };
     let photo = decoded.square(spec.resolution)?;
-    let detail = detail_law(&decoded, spec.resolution)?;
+    let detail = DetailLaw::of_photo(&decoded, spec.resolution)?;
     let res = spec.resolution as usize;
     let schedule = Schedule::plan(spec.schedule, spec.resolution, u64::from(spec.iterations));
     let coarse_res: Vec<usize> = schedule.levels[..schedule.levels.len() - 1]
@@ -269,16 +269,6 @@ pub fn prepare(
         start: None,
         guides: Vec::new(),
     })
-}
-
-/// The photo's detail law above R0 (`res`), measured on its centred square at its own
-/// resolution (at most [`MEASURE_MAX_FACTOR`]·R0); `None` for a photo with no pixels to spare.
-fn detail_law(photo: &DecodedPhoto, res: u32) -> Result<Option<DetailLaw>, CaptureError> {
-    let side = photo.side().min(MEASURE_MAX_FACTOR * res);
-    if side <= res {
-        return Ok(None);
-    }
-    Ok(DetailLaw::measure(&photo.square(side)?, res as usize))
 }
 
 /// The prior's architecture for `patterns`.
