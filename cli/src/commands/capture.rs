@@ -10,7 +10,8 @@ use swatch_core::limits;
 use swatch_core::patterns::{self, ImageInputs, MaterialClass, PatternChoice};
 use swatch_gpu::engines::EngineChoice;
 use swatch_optim::capture::{
-    self, CaptureSpec, Control, Observer, PhotoSource, Progress, RaceRecord, RaceStep,
+    self, CaptureSpec, Control, LevelMaterials, Observer, PhotoSource, Progress, RaceRecord,
+    RaceStep,
 };
 use swatch_optim::engine::{Engine, EngineError, LossRecord};
 
@@ -95,6 +96,8 @@ pub fn resolve_patterns(list: &str) -> Result<(PatternChoice, ImageInputs)> {
 /// Reports the capture's progress on a terminal bar.
 struct Bar {
     bar: ProgressBar,
+    /// When the run began (weights loading included): the first material's time is told from it.
+    began: Instant,
 }
 
 /// Prints `line` above `bar`, or to stderr where no terminal shows the bar (a script, a
@@ -139,6 +142,23 @@ impl Observer for Bar {
             ),
         );
         Ok(())
+    }
+
+    fn start_looked(
+        &mut self,
+        _: &dyn Engine,
+        iteration: u64,
+        loss: f64,
+        _: &LevelMaterials,
+    ) -> Control {
+        say(
+            &self.bar,
+            format!(
+                "first material at iteration {iteration} (loss {loss:.5}), {:.1} s in",
+                self.began.elapsed().as_secs_f64()
+            ),
+        );
+        Control::Continue
     }
 
     fn start_tried(&mut self, k: u32, count: u32, loss: f64) -> Control {
@@ -249,6 +269,7 @@ pub fn fit_and_write(
     prepared: &mut capture::Prepared,
     engine: &EngineArgs,
 ) -> Result<(swatch_core::Material, capture::Captured)> {
+    let began = Instant::now();
     let iters = prepared.spec.iterations;
     let vgg = std::sync::Arc::new(load_vgg(engine.weights.as_deref())?);
     let maker = EngineChoice {
@@ -273,7 +294,7 @@ pub fn fit_and_write(
         ));
     }
     let started = Instant::now();
-    let mut observer = Bar { bar };
+    let mut observer = Bar { bar, began };
     let out = capture::run(
         prepared,
         vgg,
