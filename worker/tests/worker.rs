@@ -471,7 +471,11 @@ async fn a_raced_capture_records_its_race_and_resumes_with_the_same_winner() {
     put_photo(&env, "uploads/photo.png").await;
     let job = CaptureJob {
         patterns: Some("auto".into()),
-        ..capture_job("uploads/photo.png", 160)
+        // The shortest capture on one level (an old payload's paper schedule) that races.
+        ..capture_job(
+            "uploads/photo.png",
+            swatch_optim::capture::MIN_RACE_TOTAL_AT_R0 as u32,
+        )
     };
     let reference = enqueue(&env, JobKind::Capture, &job).await;
     let crashed = enqueue(&env, JobKind::Capture, &job).await;

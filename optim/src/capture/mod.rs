@@ -22,7 +22,7 @@ pub(crate) mod test_engines;
 pub use drive::{Control, Progress, optimise, optimise_into};
 pub use plateau::{Plateau, PlateauRule, StopReason};
 use race::RaceEvent;
-pub use race::{MIN_RACE_TOTAL, RaceEntry, RacePlan, RaceRecord, RaceStep};
+pub use race::{MIN_RACE_TOTAL, MIN_RACE_TOTAL_AT_R0, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use schedule::{Level, Schedule, ScheduleKind};
 pub use starts::{StartEvent, Starts, choose_start, start_state};
 
@@ -214,7 +214,7 @@ pub fn prepare(
             .collect()
     };
     let raced = matches!(spec.patterns, PatternChoice::Auto)
-        && schedule.first_iterations() >= MIN_RACE_TOTAL;
+        && schedule.first_iterations() >= RacePlan::min_total(schedule.starts_coarse());
     let mut candidates = Vec::new();
     let (patterns, adapted) = match &spec.patterns {
         PatternChoice::Explicit(p) => (p.clone(), Vec::new()),
@@ -1150,6 +1150,9 @@ mod tests {
         assert!(out.history.is_empty());
     }
 
+    /// The shortest capture on one level that races.
+    const RACED: u32 = MIN_RACE_TOTAL_AT_R0 as u32;
+
     /// An auto capture long enough to race, on the 64² test photo.
     fn raced(iterations: u32) -> Prepared {
         let png = photo_png();
@@ -1162,12 +1165,12 @@ mod tests {
 
     #[test]
     fn only_auto_captures_long_enough_have_candidates() {
-        let p = raced(200);
+        let p = raced(RACED);
         assert!(p.candidates.len() >= 2, "{}", p.candidates.len());
         assert_eq!(p.candidates[0].name, "class");
         assert_eq!(p.patterns, p.candidates[0].patterns);
         assert_eq!(p.inputs, p.candidates[0].inputs);
-        assert!(raced(MIN_RACE_TOTAL as u32 - 1).candidates.is_empty());
+        assert!(raced(RACED - 1).candidates.is_empty());
         let png = photo_png();
         for choice in [
             PatternChoice::Class,
@@ -1178,7 +1181,7 @@ mod tests {
         ] {
             let q = CaptureSpec {
                 patterns: choice,
-                ..spec(200)
+                ..spec(RACED)
             };
             let p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
             assert!(p.candidates.is_empty());
@@ -1188,8 +1191,8 @@ mod tests {
 
     #[test]
     fn a_race_keeps_the_best_candidate_and_its_cost_comes_out_of_the_iterations() {
-        let mut p = raced(200);
-        // Inside the first round's unscored part (rounds of 16 here).
+        let mut p = raced(RACED);
+        // Inside the first round's unscored part (rounds of 41 here).
         p.spec.starts.look = 4;
         let plan = p.race_plan().unwrap();
         let count = p.candidates.len();
@@ -1221,7 +1224,7 @@ mod tests {
                 _: &dyn Engine,
                 _: &[LossRecord],
             ) -> Result<Control, EngineError> {
-                assert_eq!(p.total, 200);
+                assert_eq!(p.total, u64::from(RACED));
                 self.1.push(p.iteration);
                 Ok(Control::Continue)
             }
@@ -1235,20 +1238,22 @@ mod tests {
         assert!(out.complete);
         assert_eq!(
             shown.last(),
-            Some(&200),
+            Some(&u64::from(RACED)),
             "progress ends at the capture's iterations"
         );
         let record = out.race.clone().unwrap();
         assert_eq!(Some(&record), p.race.as_ref());
-        // 200 iterations race no start choice: the losers' whole work is taken off.
+        // The losers' work is taken off beyond the start choice's the race replaces.
         let offset = p.race_offset();
-        assert_eq!(offset, record.losers_work);
-        assert!(offset >= plan.losers_work(count));
+        let s = p.spec.starts;
+        let replaced = u64::from(s.count - 1) * u64::from(s.warmup);
+        assert_eq!(offset, record.losers_work.saturating_sub(replaced));
+        assert!(offset + replaced >= plan.losers_work(count));
         assert_eq!(record.entries.len(), count);
         assert_eq!(p.patterns, p.candidates[record.winner].patterns);
         assert_eq!(p.arch.inputs as usize, p.patterns.len());
-        assert_eq!(out.state.iteration(), 200 - offset);
-        assert_eq!(out.history.len() as u64, 200 - offset);
+        assert_eq!(out.state.iteration(), u64::from(RACED) - offset);
+        assert_eq!(out.history.len() as u64, u64::from(RACED) - offset);
         // Every candidate ran the first round; the winner every round, best in the last.
         let runs: usize = record.entries.iter().map(|e| e.scores.len()).sum();
         assert_eq!(ran.len(), runs);
@@ -1281,7 +1286,7 @@ mod tests {
     #[test]
     fn a_raced_capture_stopped_after_the_race_resumes_to_the_same_result() {
         let whole = {
-            let mut p = raced(200);
+            let mut p = raced(RACED);
             run(
                 &mut p,
                 vgg(),
@@ -1292,7 +1297,7 @@ mod tests {
             )
             .unwrap()
         };
-        let mut first = raced(200);
+        let mut first = raced(RACED);
         let mut stop = StopAfter {
             after: 1,
             seen: Vec::new(),
@@ -1302,7 +1307,7 @@ mod tests {
         assert!(!half.complete);
         assert!(half.race.is_some());
         // A new process prepares the same candidates and takes the recorded winner.
-        let mut again = raced(200);
+        let mut again = raced(RACED);
         let resume = Resume {
             state: half.state,
             history: half.history,
@@ -1340,14 +1345,14 @@ mod tests {
                 panic!("no progress after a stop in the race");
             }
         }
-        let mut p = raced(200);
+        let mut p = raced(RACED);
         let out = run(&mut p, vgg(), &CpuMaker, None, 20, &mut StopInRace).unwrap();
         assert!(!out.complete && out.race.is_none() && out.history.is_empty());
         assert_eq!(out.state, p.fresh_state());
         // A checkpoint whose race names other candidates starts the capture over.
-        let mut q = raced(200);
+        let mut q = raced(RACED);
         let mut record = {
-            let mut r = raced(200);
+            let mut r = raced(RACED);
             run(
                 &mut r,
                 vgg(),

@@ -11,20 +11,29 @@ use serde::{Deserialize, Serialize};
 use super::Control;
 use crate::engine::{Engine, EngineError, LossRecord, OptimState};
 
-/// Captures shorter than this take the class defaults without a race.
+/// A first level coarser than the capture's resolution shorter than this takes the class
+/// defaults without a race.
 pub const MIN_RACE_TOTAL: u64 = 150;
+
+/// A capture on one level (the paper's schedule) shorter than this takes the class defaults
+/// without a race. There the losers' iterations, at full cost, come out of the winner's, beyond
+/// the start choice's 100 that the race replaces from 500 on: at 300 the class defaults kept
+/// the win on every shared photo but ran 200 iterations, and ended up to ×1.4 worse in TD
+/// (concrete, bricks_red_2) than a class capture's 300.
+pub const MIN_RACE_TOTAL_AT_R0: u64 = 500;
 
 /// Iterations at the end of a round whose mean loss ranks a candidate: one iteration's loss
 /// wobbles with Adam's steps.
 const SCORE_TAIL: u32 = 5;
 
 /// How much lower a challenger's final score must be to win over the first candidate (the
-/// class defaults). A few dozen iterations' loss says more about how fast a start finds the
-/// colour and the highlight than about where it ends: measured on the ten photos, challengers
-/// that led the class defaults by a quarter after 25 iterations (bricks on a wooden desk) still
-/// ended worse, so the class defaults, best on average, always reach the last round and keep
-/// the win unless clearly beaten there.
-pub const CHALLENGE_MARGIN: f64 = 0.05;
+/// class defaults), which always reaches the last round. A short race's loss says more about
+/// how fast a set finds the colour and the highlight than about where it ends. At a pyramid's
+/// 64² level (2000 iterations, rounds of 125) on the ten shared photos, the challengers that
+/// ended better or level led by 12% or more (tread plate on the tread-plate photo 0.883 of the
+/// class defaults' loss, bricks on dark wood 0.842, detail on jeans 0.803), those that ended
+/// worse by 6 to 8% (planks on black leather 0.942 and on a brick wall 0.919).
+pub const CHALLENGE_MARGIN: f64 = 0.10;
 
 /// Longest round at a level coarser than the capture's resolution.
 const MAX_COARSE_ROUND: u32 = 150;
@@ -44,9 +53,10 @@ impl RacePlan {
     /// 64², a sixteenth of a 256² iteration's cost) the winner races through half the level
     /// (rounds up to 150 long): a few dozen iterations' loss tells how fast a set finds the
     /// colour, not where it ends, and later in the fit the loss ranks the sets better.
-    /// `None` when there is nothing to race or the level is too short.
+    /// `None` when there is nothing to race or the level is too short
+    /// ([`RacePlan::min_total`]).
     pub fn for_capture(total: u64, candidates: usize, coarse: bool) -> Option<Self> {
-        if candidates < 2 || total < MIN_RACE_TOTAL {
+        if candidates < 2 || total < Self::min_total(coarse) {
             return None;
         }
         // Halvings (rounded up) that leave one: ceil(log2(candidates)).
@@ -59,6 +69,16 @@ impl RacePlan {
         Some(Self {
             rounds: vec![per; count as usize],
         })
+    }
+
+    /// The shortest first level that races: [`MIN_RACE_TOTAL`] when it is coarser than the
+    /// capture's resolution, [`MIN_RACE_TOTAL_AT_R0`] when it is the capture's resolution.
+    pub fn min_total(coarse: bool) -> u64 {
+        if coarse {
+            MIN_RACE_TOTAL
+        } else {
+            MIN_RACE_TOTAL_AT_R0
+        }
     }
 
     /// How many candidates run in round `r` of a race of `candidates`.
@@ -302,17 +322,23 @@ mod tests {
         assert_eq!(RacePlan::for_capture(2000, 1, false), None);
         assert_eq!(RacePlan::for_capture(100, 4, false), None);
         assert_eq!(RacePlan::for_capture(100, 4, true), None);
-        let p = RacePlan::for_capture(300, 4, false).unwrap();
-        assert_eq!(p.rounds, vec![25, 25]);
-        assert_eq!(p.work(4), 4 * 25 + 2 * 25);
-        assert_eq!(p.winner_iterations(), 50);
-        assert_eq!(p.losers_work(4), 100);
+        // On one level a race needs 500 iterations; a coarse first level 150.
+        assert_eq!(RacePlan::for_capture(499, 4, false), None);
+        assert_eq!(
+            RacePlan::for_capture(150, 2, true).unwrap().rounds,
+            vec![75]
+        );
+        let p = RacePlan::for_capture(600, 4, false).unwrap();
+        assert_eq!(p.rounds, vec![50, 50]);
+        assert_eq!(p.work(4), 4 * 50 + 2 * 50);
+        assert_eq!(p.winner_iterations(), 100);
+        assert_eq!(p.losers_work(4), 200);
         let p = RacePlan::for_capture(2000, 5, false).unwrap();
         assert_eq!(p.rounds, vec![50, 50, 50]);
         assert_eq!(p.work(5), 50 * (5 + 3 + 2));
         assert_eq!(
-            RacePlan::for_capture(150, 2, false).unwrap().rounds,
-            vec![12]
+            RacePlan::for_capture(500, 2, false).unwrap().rounds,
+            vec![41]
         );
         // At a coarse first level the winner races through half of it: a 2000-iteration
         // pyramid's 500 at 64², four candidates in two rounds of 125; longer levels cap the
