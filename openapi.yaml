@@ -1190,18 +1190,18 @@ components:
           $ref: '#/components/schemas/MaterialClass'
         patterns:
           description: >-
-            How the inputs are chosen. `"class"` (the default, also when null or absent) takes
-            the class defaults fitted to the photo (grain direction, brick courses and joints,
-            the spectrum noise). `"auto"` proposes
-            candidate sets from the photo (the class defaults fitted to it, a detail set of
-            spectrum-fitted noises and flakes, and up to two structures whose autocorrelation
+            How the inputs are chosen. `"auto"` (the default, also when null or absent)
+            proposes candidate sets from the photo (the class defaults fitted to it, a detail set
+            of spectrum-fitted noises and flakes, and up to two structures whose autocorrelation
             matches the photo's, such as bricks, hexagons, herringbone, planks, perforations or
             tread plate), races them with successive halving inside the iteration budget (the
-            class defaults always reach the last round and keep the win unless beaten by 5%) and
-            continues the winner (captures under 150 iterations take the class defaults);
-            `metadata.race` records the candidates, their scores and the winner. Anything else
-            is an explicit list, as
-            pattern objects or in `--patterns` syntax.
+            class defaults always reach the last round and keep the win unless beaten by 10%) and
+            continues the winner (a coarse first level under 150 iterations, or a one-level
+            capture under 500, takes the class defaults);
+            `metadata.race` records the candidates, their scores and the winner. `"class"` takes
+            the class defaults fitted to the photo (grain direction, brick courses and joints,
+            the spectrum noise) without a race. Anything else is an explicit list, as pattern
+            objects or in `--patterns` syntax.
           oneOf:
             - type: string
               maxLength: 16384

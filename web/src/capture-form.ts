@@ -143,7 +143,9 @@ export class CaptureForm {
 
   private showClassPatterns(): void {
     const c = this.catalogue?.classes.find((c) => c.class === this.classSelect.value);
-    this.classPatterns.textContent = c ? `Patterns: ${c.patterns.map((p) => p.kind).join(', ')}` : '';
+    this.classPatterns.textContent = c
+      ? `Class patterns: ${c.patterns.map((p) => p.kind).join(', ')}, raced against sets proposed from the photo`
+      : '';
     this.classPatterns.title = c?.pattern_spec ?? '';
   }
 

@@ -26,11 +26,11 @@ pub struct Args {
     /// Material class, which picks the default patterns: wood, leather, stone, metal, tiles, fabric.
     #[arg(long, default_value = "wood")]
     class: String,
-    /// Input patterns: `class` (the class defaults fitted to the photo), `auto` (candidate
-    /// sets proposed from the photo, raced, the winner kept), or a list such as
+    /// Input patterns: `auto` (candidate sets proposed from the photo, raced, the winner
+    /// kept), `class` (the class defaults fitted to the photo), or a list such as
     /// `fbm:octaves=5,seed=3;bricks:rows=8`, where an item `file:PATH` uses a grayscale
     /// image (8- or 16-bit PNG, or JPEG) as an input.
-    #[arg(long, default_value = "class")]
+    #[arg(long, default_value = patterns::AUTO)]
     patterns: String,
     /// Optimisation resolution R0: a multiple of 32 from 64 to 1024.
     #[arg(long, default_value_t = limits::DEFAULT_RESOLUTION)]
@@ -69,7 +69,7 @@ pub struct Args {
 /// The `--patterns` choice, with the images the `file:PATH` items of a list name.
 pub fn resolve_patterns(list: &str) -> Result<(PatternChoice, ImageInputs)> {
     let mut images = ImageInputs::new();
-    if matches!(list.trim(), "auto" | "class") {
+    if matches!(list.trim(), patterns::AUTO | patterns::CLASS) {
         return Ok((PatternChoice::parse(list)?, images));
     }
     // `file:PATH` items become `image:sha256=…` items whose pixels we load here.

@@ -1,9 +1,5 @@
-//! How a capture's input maps are chosen: the class defaults fitted to the photo (`class`,
-//! the default), raced among candidate sets (`auto`), or an explicit list.
-//!
-//! `class` stays the default until the race's judge is better than a few dozen iterations'
-//! loss: at 300 iterations its challengers won on three of ten photos and ended worse than the
-//! class defaults on all three (issue 11's note has the figures).
+//! How a capture's input maps are chosen: raced among candidate sets (`auto`, the default),
+//! the class defaults fitted to the photo without a race (`class`), or an explicit list.
 
 use super::error::PatternError;
 use super::parse::{format_list, parse_list};
@@ -18,9 +14,9 @@ pub const CLASS: &str = "class";
 #[derive(Clone, Debug, Default, PartialEq)]
 pub enum PatternChoice {
     /// Candidate sets proposed from the photo, raced, the winner kept.
+    #[default]
     Auto,
     /// The class defaults fitted to the photo, without a race.
-    #[default]
     Class,
     /// These maps, as given.
     Explicit(Vec<PatternSpec>),
@@ -72,7 +68,7 @@ mod tests {
             assert_eq!(PatternChoice::parse(&c.format()).unwrap(), c);
         }
         assert_eq!(PatternChoice::parse(" auto ").unwrap(), PatternChoice::Auto);
-        assert_eq!(PatternChoice::default(), PatternChoice::Class);
+        assert_eq!(PatternChoice::default(), PatternChoice::Auto);
         assert!(PatternChoice::parse("plaid").is_err());
         assert!(PatternChoice::parse("").is_err());
         assert!(PatternChoice::Class.explicit().is_none());

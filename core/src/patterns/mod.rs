@@ -72,7 +72,7 @@ mod wood;
 
 pub use adapt::{PhotoStructure, adapt_to_photo, measure};
 pub use catalogue::{KindInfo, Role, catalogue};
-pub use choice::PatternChoice;
+pub use choice::{AUTO, CLASS, PatternChoice};
 pub use classes::{MaterialClass, UnknownClass, class_defaults};
 pub use continuation::Continuation;
 pub use edit::{EditError, PatternEdit, apply_edits};

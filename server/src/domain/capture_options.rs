@@ -1,5 +1,5 @@
-//! The `options` part of a capture submission, validated: class, patterns (`"class"`, the
-//! default, `"auto"`, a list of [`PatternView`] objects or a `--patterns` string),
+//! The `options` part of a capture submission, validated: class, patterns (`"auto"`, the
+//! default, `"class"`, a list of [`PatternView`] objects or a `--patterns` string),
 //! schedule, resolution, iterations and seed.
 
 use serde::Deserialize;
@@ -168,8 +168,8 @@ mod tests {
         let o = parse("").unwrap();
         assert_eq!(o.class, MaterialClass::Wood);
         assert_eq!((o.resolution, o.iterations, o.seed), (256, 2000, 0));
-        assert_eq!(o.patterns, PatternChoice::Class);
-        assert_eq!(o.pattern_list(), "class");
+        assert_eq!(o.patterns, PatternChoice::Auto);
+        assert_eq!(o.pattern_list(), "auto");
     }
 
     #[test]
@@ -177,7 +177,7 @@ mod tests {
         for (json, want) in [
             (r#"{"patterns":"auto"}"#, PatternChoice::Auto),
             (r#"{"patterns":"class"}"#, PatternChoice::Class),
-            (r#"{"patterns":null}"#, PatternChoice::Class),
+            (r#"{"patterns":null}"#, PatternChoice::Auto),
         ] {
             let o = parse(json).unwrap();
             assert_eq!(o.patterns, want, "{json}");

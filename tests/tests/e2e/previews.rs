@@ -1,6 +1,6 @@
 //! A coarse-to-fine capture publishes preview materials while it runs: its events carry them,
 //! and a preview's maps are served before the capture ends. A capture at the default settings
-//! shows a first material during its start choice.
+//! shows a first material during its race of input sets.
 
 use std::time::{Duration, Instant};
 
@@ -110,11 +110,12 @@ async fn a_pyramid_captures_events_carry_previews_whose_maps_are_served_meanwhil
     .await;
 }
 
-/// A capture at the default settings (256², 2000 iterations, the pyramid from 64²): its first
-/// preview is the first start's, 16 iterations into the start choice at 64², long before the
-/// choice ends (150 iterations), on a worker already running; the capture is cancelled once it
-/// is seen.
-async fn a_default_capture_shows_its_first_start(kind: DbKind) {
+/// A capture at the default settings (256², 2000 iterations, the pyramid from 64², `auto`
+/// patterns): its first preview is the race's first candidate's (the class defaults), 16
+/// iterations into the race at 64², long before the race ends (its first round alone is 125
+/// iterations a candidate), on a worker already running; the capture is cancelled once it is
+/// seen.
+async fn a_default_capture_shows_its_first_candidate(kind: DbKind) {
     let Some(weights) = weights() else { return };
     let Some(env) = Env::new(kind).await else {
         return;
@@ -168,7 +169,7 @@ async fn a_default_capture_shows_its_first_start(kind: DbKind) {
         (&0.into(), &64.into(), &16.into()),
         "{first}"
     );
-    // Still in the start choice: the bar has not moved.
+    // Still in the race: the bar has not moved.
     assert_eq!(first["iteration"], 0, "{first}");
     let r = c
         .get(format!(
@@ -190,10 +191,10 @@ async fn a_default_capture_shows_its_first_start(kind: DbKind) {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_default_capture_shows_a_first_material_during_its_start_choice_on_sqlite() {
+async fn a_default_capture_shows_a_first_material_during_its_race_on_sqlite() {
     bounded(
         Duration::from_secs(180),
-        a_default_capture_shows_its_first_start(DbKind::Sqlite),
+        a_default_capture_shows_its_first_candidate(DbKind::Sqlite),
     )
     .await;
 }
