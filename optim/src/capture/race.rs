@@ -6,12 +6,10 @@
 //! off the winner's, beyond what the start choice it replaces already spent, so a capture
 //! costs what it did before the race.
 //!
-//! The class defaults race from one seeded start too, with no start choice of their own. Tried
-//! at a pyramid's 64² (three starts of 50 first) on the ten shared photos: it kept start 0 on
-//! four; on the other six the chosen start ended the race better on three and worse on three
-//! (wood_dark_red 0.00593 against 0.00488, wood_desk 0.00517 against 0.00457), and on
-//! rusty_metal the class defaults, ranked higher in the first round, took one of its two
-//! places and cut the tread plate, the one pick clearly closer to the photo to the eye.
+//! The class defaults too race from one seeded start, without a start choice: tried at 64² on
+//! the ten shared photos, the chosen start ended the race worse as often as better (wood_desk
+//! 0.00517 against 0.00457), and it cut the tread plate on rusty_metal, the race's one pick
+//! clearly closer to the eye.
 
 use serde::{Deserialize, Serialize};
 
