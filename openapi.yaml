@@ -1087,6 +1087,30 @@ components:
           type: string
           pattern: '^[0-9a-fA-F]{64}$'
 
+    DetailLaw:
+      type: object
+      description: >-
+        How the photo's luminance power falls with frequency above R0's Nyquist: its power per
+        Fourier coefficient relative to its variance inside R0's passband, averaged over
+        half-octave bands of radius, log-linear between the bands' centres and continued past
+        the last one by the slope of the last two.
+      required: [at, levels]
+      additionalProperties: false
+      properties:
+        at:
+          type: integer
+          minimum: 1
+          description: Radius where the first band starts, in cycles across the tile (R0's Nyquist, R0 / 2).
+        levels:
+          type: array
+          minItems: 1
+          maxItems: 8
+          items:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+          description: One relative level per half-octave band, from `at` up.
+
     ScheduleKind:
       type: string
       enum: [paper, plateau, pyramid]
@@ -1346,8 +1370,8 @@ components:
     Material:
       type: object
       required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
-        patterns, pattern_spec, loss, capture, parent, preview_of, edit, metadata, created_at, links,
-        signed]
+        patterns, pattern_spec, detail, loss, capture, parent, preview_of, edit, metadata, created_at,
+        links, signed]
       properties:
         id:
           type: string
@@ -1379,6 +1403,16 @@ components:
             $ref: '#/components/schemas/Pattern'
         pattern_spec:
           type: string
+        detail:
+          description: >-
+            The photo's detail law above the optimised resolution, measured at capture time
+            from the photo at its own resolution and stored in the blob: maps rendered above
+            `resolution` get as much fine detail as the photo had. Null where the photo was no
+            larger than `resolution` (and for imports of blobs without one); such maps continue
+            their own spectrum.
+          oneOf:
+            - type: 'null'
+            - $ref: '#/components/schemas/DetailLaw'
         loss:
           type: [number, 'null']
         capture:

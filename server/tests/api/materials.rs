@@ -1,5 +1,7 @@
 use reqwest::StatusCode;
+use swatch_core::Material;
 use swatch_core::blob;
+use swatch_core::maps::DetailLaw;
 use swatch_core::patterns::PatternSpec;
 
 use crate::helpers::{TestApp, expect_problem, spawn_app, test_material};
@@ -33,6 +35,7 @@ async fn an_imported_blob_is_shown_and_downloaded_byte_for_byte() {
     assert_eq!(shown["patterns"][0]["kind"], "fbm");
     let specs = swatch_core::patterns::parse_list(shown["pattern_spec"].as_str().unwrap()).unwrap();
     assert_eq!(specs, material.patterns);
+    assert!(shown["detail"].is_null(), "no detail law in this blob");
     assert_eq!(
         shown["links"]["maps"]["normal"],
         format!("{location}/maps/normal")
@@ -50,6 +53,31 @@ async fn an_imported_blob_is_shown_and_downloaded_byte_for_byte() {
         .await
         .unwrap();
     assert_eq!(again.status(), StatusCode::NOT_MODIFIED);
+}
+
+#[tokio::test]
+async fn a_blobs_detail_law_is_shown_typed() {
+    let app = spawn_app().await;
+    let material = Material {
+        detail: Some(DetailLaw {
+            at: 32,
+            levels: vec![0.5, 0.125, 0.03125],
+        }),
+        ..test_material()
+    };
+    let r = import(
+        &app,
+        blob::encode(&material).unwrap(),
+        "application/octet-stream",
+    )
+    .await;
+    assert_eq!(r.status(), StatusCode::CREATED);
+    let location = r.headers()["location"].to_str().unwrap().to_owned();
+    let shown: serde_json::Value = app.get_json(&location).await;
+    assert_eq!(
+        shown["detail"],
+        serde_json::json!({"at": 32, "levels": [0.5, 0.125, 0.03125]})
+    );
 }
 
 #[tokio::test]

@@ -231,6 +231,11 @@ fn the_documented_bounds_are_the_ones_the_code_enforces() {
         n(&children["default"]),
         u64::from(swatch_server::routes::materials::children::DEFAULT_CHILDREN_LIMIT)
     );
+    let law = &doc["components"]["schemas"]["DetailLaw"]["properties"];
+    assert_eq!(
+        n(&law["levels"]["maxItems"]),
+        swatch_core::maps::MAX_BANDS as u64
+    );
     let size = &doc["components"]["parameters"]["Size"]["schema"];
     assert_eq!(n(&size["maximum"]), u64::from(limits::MAX_MAP_SIZE));
     assert_eq!(

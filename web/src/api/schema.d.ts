@@ -412,6 +412,13 @@ export interface components {
             seed?: number;
             sha256?: string;
         };
+        /** @description How the photo's luminance power falls with frequency above R0's Nyquist: its power per Fourier coefficient relative to its variance inside R0's passband, averaged over half-octave bands of radius, log-linear between the bands' centres and continued past the last one by the slope of the last two. */
+        DetailLaw: {
+            /** @description Radius where the first band starts, in cycles across the tile (R0's Nyquist, R0 / 2). */
+            at: number;
+            /** @description One relative level per half-octave band, from `at` up. */
+            levels: number[];
+        };
         /**
          * @description How a capture spreads its iterations. `pyramid` (the default): coarse to fine, a quarter of the iterations at R0/4, a quarter at R0/2 (where those are valid resolutions), then at most a fifth at R0, stopping earlier on a plateau (never before 200 iterations there); the weights and Adam's moments carry over between levels, and each finished level is published as a preview (`preview` of the capture). `paper`: every iteration at R0, as the paper does. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400).
          * @default pyramid
@@ -543,6 +550,8 @@ export interface components {
             light_scale: number;
             patterns: components["schemas"]["Pattern"][];
             pattern_spec: string;
+            /** @description The photo's detail law above the optimised resolution, measured at capture time from the photo at its own resolution and stored in the blob: maps rendered above `resolution` get as much fine detail as the photo had. Null where the photo was no larger than `resolution` (and for imports of blobs without one); such maps continue their own spectrum. */
+            detail: null | components["schemas"]["DetailLaw"];
             loss: number | null;
             /** @description The capture or edit job that made it; null for imports and previews. */
             capture: string | null;

@@ -46,6 +46,27 @@ pub struct ArchitectureView {
     pub kernel: u16,
 }
 
+/// The photo's detail law above R0, as shown: what maps rendered above the optimised
+/// resolution continue to (see [`swatch_core::maps::DetailLaw`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct DetailView {
+    /// Radius where the first band starts, in cycles across the tile (R0's Nyquist).
+    pub at: u16,
+    /// Power per Fourier coefficient relative to the passband's variance, one per
+    /// half-octave band from `at` up, each in (0, 1].
+    pub levels: Vec<f32>,
+}
+
+impl DetailView {
+    /// The view of `law`.
+    fn of(law: &swatch_core::maps::DetailLaw) -> Self {
+        Self {
+            at: law.at,
+            levels: law.levels.clone(),
+        }
+    }
+}
+
 /// Links of a material.
 #[derive(Debug, Clone, Serialize)]
 pub struct Links {
@@ -148,6 +169,8 @@ pub struct MaterialView {
     pub patterns: Vec<PatternView>,
     /// The same patterns in `--patterns` syntax.
     pub pattern_spec: String,
+    /// The photo's detail law above R0 (`null`: maps above R0 continue their own spectrum).
+    pub detail: Option<DetailView>,
     /// The final loss of the capture, if recorded.
     pub loss: Option<f64>,
     /// The capture or edit job that produced it (`null` for imports).
@@ -196,6 +219,7 @@ impl MaterialView {
             light_scale: material.light_scale,
             patterns: material.patterns.iter().map(PatternView::of).collect(),
             pattern_spec: patterns::format_list(&material.patterns),
+            detail: material.detail.as_ref().map(DetailView::of),
             loss: record.loss,
             capture: record.source_job.map(|j| j.to_string()),
             parent: record.parent.map(|p| p.to_string()),
