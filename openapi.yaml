@@ -1204,7 +1204,7 @@ components:
         losers_work:
           type: integer
           minimum: 0
-          description: Iterations the losers ran, taken off the winner's own (beyond the start choice's usual share).
+          description: Iterations the losers ran; on one level taken off the winner's own (beyond the start choice's usual share), at a pyramid's coarse first level on top of them.
 
     CaptureOptions:
       type: object

@@ -289,12 +289,21 @@ impl Prepared {
         )
     }
 
-    /// Iterations taken off the winner's for the race: the losers' beyond what the start
-    /// choice the race replaces would have spent (0 until a race is decided, and without one).
+    /// Iterations taken off the winner's for the race: at the capture's own resolution, the
+    /// losers' beyond what the start choice the race replaces would have spent; 0 at a coarser
+    /// first level, until a race is decided, and without one.
     pub fn race_offset(&self) -> u64 {
         let Some(record) = &self.race else {
             return 0;
         };
+        // A pyramid's winner keeps every iteration of its first level: taking the losers' off
+        // cut the level where the layout is learnt (black leather's class defaults won, then
+        // ran 251 of the 500 at 64² and ended x1.10 worse in TD than a class capture; left
+        // whole, x0.90 of that). The losers cost little there: a 64² iteration about an
+        // eighth of a 256² one.
+        if self.schedule.starts_coarse() {
+            return 0;
+        }
         let plan = &record.plan;
         let s = self.spec.starts;
         let total = u64::from(self.spec.iterations);
@@ -1542,5 +1551,32 @@ mod tests {
             assert_eq!(out.history, whole.history);
             assert_eq!(rest.levels.len(), usize::from(reports < 3));
         }
+    }
+    #[test]
+    fn a_pyramids_race_leaves_the_winner_its_whole_first_level() {
+        let png = photo_png();
+        let q = CaptureSpec {
+            resolution: 128,
+            schedule: ScheduleKind::Pyramid,
+            patterns: PatternChoice::Auto,
+            ..spec(600)
+        };
+        let mut p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
+        p.schedule.stop = None;
+        let its: Vec<u64> = p.schedule.levels.iter().map(|l| l.iterations).collect();
+        assert_eq!(its, [150, 120]);
+        let plan = p.race_plan().expect("a 150-iteration first level races");
+        let mut climb = Climb::default();
+        let out = run(&mut p, vgg(), &CpuMaker, None, 30, &mut climb).unwrap();
+        assert!(out.complete);
+        let record = out.race.expect("a race outcome");
+        assert!(record.losers_work >= plan.losers_work(p.candidates.len()));
+        // The losers ran on top: the winner's engine ran the schedule's every iteration, and
+        // its first level ended at the first level's length.
+        assert_eq!(p.race_offset(), 0);
+        assert_eq!(out.state.iteration(), p.schedule.total());
+        assert_eq!(out.history.len() as u64, p.schedule.total());
+        assert_eq!(climb.levels, [(0, 64)]);
+        assert_eq!(climb.seen.last(), Some(&p.schedule.total()));
     }
 }

@@ -2,9 +2,10 @@
 //! budget from its own start, the better half by loss goes on for another, until one is
 //! left (successive halving), and the winner's run continues as the capture.
 //!
-//! The race's work comes out of the capture's iterations: the losers' iterations are taken
-//! off the winner's, beyond what the start choice it replaces already spent, so a capture
-//! costs what it did before the race.
+//! At the capture's own resolution the race's work comes out of the capture's iterations: the
+//! losers' iterations are taken off the winner's, beyond what the start choice it replaces
+//! already spent, so a capture costs what it did before the race. At a pyramid's coarse first
+//! level they come on top (see `Prepared::race_offset`).
 //!
 //! The class defaults too race from one seeded start, without a start choice: tried at 64² on
 //! the ten shared photos, the chosen start ended the race worse as often as better (wood_desk
@@ -135,7 +136,8 @@ pub struct RaceRecord {
     pub winner: usize,
     /// Every candidate, in the order proposed.
     pub entries: Vec<RaceEntry>,
-    /// Iterations the losers ran, taken off the winner's.
+    /// Iterations the losers ran: taken off the winner's at the capture's own resolution, on
+    /// top of them at a coarser first level.
     pub losers_work: u64,
 }
 

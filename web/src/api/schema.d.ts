@@ -459,7 +459,7 @@ export interface components {
                 /** @description Mean loss over the last iterations of each round it ran (lower is better); null where not finite. */
                 scores: (number | null)[];
             }[];
-            /** @description Iterations the losers ran, taken off the winner's own (beyond the start choice's usual share). */
+            /** @description Iterations the losers ran; on one level taken off the winner's own (beyond the start choice's usual share), at a pyramid's coarse first level on top of them. */
             losers_work: number;
         };
         CaptureOptions: {
