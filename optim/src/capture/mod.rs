@@ -1552,6 +1552,7 @@ mod tests {
             assert_eq!(rest.levels.len(), usize::from(reports < 3));
         }
     }
+
     #[test]
     fn a_pyramids_race_leaves_the_winner_its_whole_first_level() {
         let png = photo_png();
