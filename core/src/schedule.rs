@@ -12,8 +12,9 @@ pub enum ScheduleKind {
     /// The paper's levels, stopping on a plateau of the smoothed loss.
     Plateau,
     /// Coarse to fine: a quarter of the iterations at R0/4 and at R0/2 (where they are valid
-    /// resolutions), then at most a fifth at R0, ending earlier on a plateau. The default:
-    /// the paper's quality in about a third of its time.
+    /// resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels
+    /// left), ending earlier on a plateau. The default: the paper's quality in about a third of its
+    /// time.
     #[default]
     Pyramid,
 }

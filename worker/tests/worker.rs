@@ -212,7 +212,7 @@ fn pyramid_job(iterations: u32) -> CaptureJob {
 async fn a_pyramid_capture_publishes_its_finished_levels_and_snapshots_as_previews() {
     let env = env().await;
     put_photo(&env, "uploads/photo.png").await;
-    let job = enqueue(&env, JobKind::Capture, &pyramid_job(200)).await;
+    let job = enqueue(&env, JobKind::Capture, &pyramid_job(80)).await;
     let mut c = config(&env);
     c.preview_every = 20;
     let w = Worker::with_store(c, env.store.clone(), env.storage.clone())
@@ -221,22 +221,22 @@ async fn a_pyramid_capture_publishes_its_finished_levels_and_snapshots_as_previe
     let result = material_of(&w.try_execute_one().await.unwrap());
     let mut previews = env.store.list_previews(job, env.tenant).await.unwrap();
     previews.sort_by_key(|p| p.metadata["iteration"].as_u64());
-    // 50 iterations at 64², then 40 at 128², reported every 10: the first report, then
-    // snapshots 20 or more apart; the first level's end (50) is one of them, the last's (90)
-    // is the result.
+    // 20 iterations at 64², then 60 at 128², reported every 10: the first report, the first
+    // level's end (20), then snapshots 20 or more apart; the last level's end (80) is the
+    // result.
     let at: Vec<u64> = previews
         .iter()
         .map(|p| p.metadata["iteration"].as_u64().unwrap())
         .collect();
-    assert_eq!(at, [10, 30, 50, 70]);
+    assert_eq!(at, [10, 20, 40, 60]);
     for (i, p) in previews.iter().enumerate() {
         assert_eq!(
             (p.preview_of, p.source_job, p.parent),
             (Some(job), None, None)
         );
         let m = blob::decode(&p.blob).unwrap();
-        assert_eq!(m.r0, if i < 3 { 64 } else { 128 }, "preview {i}");
-        assert_eq!(p.metadata["level"], u64::from(i >= 3));
+        assert_eq!(m.r0, if i < 2 { 64 } else { 128 }, "preview {i}");
+        assert_eq!(p.metadata["level"], u64::from(i >= 2));
         assert!(p.loss.is_some_and(f64::is_finite));
     }
     let last = blob::decode(
@@ -326,7 +326,7 @@ async fn the_start_choice_shows_its_first_start_before_the_choice_is_made() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_pyramid_capture_resumes_bit_identical_from_either_level() {
-    // 20 iterations at 64², then 16 at 128²; checkpoints at 10 (inside the first level), 20
+    // 20 iterations at 64², then 60 at 128²; checkpoints at 10 (inside the first level), 20
     // (its end: the state the second starts from) and 30 (inside the second).
     for (crash_after, at) in [(1, 10), (2, 20), (3, 30)] {
         resumes_bit_identical(None, pyramid_job(80), crash_after, at).await;

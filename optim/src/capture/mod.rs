@@ -1514,15 +1514,15 @@ mod tests {
         let mut climb = Climb::default();
         let whole = run(&mut p, vgg(), &CpuMaker, None, 4, &mut climb).unwrap();
         assert!(whole.complete);
-        // A quarter of the 40 iterations at 64², at 128² a fifth raised to the ten a level has at
-        // least.
-        assert_eq!(whole.state.iteration(), 20);
-        assert_eq!(whole.stop, Some(StopReason::Budget { iteration: 20 }));
+        // A quarter of the 40 iterations at 64², at 128² the 30 they left (a fifth is below the
+        // plateau's floor).
+        assert_eq!(whole.state.iteration(), 40);
+        assert_eq!(whole.stop, Some(StopReason::Budget { iteration: 40 }));
         assert_eq!(climb.levels, [(0, 64)]);
         let m = p.level_materials();
         assert_eq!(m.material(0, &whole.state).r0, 64);
         assert_eq!(m.material(1, &whole.state), p.material(&whole.state));
-        assert_eq!(climb.seen, [4, 8, 10, 14, 18, 20]);
+        assert_eq!(climb.seen, [4, 8, 10, 14, 18, 22, 26, 30, 34, 38, 40]);
         assert_eq!(p.material(&whole.state).r0, 128);
         // Stopped in the first level (at 4), at its end (10) or in the second (14), resumed:
         // the same state.
@@ -1565,7 +1565,7 @@ mod tests {
         let mut p = prepare(PhotoSource::Bytes(&png), q, &ImageInputs::new()).unwrap();
         p.schedule.stop = None;
         let its: Vec<u64> = p.schedule.levels.iter().map(|l| l.iterations).collect();
-        assert_eq!(its, [150, 120]);
+        assert_eq!(its, [150, 200]);
         let plan = p.race_plan().expect("a 150-iteration first level races");
         let mut climb = Climb::default();
         let out = run(&mut p, vgg(), &CpuMaker, None, 30, &mut climb).unwrap();

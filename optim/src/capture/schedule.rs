@@ -42,7 +42,7 @@ pub struct Schedule {
 /// Share of a pyramid's iterations run at each level below R0: on the CPU engine an iteration
 /// at R0/4 and R0/2 costs about an eighth and 0.3 of one at R0 (its pixels, plus fixed costs).
 const LEVEL_SHARE: f64 = 0.25;
-/// Share run at R0 at most. With a quarter at each of 64², 128² and 256² a pyramid of 2000 took
+/// Share run at R0 at most (or up to `PYRAMID_FLOOR`, where the budget leaves that). With a quarter at each of 64², 128² and 256² a pyramid of 2000 took
 /// ×0.35 of the paper's time on the CPU engine (most of it at R0); with a fifth at R0 it takes
 /// ×0.32 (black leather: 407 s against ~1257 s on two cores), at about the paper's quality.
 const LAST_LEVEL_SHARE: f64 = 0.2;
@@ -97,7 +97,12 @@ impl Schedule {
                     levels.clear();
                     iterations
                 } else {
+                    // A fifth of a short budget is below the plateau's floor: R0 then gets up
+                    // to the floor from what the coarse levels left (at 300: 75 + 75 + 150;
+                    // ten photos at 300, TD x0.68 -> x0.56 of the reference's, worst x1.38 -> x1.21).
+                    let left = iterations.saturating_sub(each * levels.len() as u64);
                     ((iterations as f64 * LAST_LEVEL_SHARE).round() as u64)
+                        .max(left.min(PYRAMID_FLOOR))
                         .max(MIN_LEVEL_ITERATIONS)
                 };
                 levels.push(Level {
@@ -207,7 +212,18 @@ mod tests {
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 30);
         assert_eq!(s.levels.len(), 1);
         assert_eq!(s.total(), 30);
-        assert_eq!(Schedule::plan(ScheduleKind::Pyramid, 256, 40).total(), 30);
+        // A short budget: R0 gets up to the plateau's floor from what the coarse levels left.
+        let its = |n| -> Vec<u64> {
+            Schedule::plan(ScheduleKind::Pyramid, 256, n)
+                .levels
+                .iter()
+                .map(|l| l.iterations)
+                .collect()
+        };
+        assert_eq!(its(40), [10, 10, 20]);
+        assert_eq!(its(300), [75, 75, 150]);
+        assert_eq!(its(600), [150, 150, 200]);
+        assert_eq!(its(1000), [250, 250, 200]);
     }
 
     #[test]

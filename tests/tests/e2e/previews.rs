@@ -6,9 +6,10 @@ use std::time::{Duration, Instant};
 
 use swatch_e2e::*;
 
-/// A pyramid capture at 128²: 80 iterations at 64², then 64 at 128², where the worker
-/// snapshots every 20: previews at 80, 100, 120 and 140.
-const PYRAMID: &str = r#"{"class":"wood","resolution":128,"iterations":320,"schedule":"pyramid"}"#;
+/// A pyramid capture at 128²: 25 iterations at 64², then 75 at 128², where the worker
+/// snapshots every 20: previews at the first report, the first level's end (25), then 45, 65
+/// and 85.
+const PYRAMID: &str = r#"{"class":"wood","resolution":128,"iterations":100,"schedule":"pyramid"}"#;
 
 async fn previews_while_running(kind: DbKind) {
     let Some(weights) = weights() else { return };
