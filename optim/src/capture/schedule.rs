@@ -42,9 +42,10 @@ pub struct Schedule {
 /// Share of a pyramid's iterations run at each level below R0: on the CPU engine an iteration
 /// at R0/4 and R0/2 costs about an eighth and 0.3 of one at R0 (its pixels, plus fixed costs).
 const LEVEL_SHARE: f64 = 0.25;
-/// Share run at R0 at most (or up to `PYRAMID_FLOOR`, where the budget leaves that). With a quarter at each of 64², 128² and 256² a pyramid of 2000 took
-/// ×0.35 of the paper's time on the CPU engine (most of it at R0); with a fifth at R0 it takes
-/// ×0.32 (black leather: 407 s against ~1257 s on two cores), at about the paper's quality.
+/// Share run at R0 (more at short budgets, up to [`PYRAMID_FLOOR`]). With a quarter at each of
+/// 64², 128² and 256² a pyramid of 2000 took ×0.35 of the paper's time on the CPU engine (most
+/// of it at R0); with a fifth at R0 it takes ×0.32 (black leather: 407 s against ~1257 s on two
+/// cores), at about the paper's quality.
 const LAST_LEVEL_SHARE: f64 = 0.2;
 /// Fewer iterations per level than this, and a pyramid is one level.
 const MIN_LEVEL_ITERATIONS: u64 = 10;
@@ -99,7 +100,7 @@ impl Schedule {
                 } else {
                     // A fifth of a short budget is below the plateau's floor: R0 then gets up
                     // to the floor from what the coarse levels left (at 300: 75 + 75 + 150;
-                    // ten photos at 300, TD x0.68 -> x0.56 of the reference's, worst x1.38 -> x1.21).
+                    // over ten photos TD went from x0.68 to x0.56 of the reference's).
                     let left = iterations.saturating_sub(each * levels.len() as u64);
                     ((iterations as f64 * LAST_LEVEL_SHARE).round() as u64)
                         .max(left.min(PYRAMID_FLOOR))
