@@ -17,6 +17,8 @@ pub struct Architecture {
 impl Architecture {
     /// Output channels of the prior: height, albedo RGB, roughness.
     pub const OUTPUTS: usize = 5;
+    /// Which output channel is roughness (the last).
+    pub const ROUGHNESS_OUTPUT: usize = 4;
 
     /// Number of f32 weights: P1 (N→C), C1 (depth-wise k×k), P2 (C→C), C2, P3 (C→5), each with bias.
     pub fn param_count(&self) -> usize {
