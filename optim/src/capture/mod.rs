@@ -41,9 +41,7 @@ use swatch_core::patterns::{
 use swatch_core::{Architecture, Material, Tensor};
 
 use crate::adam::{Adam, AdamConfig};
-use crate::engine::{
-    Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem, initial_state,
-};
+use crate::engine::{Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem};
 use crate::pipeline::split;
 use crate::vgg::Vgg;
 
@@ -351,14 +349,19 @@ impl Prepared {
     }
 
     /// The state a run starts from: the given start's parameters, or the seed's own
-    /// initialisation; Adam's moments fresh either way.
+    /// initialisation (matte for a short capture); Adam's moments fresh either way.
     pub fn fresh_state(&self) -> OptimState {
         match &self.start {
             Some(params) => OptimState {
                 adam: Adam::new(params.len(), AdamConfig::default()),
                 params: params.clone(),
             },
-            None => initial_state(&self.arch, self.spec.seed),
+            None => start_state(
+                &self.arch,
+                self.spec.seed,
+                0,
+                u64::from(self.spec.iterations),
+            ),
         }
     }
 
@@ -678,7 +681,7 @@ pub fn run(
                     p.spec.starts.look,
                     |i, state| {
                         let state = state.unwrap_or_else(|| {
-                            start_state(&p.candidates[i].arch, p.spec.seed, i as u32)
+                            start_state(&p.candidates[i].arch, p.spec.seed, i as u32, total)
                         });
                         maker.make(p.candidate_problem(i, vgg.clone(), state))
                     },
@@ -1028,7 +1031,7 @@ mod tests {
             .clone()
             .expect("a 160 px photo has detail above a 64 grid");
         assert_eq!(law.at, 32);
-        let state = initial_state(&p.arch, 1);
+        let state = crate::engine::initial_state(&p.arch, 1);
         assert_eq!(p.material(&state).detail, Some(law.clone()));
         assert_eq!(
             p.level_materials().material(0, &state).detail,

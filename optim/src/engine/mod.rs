@@ -133,11 +133,9 @@ impl EngineError {
     }
 }
 
-/// A fresh optimisation state: the seeded initial weights with a matte start, H = 10, S = 1.
+/// A fresh optimisation state: the seeded initial weights, H = 10, S = 1 (SPEC.md).
 pub fn initial_state(arch: &Architecture, seed: u64) -> OptimState {
     let mut params = swatch_core::prior::init_weights(arch, seed);
-    let bias = swatch_core::prior::Layout::new(arch).p3.1.start + Architecture::ROUGHNESS_OUTPUT;
-    params[bias] += INITIAL_ROUGHNESS_BIAS;
     params.push(INITIAL_HEIGHT_SCALE);
     params.push(INITIAL_LIGHT_SCALE);
     let n = params.len();
@@ -147,11 +145,6 @@ pub fn initial_state(arch: &Architecture, seed: u64) -> OptimState {
     }
 }
 
-/// Added to the roughness output's initial bias: roughness starts near sigmoid(1.5) = 0.82
-/// instead of SPEC.md's 0.5. From 0.5, fits of matte photos (concrete, brick) descend into a
-/// glossy basin, a small saturated highlight with sparkles, and never leave it; from a matte
-/// start glossy photos still find their gloss (ten shared photos at 300: TD x0.93).
-pub const INITIAL_ROUGHNESS_BIAS: f32 = 1.5;
 /// Height scale H at the start (SPEC.md).
 pub const INITIAL_HEIGHT_SCALE: f32 = 10.0;
 /// Light scale S at the start (SPEC.md).
@@ -160,30 +153,6 @@ pub const INITIAL_LIGHT_SCALE: f32 = 1.0;
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_fresh_state_starts_matte_and_leaves_the_other_maps_at_a_half() {
-        let arch = Architecture::default();
-        let s = initial_state(&arch, 3);
-        let weights = &s.params[..swatch_core::prior::Layout::new(&arch).len()];
-        let (n, r) = (arch.inputs as usize, 16);
-        let data = (0..n * r * r)
-            .map(|i| ((i * 37) % 101) as f32 / 100.0)
-            .collect();
-        let maps =
-            swatch_core::prior::forward(&arch, weights, &Tensor::from_vec(n, r, r, data)).maps;
-        let mean =
-            |c: usize| maps.data[c * r * r..(c + 1) * r * r].iter().sum::<f32>() / (r * r) as f32;
-        let rough = mean(Architecture::ROUGHNESS_OUTPUT);
-        assert!((0.7..0.9).contains(&rough), "roughness starts at {rough}");
-        for c in 0..Architecture::ROUGHNESS_OUTPUT {
-            assert!(
-                (0.3..0.7).contains(&mean(c)),
-                "output {c} starts at {}",
-                mean(c)
-            );
-        }
-    }
 
     #[test]
     fn a_state_is_checked_in_every_length() {
