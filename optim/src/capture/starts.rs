@@ -52,13 +52,15 @@ pub const MATTE_START_BELOW: u64 = 500;
 /// TD x1.09 from the matte start).
 pub const MATTE_ROUGHNESS_BIAS: f32 = 1.5;
 
+/// The seed of start `k`'s initial weights in a capture seeded `seed`.
+fn start_seed(seed: u64, k: u32) -> u64 {
+    seed ^ u64::from(k).wrapping_mul(0x9e37_79b9_7f4a_7c15)
+}
+
 /// The initial state of start `k` of a capture seeded `seed` of `total` iterations (start 0
 /// is the seed's own): SPEC.md's initialisation, matte below [`MATTE_START_BELOW`].
 pub fn start_state(arch: &Architecture, seed: u64, k: u32, total: u64) -> OptimState {
-    let mut state = crate::engine::initial_state(
-        arch,
-        seed ^ u64::from(k).wrapping_mul(0x9e37_79b9_7f4a_7c15),
-    );
+    let mut state = crate::engine::initial_state(arch, start_seed(seed, k));
     if total < MATTE_START_BELOW {
         let bias = Layout::new(arch).p3.1.start + Architecture::ROUGHNESS_OUTPUT;
         state.params[bias] += MATTE_ROUGHNESS_BIAS;
@@ -320,10 +322,7 @@ mod tests {
         };
         for k in 0..3 {
             let long = start_state(&arch, 5, k, MATTE_START_BELOW);
-            let spec = crate::engine::initial_state(
-                &arch,
-                5 ^ u64::from(k).wrapping_mul(0x9e37_79b9_7f4a_7c15),
-            );
+            let spec = crate::engine::initial_state(&arch, start_seed(5, k));
             assert_eq!(long, spec, "start {k}");
             let short = means(&start_state(&arch, 5, k, MATTE_START_BELOW - 1));
             let long = means(&long);
