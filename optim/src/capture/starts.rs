@@ -305,6 +305,7 @@ mod tests {
         assert_eq!(engine.state().unwrap(), fresh);
         assert!(history.is_empty());
     }
+
     #[test]
     fn short_captures_start_matte_and_long_ones_where_spec_does() {
         let arch = Architecture::default();
