@@ -123,7 +123,7 @@ impl GpuEngine {
             )));
         }
         let weights = Layout::new(&arch).len();
-        let n = weights + swatch_optim::pipeline::SCALAR_COUNT;
+        let n = weights + 2;
         state
             .check_len(n)
             .map_err(|e| GpuError::Shape(e.to_string()))?;
@@ -160,7 +160,10 @@ impl GpuEngine {
             d_image: ctx.zeros(3 * pixels)?,
             d_maps,
             guides,
-            scalars: ScalarsAt::from(weights),
+            scalars: ScalarsAt {
+                h: weights,
+                s: weights + 1,
+            },
             config: state.adam.config,
             step: state.adam.step,
             ctx,
