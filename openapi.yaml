@@ -1370,7 +1370,7 @@ components:
     Material:
       type: object
       required: [id, url, blob_bytes, resolution, architecture, height_scale, light_scale,
-        patterns, pattern_spec, detail, loss, capture, parent, preview_of, edit, metadata, created_at,
+        specular, ior, patterns, pattern_spec, detail, loss, capture, parent, preview_of, edit, metadata, created_at,
         links, signed]
       properties:
         id:
@@ -1397,6 +1397,19 @@ components:
           type: number
         light_scale:
           type: number
+        specular:
+          type: number
+          minimum: 0.02
+          maximum: 0.8
+          description: >-
+            Specular level F0, the reflectance at normal incidence, fitted with the rest of the
+            material (0.04, a common dielectric's, in materials made before it was fitted).
+        ior:
+          type: number
+          minimum: 1
+          description: >-
+            The index of refraction whose reflectance is `specular`: (1 + sqrt(F0)) / (1 - sqrt(F0)),
+            as glTF's KHR_materials_ior and MaterialX's specular_IOR take it.
         patterns:
           type: array
           items:

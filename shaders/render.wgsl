@@ -8,7 +8,9 @@
 //   n = normalize(−s·dx, s·dy, 1).
 // Geometry: pixel (i, j) sits at x = ((j + ½)/R − ½)·4, y = −((i + ½)/R − ½)·4 on a 4×4
 // plane; camera and flash at (0, 0, 4): l = v = normalize(c − p), d² = |c − p|².
-// Shading (GGX / Smith-Schlick / Schlick with v·h = 1, so F = F0 = 0.04), t = max(n·l, 0):
+// Shading (GGX / Smith-Schlick / Schlick with v·h = 1, so F = F0, the specular level: the
+// optimiser holds u = ln(F0 / f0_base), so F0 = clamp(f0_base·exp(u), f0_lo, f0_hi)),
+// t = max(n·l, 0):
 //   α = ρ², D = α² / (π·(t²(α² − 1) + 1)² + ε), k = max(α/2, ε), G1 = t / (t(1 − k) + k),
 //   spec = D·F0·G1² / (4t² + ε), E = t · 16π·S / (d² + ε),
 //   I_lin,c = (albedo_c/π + spec) · E,  I_c = clamp(I_lin,c, 1e-6, 1)^(1/2.2).
@@ -21,11 +23,12 @@
 //   ∂L/∂dx = −s·∂L/∂u₀,  ∂L/∂dy = s·∂L/∂u₁,  ∂L/∂s = −dx·∂L/∂u₀ + dy·∂L/∂u₁.
 // The adjoint of the differences scatters onto the height (render_bwd_height):
 //   ∂L/∂h[i][j] = ddx[i][j−1] − ddx[i][j] + ddy[i−1][j] − ddy[i][j]   (indices wrap),
-// and ∂L/∂H = (R/768)·Σ ∂L/∂s, ∂L/∂S = Σ per-pixel ∂L/∂S, both summed deterministically:
-// one partial per workgroup of 256 pixels (fixed tree), then reduce_rows (reduce.wgsl).
+// and ∂L/∂H = (R/768)·Σ ∂L/∂s, ∂L/∂S = Σ per-pixel ∂L/∂S, ∂L/∂u = F0·Σ per-pixel ∂L/∂F0
+// (zero where F0 lies outside its range), summed deterministically: one partial per
+// workgroup of 256 pixels (fixed tree), then reduce_rows (reduce.wgsl).
 //
-// H and S are read from (and their gradients written to) flat arrays at given offsets, so
-// they can live beside the prior weights in the optimiser's parameter array.
+// H, S and u are read from (and their gradients written to) flat arrays at given offsets,
+// so they can live beside the prior weights in the optimiser's parameter array.
 
 struct Params {
     r: u32,            // resolution R
@@ -35,6 +38,10 @@ struct Params {
     inv_r: f32,        // 1/R, rounded once on the host as the CPU code does
     r_over_ref: f32,   // R/768
     groups: u32,       // workgroups of render_bwd (partials per row)
+    f0_at: u32,        // offset of u = ln(F0 / f0_base) in `scalars`
+    f0_lo: f32,        // F0's range (swatch_core::render::SPECULAR_RANGE)
+    f0_hi: f32,
+    f0_base: f32,      // SPEC.md's F0, where u = 0
     _pad0: u32,
 }
 
@@ -42,7 +49,6 @@ const WG: u32 = 256u;
 const PI = 3.141592653589793;
 const PLANE_SIDE = 4.0;
 const CAMERA_Z = 4.0;
-const F0 = 0.04;
 const EPS = 1e-6;
 const I_MIN = 1e-6;
 const INV_GAMMA = 1.0 / 2.2;
@@ -58,11 +64,13 @@ const FLASH_POWER = 16.0 * 3.141592653589793;
 @group(0) @binding(6) var<storage, read_write> ddxy: array<f32>;
 // …and read back by render_bwd_height.
 @group(0) @binding(7) var<storage, read> ddxy_in: array<f32>;
-// Per-workgroup partial sums: ∂L/∂s in [0, groups), ∂L/∂S in [groups, 2·groups).
+// Per-workgroup partial sums: ∂L/∂s in [0, groups), ∂L/∂S in [groups, 2·groups), ∂L/∂F0 in
+// [2·groups, 3·groups).
 @group(0) @binding(8) var<storage, read_write> partials: array<f32>;
 
 var<workgroup> tree_s: array<f32, 256>;
 var<workgroup> tree_light: array<f32, 256>;
+var<workgroup> tree_f0: array<f32, 256>;
 
 struct Pixel {
     n: vec3<f32>,
@@ -71,6 +79,7 @@ struct Pixel {
     l: vec3<f32>,
     inv_d2: f32,
     light: f32,
+    f0: f32,
     dx: f32,
     dy: f32,
 }
@@ -117,6 +126,7 @@ fn load_pixel(i: u32, j: u32) -> Pixel {
     px.l = vec3<f32>(cx * inv, cy * inv, cz * inv);
     px.inv_d2 = 1.0 / (d2 + EPS);
     px.light = scalars[p.s_at];
+    px.f0 = clamp(p.f0_base * exp(scalars[p.f0_at]), p.f0_lo, p.f0_hi);
     px.dx = dx;
     px.dy = dy;
     return px;
@@ -148,7 +158,7 @@ fn shade(px: Pixel) -> vec3<f32> {
     let d = a2 / (PI * b * b + EPS);
     let k = max(alpha * 0.5, EPS);
     let g1 = t / (t * (1.0 - k) + k);
-    let spec = d * F0 * g1 * g1 / (4.0 * t * t + EPS);
+    let spec = d * px.f0 * g1 * g1 / (4.0 * t * t + EPS);
     let e = t * px.inv_d2 * FLASH_POWER * px.light;
     return vec3<f32>(
         (px.albedo.x / PI + spec) * e,
@@ -162,9 +172,10 @@ struct ShadeGrad {
     d_albedo: vec3<f32>,
     d_rough: f32,
     d_light: f32,
+    d_f0: f32,
 }
 
-// Backward of tone ∘ shade: from ∂L/∂I to (∂L/∂n, ∂L/∂albedo, ∂L/∂ρ, ∂L/∂S).
+// Backward of tone ∘ shade: from ∂L/∂I to (∂L/∂n, ∂L/∂albedo, ∂L/∂ρ, ∂L/∂S, ∂L/∂F0).
 fn shade_backward(px: Pixel, di: vec3<f32>) -> ShadeGrad {
     let ndl = n_dot_l(px);
     let t = max(ndl, 0.0);
@@ -179,7 +190,7 @@ fn shade_backward(px: Pixel, di: vec3<f32>) -> ShadeGrad {
     let g1 = t / den_g;
     let g = g1 * g1;
     let q = 4.0 * t * t + EPS;
-    let spec = d * F0 * g / q;
+    let spec = d * px.f0 * g / q;
     let power = px.inv_d2 * FLASH_POWER;
     let e = t * power * px.light;
 
@@ -197,8 +208,9 @@ fn shade_backward(px: Pixel, di: vec3<f32>) -> ShadeGrad {
     var d_t = d_e * power * px.light;
     let d_light = d_e * t * power;
     // spec = D·F0·G / q.
-    let d_d = d_spec * F0 * g / q;
-    let d_g = d_spec * d * F0 / q;
+    let d_d = d_spec * px.f0 * g / q;
+    let d_g = d_spec * d * px.f0 / q;
+    let d_f0 = d_spec * d * g / q;
     d_t += -d_spec * spec / q * 8.0 * t;
     // G = g1², g1 = t / (t(1 − k) + k).
     let d_g1 = d_g * 2.0 * g1;
@@ -224,6 +236,7 @@ fn shade_backward(px: Pixel, di: vec3<f32>) -> ShadeGrad {
     out.dn = vec3<f32>(d_ndl * px.l.x, d_ndl * px.l.y, d_ndl * px.l.z);
     out.d_albedo = d_albedo;
     out.d_light = d_light;
+    out.d_f0 = d_f0;
     return out;
 }
 
@@ -244,7 +257,7 @@ fn render_fwd(
 }
 
 // One thread per pixel: albedo and roughness gradients into d_maps planes 1–4, difference
-// gradients into ddxy, and this workgroup's partial sums of ∂L/∂s and ∂L/∂S.
+// gradients into ddxy, and this workgroup's partial sums of ∂L/∂s, ∂L/∂S and ∂L/∂F0.
 @compute @workgroup_size(256)
 fn render_bwd(
     @builtin(global_invocation_id) gid: vec3<u32>,
@@ -255,6 +268,7 @@ fn render_bwd(
     let idx = gid.x + gid.y * nwg.x * WG;
     var ds = 0.0;
     var dsl = 0.0;
+    var df0 = 0.0;
     // No early return: every thread must reach the barriers below.
     if idx < p.n {
         let px = load_pixel(idx / p.r, idx % p.r);
@@ -270,14 +284,21 @@ fn render_bwd(
         ddxy[p.n + idx] = nb.y;
         ds = nb.z;
         dsl = sg.d_light;
+        // ∂F0/∂u = F0, inside the clamp only.
+        let f0 = p.f0_base * exp(scalars[p.f0_at]);
+        if f0 >= p.f0_lo && f0 <= p.f0_hi {
+            df0 = sg.d_f0 * f0;
+        }
     }
     tree_s[lid] = ds;
     tree_light[lid] = dsl;
+    tree_f0[lid] = df0;
     workgroupBarrier();
     for (var st = WG / 2u; st > 0u; st >>= 1u) {
         if lid < st {
             tree_s[lid] += tree_s[lid + st];
             tree_light[lid] += tree_light[lid + st];
+            tree_f0[lid] += tree_f0[lid + st];
         }
         workgroupBarrier();
     }
@@ -285,6 +306,7 @@ fn render_bwd(
         let group = wid.x + wid.y * nwg.x;
         partials[group] = tree_s[0];
         partials[p.groups + group] = tree_light[0];
+        partials[2u * p.groups + group] = tree_f0[0];
     }
 }
 

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use swatch_core::maps::{MapFormat, MapKind, MapSet, synthesize};
-use swatch_core::render::{NormalConvention, render};
+use swatch_core::render::NormalConvention;
 use swatch_core::{Material, Tensor, export};
 use swatch_optim::engine::LossRecord;
 
@@ -43,7 +43,7 @@ pub fn write_capture(
     let maps = synthesize(material, inputs);
     let set = MapSet::new(material, &maps);
     write_maps(dir, &set, normals)?;
-    let image = render(&maps, material.height_scale, material.light_scale);
+    let image = material.render(&maps);
     write(dir, "render.png", &export::png_rgb8(&image)?)?;
     let preview = set.preview(photo, &image, normals);
     write(dir, "preview.png", &export::png_rgb8(&preview)?)?;

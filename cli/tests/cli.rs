@@ -293,6 +293,7 @@ fn write_blob(dir: &Path) -> PathBuf {
         weights: swatch_core::prior::init_weights(&arch, 4),
         height_scale: 20.0,
         light_scale: 1.0,
+        specular: swatch_core::render::DEFAULT_SPECULAR,
         patterns: class_defaults(MaterialClass::Wood, 4),
         detail: None,
     };

@@ -23,7 +23,6 @@ use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
 use swatch_core::maps::{DetailLaw, extend_with, inputs_at, maps_at, synthesize};
 use swatch_core::patterns::ImageInputs;
-use swatch_core::render::render;
 use swatch_core::{Material, Tensor, blob};
 
 /// Albedo luminance and height planes of a 5-channel map stack.
@@ -216,7 +215,7 @@ fn main() {
         // What the photo's own share is comparable with: the flash re-render of the maps at
         // k·R0 (the height's detail shows there through the normals).
         let lit = |maps: &Tensor<f32>| {
-            let img = render(maps, material.height_scale, material.light_scale);
+            let img = material.render(maps);
             share(&luminance(&img, 0))
         };
         let lifted = extended_maps(&material, size, law.as_ref(), true);
@@ -267,7 +266,7 @@ fn main() {
             ];
             for (label, maps) in sets {
                 if let Some(maps) = maps {
-                    let img = render(&maps, material.height_scale, material.light_scale);
+                    let img = material.render(&maps);
                     write_rgb(out, &format!("{name}-render-{label}.png"), &img);
                     let [a, h] = planes(&maps);
                     write_png(out, &format!("{name}-albedo-{label}.png"), &a, big, true);

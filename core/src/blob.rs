@@ -6,11 +6,12 @@
 //! |---|---|
 //! | magic | `b"SWCH"` |
 //! | format version | u16 (= 1) |
-//! | flags | u16: bit 0 set when a detail law follows the patterns; other bits 0 |
+//! | flags | u16: bit 0 set when a detail law follows the patterns, bit 1 when a specular level follows the scales; other bits 0 |
 //! | inputs, channels, kernel | 3 × u16 |
 //! | R0 | u32 |
 //! | weight count, weights | u32, f32 × count |
 //! | height scale, light scale | f32, f32 |
+//! | specular level F0 (flag bit 1 only; otherwise SPEC.md's 0.04) | f32 |
 //! | pattern count | u8 |
 //! | per pattern: tag 1 (procedural) | u8 kind code, u64 seed, u8 param count, f32 × count |
 //! | per pattern: tag 2 (image) | 32-byte SHA-256 |
@@ -23,6 +24,7 @@
 
 use crate::maps::{DetailLaw, MAX_BANDS};
 use crate::patterns::{PatternKind, PatternSpec};
+use crate::render::{DEFAULT_SPECULAR, SPECULAR_RANGE};
 use crate::{Architecture, Material};
 use thiserror::Error;
 
@@ -38,6 +40,10 @@ pub const MAX_PATTERN_PARAMS: usize = 32;
 /// Flag bit: a [`DetailLaw`] follows the patterns. Blobs without it are read as before, so
 /// every blob written before the law existed still decodes.
 const FLAG_DETAIL: u16 = 1;
+/// Flag bit: the specular level F0 follows the light scale. Written only where F0 is not
+/// [`DEFAULT_SPECULAR`], so materials at SPEC.md's level keep their bytes, and blobs written
+/// before F0 was fitted read as SPEC.md's renderer drew them.
+const FLAG_SPECULAR: u16 = 2;
 const TAG_PROCEDURAL: u8 = 1;
 const TAG_IMAGE: u8 = 2;
 /// Magic, version, flags, three arch fields, R0, weight count.
@@ -127,6 +133,13 @@ fn validate(m: &Material) -> Result<(), BlobError> {
     }
     check_finite("height scale", m.height_scale)?;
     check_finite("light scale", m.light_scale)?;
+    let (lo, hi) = SPECULAR_RANGE;
+    if !(lo..=hi).contains(&m.specular) {
+        return Err(invalid(format!(
+            "specular level {} outside {lo}..={hi}",
+            m.specular
+        )));
+    }
     if m.patterns.len() != m.arch.inputs as usize {
         return Err(invalid(format!(
             "{} patterns for {} inputs",
@@ -158,7 +171,13 @@ fn encoded_len(m: &Material) -> usize {
         })
         .sum();
     let detail = m.detail.as_ref().map_or(0, |l| 2 + 1 + 4 * l.levels.len());
-    HEADER_BYTES + 4 * m.weights.len() + 8 + 1 + patterns + detail + CRC_BYTES
+    let specular = if writes_specular(m) { 4 } else { 0 };
+    HEADER_BYTES + 4 * m.weights.len() + 8 + specular + 1 + patterns + detail + CRC_BYTES
+}
+
+/// Whether the blob of `m` stores its specular level (see [`FLAG_SPECULAR`]).
+fn writes_specular(m: &Material) -> bool {
+    m.specular != DEFAULT_SPECULAR
 }
 
 /// Serialises a material; fails on the same materials [`decode`] would reject.
@@ -171,7 +190,13 @@ pub fn encode(m: &Material) -> Result<Vec<u8>, BlobError> {
     let mut out = Vec::with_capacity(len);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    let flags = if m.detail.is_some() { FLAG_DETAIL } else { 0 };
+    let mut flags = 0;
+    if m.detail.is_some() {
+        flags |= FLAG_DETAIL;
+    }
+    if writes_specular(m) {
+        flags |= FLAG_SPECULAR;
+    }
     out.extend_from_slice(&flags.to_le_bytes());
     for v in [m.arch.inputs, m.arch.channels, m.arch.kernel] {
         out.extend_from_slice(&v.to_le_bytes());
@@ -184,6 +209,9 @@ pub fn encode(m: &Material) -> Result<Vec<u8>, BlobError> {
     }
     out.extend_from_slice(&m.height_scale.to_le_bytes());
     out.extend_from_slice(&m.light_scale.to_le_bytes());
+    if writes_specular(m) {
+        out.extend_from_slice(&m.specular.to_le_bytes());
+    }
     out.push(m.patterns.len() as u8);
     for p in &m.patterns {
         match p {
@@ -307,7 +335,7 @@ pub fn decode(bytes: &[u8]) -> Result<Material, BlobError> {
 /// Reads every field after the version; structural checks only, validation comes later.
 fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
     let flags = r.u16()?;
-    if flags & !FLAG_DETAIL != 0 {
+    if flags & !(FLAG_DETAIL | FLAG_SPECULAR) != 0 {
         return Err(invalid(format!("unknown flags {flags:#06x}")));
     }
     let arch = Architecture {
@@ -328,6 +356,16 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
     let weights = r.f32s(count)?;
     let height_scale = r.f32()?;
     let light_scale = r.f32()?;
+    let specular = if flags & FLAG_SPECULAR != 0 {
+        let v = r.f32()?;
+        // One material, one blob: encode leaves the default out.
+        if v == DEFAULT_SPECULAR {
+            return Err(invalid("specular level stored at its default"));
+        }
+        v
+    } else {
+        DEFAULT_SPECULAR
+    };
     let n = r.u8()? as usize;
     if n != arch.inputs as usize {
         return Err(invalid(format!("{n} patterns for {} inputs", arch.inputs)));
@@ -367,6 +405,7 @@ fn parse_body(r: &mut Reader<'_>) -> Result<Material, BlobError> {
         weights,
         height_scale,
         light_scale,
+        specular,
         patterns,
         detail,
     })
@@ -410,6 +449,7 @@ mod tests {
                 .collect(),
             height_scale: 0.37,
             light_scale: 1.9,
+            specular: DEFAULT_SPECULAR,
             patterns: (1..=5).map(|c| procedural(c, 1000 + c as u64)).collect(),
             detail: None,
         }
@@ -423,6 +463,14 @@ mod tests {
                 levels: vec![3.5e-6, 2.0e-6, 1.1e-6],
             }),
             ..default_material()
+        }
+    }
+
+    /// The default material with a fitted specular level, as a capture writes it.
+    fn with_specular() -> Material {
+        Material {
+            specular: 0.173,
+            ..with_detail_law()
         }
     }
 
@@ -442,7 +490,12 @@ mod tests {
 
     #[test]
     fn a_material_survives_a_round_trip() {
-        for m in [default_material(), with_image_input(), with_detail_law()] {
+        for m in [
+            default_material(),
+            with_image_input(),
+            with_detail_law(),
+            with_specular(),
+        ] {
             let bytes = encode(&m).unwrap();
             assert_eq!(decode(&bytes).unwrap(), m);
         }
@@ -461,6 +514,36 @@ mod tests {
         // Every truncation of the longer blob is still an error.
         for n in a.len() - 4..b.len() {
             assert!(decode(&b[..n]).is_err(), "prefix of {n} bytes decoded");
+        }
+    }
+
+    #[test]
+    fn a_fitted_specular_level_costs_four_bytes_and_the_default_keeps_the_old_layout() {
+        let (plain, fitted) = (with_detail_law(), with_specular());
+        let (a, b) = (encode(&plain).unwrap(), encode(&fitted).unwrap());
+        assert_eq!(b.len(), a.len() + 4);
+        assert_eq!(&a[6..8], &[1, 0]);
+        assert_eq!(&b[6..8], &[3, 0]);
+        // The level sits right after the two scales; everything else is where it was.
+        let at = HEADER_BYTES + 4 * plain.weights.len() + 8;
+        assert_eq!(a[8..at], b[8..at]);
+        assert_eq!(b[at..at + 4], 0.173f32.to_le_bytes());
+        assert_eq!(a[at..a.len() - 4], b[at + 4..b.len() - 4]);
+        // A blob written before the level was fitted reads as SPEC.md's renderer drew it.
+        assert_eq!(decode(&a).unwrap().specular, DEFAULT_SPECULAR);
+        for n in a.len() - 4..b.len() {
+            assert!(decode(&b[..n]).is_err(), "prefix of {n} bytes decoded");
+        }
+        // Out of range, not a number, or the default stored anyway: refused.
+        for bad in [0.0f32, 0.9, -0.1, f32::NAN, DEFAULT_SPECULAR] {
+            let mut c = b.clone();
+            c[at..at + 4].copy_from_slice(&bad.to_le_bytes());
+            fix_crc(&mut c);
+            assert!(
+                matches!(decode(&c), Err(BlobError::Invalid(_))),
+                "{bad}: {:?}",
+                decode(&c).err()
+            );
         }
     }
 
@@ -554,6 +637,7 @@ mod tests {
             weights: vec![0.0; arch.param_count()],
             height_scale: 1.0,
             light_scale: 1.0,
+            specular: DEFAULT_SPECULAR,
             patterns: (0..16).map(|i| procedural(1 + i % 11, i as u64)).collect(),
             detail: None,
         };
@@ -567,6 +651,9 @@ mod tests {
             ("nan weight", Box::new(|m| m.weights[3] = f32::NAN)),
             ("inf height", Box::new(|m| m.height_scale = f32::INFINITY)),
             ("nan light", Box::new(|m| m.light_scale = f32::NAN)),
+            ("nan specular", Box::new(|m| m.specular = f32::NAN)),
+            ("low specular", Box::new(|m| m.specular = 0.001)),
+            ("high specular", Box::new(|m| m.specular = 1.0)),
             ("r0 not /32", Box::new(|m| m.r0 = 100)),
             ("r0 small", Box::new(|m| m.r0 = 32)),
             ("r0 large", Box::new(|m| m.r0 = 1056)),
@@ -641,7 +728,7 @@ mod tests {
         let m = default_material();
         let good = encode(&m).unwrap();
         let edits: Vec<(&str, BytesEdit)> = vec![
-            ("flags", Box::new(|b| b[6] = 2)),
+            ("flags", Box::new(|b| b[6] = 4)),
             (
                 "inputs 0",
                 Box::new(|b| b[8..10].copy_from_slice(&0u16.to_le_bytes())),

@@ -55,11 +55,22 @@ pub struct Material {
     pub height_scale: f32,
     /// Light scale S.
     pub light_scale: f32,
+    /// Specular level F0 (Schlick's reflectance at normal incidence), within
+    /// [`crate::render::SPECULAR_RANGE`]; SPEC.md's is [`crate::render::DEFAULT_SPECULAR`].
+    pub specular: f32,
     /// One spec per input map, in input order.
     pub patterns: Vec<PatternSpec>,
     /// The photo's detail law above R0, which maps rendered above R0 continue to (`None`:
     /// they continue the maps' own spectrum; a photo no larger than R0 has none).
     pub detail: Option<crate::maps::DetailLaw>,
+}
+
+impl Material {
+    /// Renders `maps` (this material's, synthesised at any size) under the capture's flash with
+    /// the material's own scalars.
+    pub fn render(&self, maps: &crate::Tensor<f32>) -> crate::Tensor<f32> {
+        crate::render::render(maps, self.height_scale, self.light_scale, self.specular)
+    }
 }
 
 #[cfg(test)]

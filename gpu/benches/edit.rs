@@ -69,17 +69,7 @@ fn parent(r0: u32) -> Material {
         inputs: patterns.len() as u16,
         ..Architecture::default()
     };
-    let params = initial_state(&arch, 0).params;
-    let n = params.len();
-    Material {
-        arch,
-        r0,
-        weights: params[..n - 2].to_vec(),
-        height_scale: params[n - 2],
-        light_scale: params[n - 1],
-        patterns,
-        detail: None,
-    }
+    capture::material(arch, r0, &initial_state(&arch, 0), patterns)
 }
 
 /// The first brick input's rows doubled (every tiles material has one), else input 1 re-seeded.

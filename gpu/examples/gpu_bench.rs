@@ -162,6 +162,7 @@ fn maps(ctx: &GpuContext, sizes: &[usize]) -> Result<(), Box<dyn std::error::Err
         weights: init_weights(&arch, 1).iter().map(|v| v * 3.0).collect(),
         height_scale: 10.0,
         light_scale: 1.0,
+        specular: swatch_core::render::DEFAULT_SPECULAR,
         patterns: class_defaults(MaterialClass::Wood, 0),
         detail: None,
     };

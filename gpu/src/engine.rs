@@ -123,7 +123,7 @@ impl GpuEngine {
             )));
         }
         let weights = Layout::new(&arch).len();
-        let n = weights + 2;
+        let n = weights + swatch_optim::pipeline::SCALAR_COUNT;
         state
             .check_len(n)
             .map_err(|e| GpuError::Shape(e.to_string()))?;
@@ -160,10 +160,7 @@ impl GpuEngine {
             d_image: ctx.zeros(3 * pixels)?,
             d_maps,
             guides,
-            scalars: ScalarsAt {
-                h: weights,
-                s: weights + 1,
-            },
+            scalars: ScalarsAt::from(weights),
             config: state.adam.config,
             step: state.adam.step,
             ctx,

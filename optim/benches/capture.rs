@@ -24,7 +24,7 @@ use swatch_core::maps::{MapSet, synthesize};
 use swatch_core::patterns::{
     ImageInputs, MaterialClass, PatternChoice, class_defaults, generate_inputs,
 };
-use swatch_core::render::{NormalConvention, render};
+use swatch_core::render::NormalConvention;
 use swatch_core::{Architecture, Tensor, export};
 use swatch_optim::capture::{
     CaptureSpec, Control, Level, Observer, PhotoSource, Progress, ScheduleKind, prepare, run,
@@ -87,7 +87,7 @@ fn write_preview(name: &str, m: &swatch_core::Material, inputs: &Tensor<f32>, ph
         return;
     };
     let maps = synthesize(m, inputs);
-    let image = render(&maps, m.height_scale, m.light_scale);
+    let image = m.render(&maps);
     let strip = MapSet::new(m, &maps).preview(photo, &image, NormalConvention::OpenGl);
     let file = dir.join(format!("{}.png", name.replace(['/', '.'], "_")));
     let written = std::fs::create_dir_all(&dir)

@@ -149,6 +149,7 @@ pub fn prepare(
     let mut start = parent.weights.clone();
     start.push(parent.height_scale);
     start.push(parent.light_scale);
+    start.push(crate::pipeline::specular_param(parent.specular));
     prepared.start = Some(start);
     Ok(prepared)
 }

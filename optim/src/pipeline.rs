@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use swatch_core::guide::{self, GUIDE_WEIGHT, Guide, GuideMap};
 use swatch_core::prior::{self, Layout};
-use swatch_core::render::{self, RenderGrad};
+use swatch_core::render::{self, DEFAULT_SPECULAR, RenderGrad};
 use swatch_core::{Architecture, Real, Tensor};
 
 use crate::loss::{GUIDE_L1_WEIGHT, GUIDE_TAP_BALANCE, GramLoss, LossError};
@@ -27,17 +27,40 @@ pub struct LossTerms {
     pub spectrum: f64,
 }
 
-/// Splits the optimised vector into prior weights, height scale H and light scale S.
-pub fn split<T: Real>(params: &[T]) -> (&[T], T, T) {
-    let n = params.len() - 2;
-    (&params[..n], params[n], params[n + 1])
+/// How many optimised scalars follow the prior's weights: height scale H, light scale S and
+/// specular level F0.
+pub const SCALAR_COUNT: usize = 3;
+
+/// Splits the optimised vector into prior weights, height scale H, light scale S and
+/// specular level F0 (held as [`specular_param`]; returned as the level itself).
+pub fn split<T: Real>(params: &[T]) -> (&[T], T, T, T) {
+    let n = params.len() - SCALAR_COUNT;
+    (
+        &params[..n],
+        params[n],
+        params[n + 1],
+        specular_of(params[n + 2]),
+    )
+}
+
+/// The specular level F0 of its optimised parameter `u = ln(F0 / 0.04)`. Adam moves every
+/// parameter by about `lr` a step whatever its gradient's size: F0 itself would change by an
+/// eighth of SPEC.md's 0.04 each step, where S changes by 0.5%; in `u` it moves as S does,
+/// and it never reaches zero.
+pub fn specular_of<T: Real>(u: T) -> T {
+    T::c(f64::from(DEFAULT_SPECULAR)) * u.exp()
+}
+
+/// The optimised parameter that gives specular level `f0` (0 for SPEC.md's).
+pub fn specular_param(f0: f32) -> f32 {
+    (f0 / DEFAULT_SPECULAR).ln()
 }
 
 /// The rendered image for `params` (no gradient).
 pub fn render_image<T: Real>(arch: &Architecture, params: &[T], inputs: &Tensor<T>) -> Tensor<T> {
-    let (w, h, s) = split(params);
+    let (w, h, s, f0) = split(params);
     let fwd = prior::forward(arch, w, inputs);
-    render::render(&fwd.maps, h, s)
+    render::render(&fwd.maps, h, s, f0)
 }
 
 /// One guide's term of an edit's loss: `λe · (TD + 0.1·L1₃₂)(map, guide)`, the paper's eq. 4
@@ -78,7 +101,7 @@ impl<T: Real> GuideTerm<T> {
     }
 }
 
-/// Loss and its gradient w.r.t. `params` (weights, then H, then S).
+/// Loss and its gradient w.r.t. `params` (weights, then H, S and F0).
 pub fn loss_and_grad<T: Real>(
     arch: &Architecture,
     params: &[T],
@@ -97,16 +120,17 @@ pub fn loss_and_grad_guided<T: Real>(
     loss: &mut GramLoss<T>,
     guides: &mut [GuideTerm<T>],
 ) -> Result<(LossTerms, Vec<T>), LossError> {
-    let (w, h, s) = split(params);
+    let (w, h, s, f0) = split(params);
     debug_assert_eq!(w.len(), Layout::new(arch).len());
     let fwd = prior::forward(arch, w, inputs);
-    let image = render::render(&fwd.maps, h, s);
+    let image = render::render(&fwd.maps, h, s, f0);
     let eval = loss.evaluate(&image)?;
     let RenderGrad {
         mut d_maps,
         d_h_scale,
         d_light,
-    } = render::render_backward(&fwd.maps, h, s, &eval.grad);
+        d_specular,
+    } = render::render_backward(&fwd.maps, h, s, f0, &eval.grad);
     let mut guided = 0.0;
     for g in guides.iter_mut() {
         guided += g.add(&fwd.maps, &mut d_maps)?;
@@ -114,6 +138,8 @@ pub fn loss_and_grad_guided<T: Real>(
     let mut grad = prior::backward(arch, w, &fwd, &d_maps);
     grad.push(d_h_scale);
     grad.push(d_light);
+    // ∂F0/∂u = F0.
+    grad.push(d_specular * f0);
     let terms = LossTerms {
         total: eval.total.f64() + guided,
         td: eval.td.f64(),
@@ -137,6 +163,8 @@ mod tests {
         let mut p: Vec<f64> = init_weights(arch, seed).iter().map(|&v| v as f64).collect();
         p.push(h);
         p.push(s);
+        // Off SPEC.md's 0.04, so a gradient that ignored F0's value would show.
+        p.push(specular_param(0.07) as f64);
         p
     }
 
@@ -158,6 +186,18 @@ mod tests {
             }
         }
         t
+    }
+
+    #[test]
+    fn the_specular_parameter_is_the_log_of_the_level_over_specs() {
+        assert_eq!(specular_param(DEFAULT_SPECULAR), 0.0);
+        assert_eq!(specular_of(0.0f32), DEFAULT_SPECULAR);
+        for f0 in [0.02f32, 0.1, 0.5] {
+            assert!((specular_of(specular_param(f0)) - f0).abs() < 1e-6, "{f0}");
+        }
+        // A step of Adam's lr (0.005) changes the level by 0.5%, as it does S near 1.
+        let step = specular_of(0.005f64) / specular_of(0.0f64);
+        assert!((step - 1.005).abs() < 1e-4);
     }
 
     #[test]
@@ -244,10 +284,10 @@ mod tests {
         assert!(terms.total > plain.total, "the guides add to the loss");
         assert_eq!((terms.td, terms.l1), (plain.td, plain.l1));
         let mut f = |q: &[f64]| -> f64 {
-            let (w, h, s) = split(q);
+            let (w, h, s, f0) = split(q);
             let fwd = prior::forward(&arch, w, &inputs);
             let mut v = loss
-                .value_only(&render::render(&fwd.maps, h, s))
+                .value_only(&render::render(&fwd.maps, h, s, f0))
                 .expect("loss")
                 .0;
             for g in guides.iter_mut() {

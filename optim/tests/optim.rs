@@ -20,8 +20,8 @@ mod round_trip {
             generate_inputs(&specs, r, &ImageInputs::new()).expect("patterns");
         let mut truth = initial_state(&arch, 1234).params;
         // A livelier known material than the initialisation: larger weights.
-        let n = truth.len();
-        truth[..n - 2].iter_mut().for_each(|w| *w *= 2.5);
+        let n = truth.len() - swatch_optim::pipeline::SCALAR_COUNT;
+        truth[..n].iter_mut().for_each(|w| *w *= 2.5);
         let target = render_image(&arch, &truth, &inputs);
 
         let vgg: Vgg<f32> = Vgg::random(VggArch::Vgg16, 7, [8, 16, 16, 16, 16]);
@@ -102,8 +102,8 @@ mod edits {
         };
         let inputs = generate_inputs(&specs, R, &ImageInputs::new()).expect("inputs");
         let mut truth = initial_state(&arch, 1234).params;
-        let n = truth.len();
-        truth[..n - 2].iter_mut().for_each(|w| *w *= 2.5);
+        let n = truth.len() - swatch_optim::pipeline::SCALAR_COUNT;
+        truth[..n].iter_mut().for_each(|w| *w *= 2.5);
         export::png_rgb16(&render_image(&arch, &truth, &inputs)).expect("png")
     }
 
@@ -162,7 +162,11 @@ mod edits {
 
     fn params_of(m: &Material) -> Vec<f32> {
         let mut p = m.weights.clone();
-        p.extend([m.height_scale, m.light_scale]);
+        p.extend([
+            m.height_scale,
+            m.light_scale,
+            swatch_optim::pipeline::specular_param(m.specular),
+        ]);
         p
     }
 

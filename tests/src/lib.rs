@@ -660,19 +660,11 @@ pub fn exr_size(bytes: &[u8]) -> Result<(usize, usize, usize)> {
 /// A valid material blob: the optimiser's seeded initial weights with the stone defaults.
 pub fn material_blob(seed: u64) -> Vec<u8> {
     use swatch_core::patterns::{MaterialClass, class_defaults};
-    use swatch_core::{Architecture, Material, blob};
+    use swatch_core::{Architecture, blob};
     let arch = Architecture::default();
     let state = swatch_optim::engine::initial_state(&arch, seed);
-    let n = arch.param_count();
-    let material = Material {
-        arch,
-        r0: 64,
-        weights: state.params[..n].to_vec(),
-        height_scale: state.params[n],
-        light_scale: state.params[n + 1],
-        patterns: class_defaults(MaterialClass::Stone, 0),
-        detail: None,
-    };
+    let material =
+        swatch_optim::capture::material(arch, 64, &state, class_defaults(MaterialClass::Stone, 0));
     blob::encode(&material).expect("a valid material encodes")
 }
 

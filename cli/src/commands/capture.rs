@@ -348,9 +348,10 @@ pub fn fit_and_write(
     // In the capture's iterations (a race's included), fewer than asked after a plateau.
     let done = out.state.iteration() + prepared.race_offset();
     println!(
-        "{done} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; blob {} bytes; wrote {}",
+        "{done} iterations in {seconds:.1} s ({:.3} s/it, {} engine), final loss {last:.5}; specular level {:.3}; blob {} bytes; wrote {}",
         seconds / done.max(1) as f64,
         out.engine,
+        material.specular,
         bytes.len(),
         engine.out.display()
     );

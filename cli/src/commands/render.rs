@@ -6,7 +6,6 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use swatch_core::export;
 use swatch_core::maps::MapSet;
-use swatch_core::render::render;
 
 use crate::outputs::write_maps;
 
@@ -60,7 +59,7 @@ pub fn run(args: Args) -> Result<()> {
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     write_maps(&args.out, &MapSet::new(&material, &maps), conv)?;
-    let image = render(&maps, material.height_scale, material.light_scale);
+    let image = material.render(&maps);
     std::fs::write(args.out.join("render.png"), export::png_rgb8(&image)?)
         .context("writing render.png")?;
     println!(

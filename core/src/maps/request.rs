@@ -6,7 +6,7 @@
 
 use crate::limits::{MAX_MAP_SIZE, check_map_size};
 use crate::patterns::ImageInputs;
-use crate::render::{NormalConvention, render};
+use crate::render::NormalConvention;
 use crate::{Material, Tensor, export};
 
 use super::{MapFormat, MapKind, MapSet, MapsError, maps_at};
@@ -225,7 +225,7 @@ pub fn encode(
             MapSet::new(material, maps).encode(kind, request.format, request.normal)?
         }
         Target::Render => {
-            let image = render(maps, material.height_scale, material.light_scale);
+            let image = material.render(maps);
             match request.format {
                 MapFormat::Png => export::png_rgb8(&image)?,
                 MapFormat::Png16 => export::png_rgb16(&image)?,
@@ -265,6 +265,7 @@ mod tests {
             weights: crate::prior::init_weights(&arch, 3),
             height_scale: 10.0,
             light_scale: 1.0,
+            specular: crate::render::DEFAULT_SPECULAR,
             patterns: class_defaults(MaterialClass::Stone, 3),
             detail: None,
         }
@@ -367,5 +368,26 @@ mod tests {
             draw(&m, &ImageInputs::new(), &req),
             Err(DrawError::Maps(_))
         ));
+    }
+
+    #[test]
+    fn a_render_uses_the_materials_own_specular_level() {
+        let dull = material();
+        let shiny = Material {
+            specular: 0.5,
+            ..material()
+        };
+        let req = parse("render", Some("32"), None, None).unwrap();
+        let luma = |m: &Material| -> u64 {
+            let out = draw(m, &ImageInputs::new(), &req).unwrap();
+            let img = image::load_from_memory(&out.bytes).unwrap().to_rgb8();
+            img.pixels()
+                .map(|p| p.0.iter().map(|&c| u64::from(c)).sum::<u64>())
+                .sum()
+        };
+        assert!(
+            luma(&shiny) > luma(&dull),
+            "a higher level reflects more flash"
+        );
     }
 }

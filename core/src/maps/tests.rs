@@ -10,6 +10,7 @@ fn material(r0: u32, seed: u64) -> Material {
         weights: init_weights(&arch, seed).iter().map(|v| v * 3.0).collect(),
         height_scale: 10.0,
         light_scale: 1.0,
+        specular: crate::render::DEFAULT_SPECULAR,
         patterns: Vec::new(),
         detail: None,
     }

@@ -92,7 +92,12 @@ pub(crate) fn manifest(about: &About, files: &[TextureFile]) -> Value {
         "preset": { "name": preset.name(), "label": preset.label() },
         "normal_convention": convention(preset.normal_convention()),
         "tile": about.describe(),
-        "source": { "resolution": about.r0, "height_scale": about.height_scale },
+        "source": {
+            "resolution": about.r0,
+            "height_scale": about.height_scale,
+            "specular": about.specular,
+            "ior": about.ior(),
+        },
         "documents": {
             "gltf": { "name": GLTF, "normal_convention": "opengl" },
             "mtlx": { "name": MTLX, "normal_convention": "opengl" },
@@ -123,6 +128,7 @@ mod tests {
             preset,
             r0: 128,
             height_scale: 12.0,
+            specular: crate::render::DEFAULT_SPECULAR,
         }
     }
 

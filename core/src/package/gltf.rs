@@ -230,13 +230,21 @@ pub(crate) fn document(about: &About, images: Images<'_>, occlusion: bool) -> Do
         "normalTexture": { "index": 2, "scale": 1.0 },
         "extras": { "swatch": extras(about) },
     });
+    // glTF's dielectric F0 is 0.04 (ior 1.5) unless KHR_materials_ior says otherwise.
+    let ior = about.ior();
+    let extensions_used: Vec<&str> = if ior != 1.5 {
+        material["extensions"] = json!({ "KHR_materials_ior": { "ior": ior } });
+        vec!["KHR_materials_ior"]
+    } else {
+        Vec::new()
+    };
     if occlusion {
         material["occlusionTexture"] = json!({ "index": 1, "strength": 1.0 });
     }
     let textures: Vec<Value> = (0..3)
         .map(|i| json!({ "sampler": 0, "source": i }))
         .collect();
-    let json = json!({
+    let mut json = json!({
         "asset": { "version": "2.0", "generator": "Swatch" },
         "scene": 0,
         "scenes": [{ "name": about.name, "nodes": [0] }],
@@ -261,6 +269,9 @@ pub(crate) fn document(about: &About, images: Images<'_>, occlusion: bool) -> Do
         "bufferViews": geometry.views,
         "buffers": [buffer],
     });
+    if !extensions_used.is_empty() {
+        json["extensionsUsed"] = json!(extensions_used);
+    }
     Document { json, bin }
 }
 
@@ -311,6 +322,7 @@ mod tests {
             preset: Preset::Gltf,
             r0: 64,
             height_scale: 19.2,
+            specular: crate::render::DEFAULT_SPECULAR,
         }
     }
 
@@ -467,5 +479,28 @@ mod tests {
         assert!(doc.bin.is_empty());
         let text = String::from_utf8(gltf_bytes(&doc).unwrap()).unwrap();
         assert!(text.contains("\"generator\": \"Swatch\""));
+    }
+
+    #[test]
+    fn a_fitted_specular_level_is_written_as_khr_materials_ior() {
+        let files = [
+            Texture::Albedo,
+            Texture::MetallicRoughness,
+            Texture::Normal(crate::render::NormalConvention::OpenGl),
+        ];
+        let plain = document(&about(), Images::Files(files), false);
+        assert!(plain.json.get("extensionsUsed").is_none());
+        assert!(plain.json["materials"][0].get("extensions").is_none());
+        let shiny = About {
+            specular: 0.25,
+            ..about()
+        };
+        let doc = document(&shiny, Images::Files(files), false);
+        assert_eq!(doc.json["extensionsUsed"], json!(["KHR_materials_ior"]));
+        let ior = doc.json["materials"][0]["extensions"]["KHR_materials_ior"]["ior"]
+            .as_f64()
+            .unwrap();
+        // F0 = ((n − 1)/(n + 1))² gives the level back: √0.25 = 0.5 is n = 3.
+        assert!((ior - 3.0).abs() < 1e-5, "{ior}");
     }
 }

@@ -287,6 +287,8 @@ pub(crate) struct About {
     pub(crate) r0: u32,
     /// The material's height scale H.
     pub(crate) height_scale: f32,
+    /// The material's specular level F0.
+    pub(crate) specular: f32,
 }
 
 impl About {
@@ -294,6 +296,11 @@ impl About {
     /// gives the normal map's slopes.
     pub(crate) fn height_range(&self) -> f32 {
         export_normal_scale(self.height_scale) * HEIGHT_RANGE_PER_H
+    }
+
+    /// The index of refraction that gives the material's specular level (1.5 at SPEC.md's).
+    pub(crate) fn ior(&self) -> f32 {
+        crate::render::specular_ior(self.specular)
     }
 
     /// The material's physical size, as glTF `extras` and the manifest record it.
@@ -326,6 +333,7 @@ pub fn build(
         preset: req.preset,
         r0: material.r0,
         height_scale: material.height_scale,
+        specular: material.specular,
     };
     let h = material.height_scale;
     let orm = req.preset.packs_orm();

@@ -103,7 +103,8 @@ pub(crate) fn document(about: &About) -> String {
          \x20 </nodegraph>\n",
     );
     // standard_surface's specular_roughness is perceptual (alpha = r²) like the renderer's;
-    // specular 1 with IOR 1.5 is the renderer's F0 = 0.04.
+    // specular 1 with IOR (1 + √F0)/(1 − √F0) is the renderer's specular level F0 (1.5 at
+    // SPEC.md's 0.04).
     let _ = write!(
         x,
         "  <standard_surface name=\"{sr}\" type=\"surfaceshader\">\n\
@@ -111,10 +112,11 @@ pub(crate) fn document(about: &About) -> String {
          \x20   <input name=\"base_color\" type=\"color3\" nodegraph=\"{ng}\" output=\"base_color_out\" />\n\
          \x20   <input name=\"metalness\" type=\"float\" value=\"0\" />\n\
          \x20   <input name=\"specular\" type=\"float\" value=\"1\" />\n\
-         \x20   <input name=\"specular_IOR\" type=\"float\" value=\"1.5\" />\n\
+         \x20   <input name=\"specular_IOR\" type=\"float\" value=\"{ior}\" />\n\
          \x20   <input name=\"specular_roughness\" type=\"float\" nodegraph=\"{ng}\" output=\"roughness_out\" />\n\
          \x20   <input name=\"normal\" type=\"vector3\" nodegraph=\"{ng}\" output=\"normal_out\" />\n\
-         \x20 </standard_surface>\n"
+         \x20 </standard_surface>\n",
+        ior = about.ior(),
     );
     let _ = write!(
         x,
@@ -149,6 +151,7 @@ mod tests {
             preset: Preset::Unreal,
             r0: 64,
             height_scale: -96.0,
+            specular: crate::render::DEFAULT_SPECULAR,
         }
     }
 
@@ -175,6 +178,15 @@ mod tests {
             "{d}"
         );
         assert_eq!(d.matches("periodic").count(), 8);
+        assert!(d.contains("name=\"specular_IOR\" type=\"float\" value=\"1.5\""));
+        let shiny = document(&About {
+            specular: 0.25,
+            ..about("oak")
+        });
+        assert!(
+            shiny.contains("name=\"specular_IOR\" type=\"float\" value=\"3\""),
+            "F0 = 0.25 is IOR 3: {shiny}"
+        );
     }
 
     #[test]

@@ -14,6 +14,7 @@ fn material(height_scale: f32) -> Material {
         weights: crate::prior::init_weights(&arch, 5),
         height_scale,
         light_scale: 1.0,
+        specular: crate::render::DEFAULT_SPECULAR,
         patterns: class_defaults(MaterialClass::Stone, 5),
         detail: None,
     }

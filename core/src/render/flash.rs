@@ -21,8 +21,12 @@ use crate::{Real, Tensor};
 const PLANE_SIDE: f64 = 4.0;
 /// Height of the collocated camera and flash above the plane.
 const CAMERA_Z: f64 = 4.0;
-/// Schlick's F0 for dielectrics; with v·h = 1, F = F0.
-const F0: f64 = 0.04;
+/// SPEC.md's Schlick F0 (dielectrics), where every capture's specular level starts; with
+/// v·h = 1 the Fresnel term is F = F0.
+pub const DEFAULT_SPECULAR: f32 = 0.04;
+/// The range the renderer clamps the specular level F0 to: from water's 0.02 to a bright
+/// metal's 0.8 (IOR 17.9, still finite for the exports).
+pub const SPECULAR_RANGE: (f32, f32) = (0.02, 0.8);
 /// Guards against division by zero, as in the reference code.
 const EPS: f64 = 1e-6;
 /// Lowest linear intensity before the gamma curve (keeps its derivative finite).
@@ -31,6 +35,15 @@ const I_MIN: f64 = 1e-6;
 const GAMMA: f64 = 2.2;
 /// Flash intensity factor 16π: a white Lambertian facing the flash at d = 4 renders as 1·S.
 const FLASH_POWER: f64 = 16.0 * std::f64::consts::PI;
+
+/// The index of refraction whose Schlick F0 is `specular`: `(1 + √F0) / (1 − √F0)`, 1.5 at
+/// SPEC.md's 0.04. Exports name the specular level this way (glTF `ior`, MaterialX
+/// `specular_IOR`).
+pub fn specular_ior(specular: f32) -> f32 {
+    // In f64, so SPEC.md's level gives exactly 1.5 in f32.
+    let r = f64::from(specular.clamp(SPECULAR_RANGE.0, SPECULAR_RANGE.1)).sqrt();
+    ((1.0 + r) / (1.0 - r)) as f32
+}
 
 /// Gradients of a scalar loss with respect to everything [`render`] reads.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +54,16 @@ pub struct RenderGrad<T> {
     pub d_h_scale: T,
     /// Gradient of the light scale S.
     pub d_light: T,
+    /// Gradient of the specular level F0 (zero where it lies outside [`SPECULAR_RANGE`]).
+    pub d_specular: T,
+}
+
+/// The specular level the renderer uses for `f0`: clamped to [`SPECULAR_RANGE`], and whether
+/// the gradient passes (inside the closed range, as PyTorch's `clamp`).
+#[inline]
+fn clamp_specular<T: Real>(f0: T) -> (T, bool) {
+    let (lo, hi) = (T::c(SPECULAR_RANGE.0 as f64), T::c(SPECULAR_RANGE.1 as f64));
+    (f0.max(lo).min(hi), f0 >= lo && f0 <= hi)
 }
 
 /// Light direction `l = v = normalize(c − p)` and `1/(d² + 1e-6)` at pixel `(i, j)`.
@@ -66,6 +89,7 @@ struct Pixel<T> {
     l: [T; 3],
     inv_d2: T,
     light: T,
+    f0: T,
 }
 
 impl<T: Real> Pixel<T> {
@@ -81,7 +105,7 @@ impl<T: Real> Pixel<T> {
         let d = a2 / (pi * b * b + eps);
         let k = (alpha * T::c(0.5)).max(eps);
         let g1 = t / (t * (T::one() - k) + k);
-        let spec = d * T::c(F0) * g1 * g1 / (T::c(4.0) * t * t + eps);
+        let spec = d * self.f0 * g1 * g1 / (T::c(4.0) * t * t + eps);
         let e = t * self.inv_d2 * T::c(FLASH_POWER) * self.light;
         self.albedo.map(|a| (a / pi + spec) * e)
     }
@@ -93,9 +117,9 @@ impl<T: Real> Pixel<T> {
     }
 
     /// Backward of [`tone`] ∘ [`Pixel::shade`]: from `d I` to `(d n, d albedo, d roughness,
-    /// d S)`. The forward intermediates are shared, so the pixel is shaded only once.
+    /// d S, d F0)`. The forward intermediates are shared, so the pixel is shaded only once.
     #[inline]
-    fn shade_backward(&self, d_image: [T; 3]) -> ([T; 3], [T; 3], T, T) {
+    fn shade_backward(&self, d_image: [T; 3]) -> ([T; 3], [T; 3], T, T, T) {
         let pi = T::c(std::f64::consts::PI);
         let eps = T::c(EPS);
         let (one, two) = (T::one(), T::c(2.0));
@@ -112,7 +136,7 @@ impl<T: Real> Pixel<T> {
         let g1 = t / den_g;
         let g = g1 * g1;
         let q = T::c(4.0) * t * t + eps;
-        let f0 = T::c(F0);
+        let f0 = self.f0;
         let spec = d * f0 * g / q;
         let power = self.inv_d2 * T::c(FLASH_POWER);
         let e = t * power * self.light;
@@ -133,6 +157,7 @@ impl<T: Real> Pixel<T> {
         // spec = D·F0·G / q.
         let d_d = d_spec * f0 * g / q;
         let d_g = d_spec * d * f0 / q;
+        let d_f0 = d_spec * d * g / q;
         d_t += -d_spec * spec / q * T::c(8.0) * t;
         // G = g1², g1 = t / (t(1 − k) + k).
         let d_g1 = d_g * two * g1;
@@ -152,7 +177,7 @@ impl<T: Real> Pixel<T> {
         d_alpha += d_a2 * two * alpha;
         let d_rough = d_alpha * two * self.rough;
         let d_ndl = if ndl >= T::zero() { d_t } else { T::zero() };
-        (self.l.map(|v| d_ndl * v), d_albedo, d_rough, d_light)
+        (self.l.map(|v| d_ndl * v), d_albedo, d_rough, d_light, d_f0)
     }
 }
 
@@ -174,7 +199,7 @@ fn tone_backward<T: Real>(x: T, d: T) -> T {
 
 /// The material's pixel `(i, j)`, normals recomputed from the height plane.
 #[inline(always)]
-fn pixel<T: Real>(maps: &Tensor<T>, s: T, light: T, i: usize, j: usize) -> (Pixel<T>, T, T) {
+fn pixel<T: Real>(maps: &Tensor<T>, s: T, light: T, f0: T, i: usize, j: usize) -> (Pixel<T>, T, T) {
     let r = maps.w;
     let k = i * r + j;
     let (dx, dy) = differences(maps.plane(0), r, i, j);
@@ -186,6 +211,7 @@ fn pixel<T: Real>(maps: &Tensor<T>, s: T, light: T, i: usize, j: usize) -> (Pixe
         l,
         inv_d2,
         light,
+        f0,
     };
     (p, dx, dy)
 }
@@ -195,11 +221,12 @@ fn check_maps<T>(maps: &Tensor<T>) {
 }
 
 /// Renders the maps (5×R×R: height, albedo RGB, roughness) under the flash at height scale
-/// `h_scale` (H) and light scale `light` (S): a 3×R×R display-referred image in [0, 1].
+/// `h_scale` (H), light scale `light` (S) and specular level `specular` (F0, clamped to
+/// [`SPECULAR_RANGE`]): a 3×R×R display-referred image in [0, 1].
 ///
 /// # Panics
 /// If `maps` is not 5×R×R (a programming error: maps come from the prior).
-pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T) -> Tensor<T> {
+pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T, specular: T) -> Tensor<T> {
     check_maps(maps);
     let r = maps.w;
     let mut out = Tensor::zeros(3, r, r);
@@ -207,6 +234,7 @@ pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T) -> Tensor<T> {
         return out;
     }
     let s = slope_scale(r, h_scale);
+    let f0 = clamp_specular(specular).0;
     let (p0, rest) = out.data.split_at_mut(r * r);
     let (p1, p2) = rest.split_at_mut(r * r);
     p0.par_chunks_mut(r)
@@ -215,7 +243,7 @@ pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T) -> Tensor<T> {
         .enumerate()
         .for_each(|(i, ((o0, o1), o2))| {
             for j in 0..r {
-                let lin = pixel(maps, s, light, i, j).0.shade();
+                let lin = pixel(maps, s, light, f0, i, j).0.shade();
                 o0[j] = tone(lin[0]);
                 o1[j] = tone(lin[1]);
                 o2[j] = tone(lin[2]);
@@ -225,7 +253,7 @@ pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T) -> Tensor<T> {
 }
 
 /// Backward of [`render`]: from `d_image` (3×R×R, the loss gradient of the rendered image) to
-/// the gradients of the maps, H and S. Deterministic for any thread count.
+/// the gradients of the maps, H, S and F0. Deterministic for any thread count.
 ///
 /// # Panics
 /// If `maps` is not 5×R×R or `d_image` is not 3×R×R.
@@ -233,6 +261,7 @@ pub fn render_backward<T: Real>(
     maps: &Tensor<T>,
     h_scale: T,
     light: T,
+    specular: T,
     d_image: &Tensor<T>,
 ) -> RenderGrad<T> {
     check_maps(maps);
@@ -247,9 +276,11 @@ pub fn render_backward<T: Real>(
             d_maps,
             d_h_scale: T::zero(),
             d_light: T::zero(),
+            d_specular: T::zero(),
         };
     }
     let s = slope_scale(r, h_scale);
+    let (f0, f0_passes) = clamp_specular(specular);
     let n = r * r;
     // Gradients of the forward differences, scattered onto the height plane afterwards.
     let mut ddx = vec![T::zero(); n];
@@ -259,8 +290,8 @@ pub fn render_backward<T: Real>(
     let (a1, rest) = rest.split_at_mut(n);
     let (a2, rough) = rest.split_at_mut(n);
     let (g0, g1, g2) = (d_image.plane(0), d_image.plane(1), d_image.plane(2));
-    // Per-row partial sums of (d s, d S), summed in row order below for determinism.
-    let partial: Vec<(T, T)> = a0
+    // Per-row partial sums of (d s, d S, d F0), summed in row order below for determinism.
+    let partial: Vec<(T, T, T)> = a0
         .par_chunks_mut(r)
         .zip(a1.par_chunks_mut(r))
         .zip(a2.par_chunks_mut(r))
@@ -269,11 +300,11 @@ pub fn render_backward<T: Real>(
         .zip(ddy.par_chunks_mut(r))
         .enumerate()
         .map(|(i, (((((a0, a1), a2), ro), gx), gy))| {
-            let (mut ds, mut d_light) = (T::zero(), T::zero());
+            let (mut ds, mut d_light, mut d_f0) = (T::zero(), T::zero(), T::zero());
             for j in 0..r {
-                let (p, dx, dy) = pixel(maps, s, light, i, j);
+                let (p, dx, dy) = pixel(maps, s, light, f0, i, j);
                 let k = i * r + j;
-                let (dn, da, dr, dsl) = p.shade_backward([g0[k], g1[k], g2[k]]);
+                let (dn, da, dr, dsl, dsp) = p.shade_backward([g0[k], g1[k], g2[k]]);
                 a0[j] = da[0];
                 a1[j] = da[1];
                 a2[j] = da[2];
@@ -283,19 +314,23 @@ pub fn render_backward<T: Real>(
                 gy[j] = ddy_v;
                 ds += ds_v;
                 d_light += dsl;
+                d_f0 += dsp;
             }
-            (ds, d_light)
+            (ds, d_light, d_f0)
         })
         .collect();
     gather_height_gradient(&ddx, &ddy, r, d_height);
-    let (ds, d_light) = partial
+    let (ds, d_light, d_f0) = partial
         .into_iter()
-        .fold((T::zero(), T::zero()), |(a, b), (c, d)| (a + c, b + d));
+        .fold((T::zero(), T::zero(), T::zero()), |(a, b, c), (d, e, f)| {
+            (a + d, b + e, c + f)
+        });
     let d_h_scale = ds * slope_scale(r, T::one());
     RenderGrad {
         d_maps,
         d_h_scale,
         d_light,
+        d_specular: if f0_passes { d_f0 } else { T::zero() },
     }
 }
 
@@ -323,13 +358,13 @@ mod tests {
     }
 
     /// Linear intensities and `n·l` of every pixel, to assert the test stays off the kinks.
-    fn linear_and_dots(maps: &Tensor<f64>, hs: f64, light: f64) -> (Vec<f64>, Vec<f64>) {
+    fn linear_and_dots(maps: &Tensor<f64>, hs: f64, light: f64, f0: f64) -> (Vec<f64>, Vec<f64>) {
         let r = maps.w;
         let s = slope_scale(r, hs);
         let (mut lin, mut dots) = (Vec::new(), Vec::new());
         for i in 0..r {
             for j in 0..r {
-                let p = pixel(maps, s, light, i, j).0;
+                let p = pixel(maps, s, light, f0, i, j).0;
                 lin.extend(p.shade());
                 dots.push(p.n_dot_l());
             }
@@ -337,10 +372,10 @@ mod tests {
         (lin, dots)
     }
 
-    fn check_render_backward(hs: f64, light: f64, seed: u64) {
+    fn check_render_backward(hs: f64, light: f64, f0: f64, seed: u64) {
         let r = 8;
         let maps = random_maps(r, seed);
-        let (lin, dots) = linear_and_dots(&maps, hs, light);
+        let (lin, dots) = linear_and_dots(&maps, hs, light, f0);
         assert!(
             lin.iter().all(|&v| v > 1e-3 && v < 0.99),
             "test must stay inside the clamp"
@@ -358,15 +393,15 @@ mod tests {
                 .map(|_| rng.random_range(-1.0..1.0))
                 .collect(),
         );
-        let loss = |m: &Tensor<f64>, hs: f64, light: f64| -> f64 {
-            render(m, hs, light)
+        let loss = |m: &Tensor<f64>, hs: f64, light: f64, f0: f64| -> f64 {
+            render(m, hs, light, f0)
                 .data
                 .iter()
                 .zip(&w.data)
                 .map(|(a, b)| a * b)
                 .sum()
         };
-        let g = render_backward(&maps, hs, light, &w);
+        let g = render_backward(&maps, hs, light, f0, &w);
         let eps = 1e-5;
         let rel = |a: f64, f: f64| (a - f).abs() / a.abs().max(f.abs()).max(1e-3);
         let mut worst: f64 = 0.0;
@@ -374,7 +409,7 @@ mod tests {
             let (mut mp, mut mm) = (maps.clone(), maps.clone());
             mp.data[k] += eps;
             mm.data[k] -= eps;
-            let fd = (loss(&mp, hs, light) - loss(&mm, hs, light)) / (2.0 * eps);
+            let fd = (loss(&mp, hs, light, f0) - loss(&mm, hs, light, f0)) / (2.0 * eps);
             let e = rel(g.d_maps.data[k], fd);
             worst = worst.max(e);
             assert!(
@@ -384,14 +419,24 @@ mod tests {
                 g.d_maps.data[k]
             );
         }
-        let fd_h = (loss(&maps, hs + eps, light) - loss(&maps, hs - eps, light)) / (2.0 * eps);
+        let fd_h =
+            (loss(&maps, hs + eps, light, f0) - loss(&maps, hs - eps, light, f0)) / (2.0 * eps);
         assert!(
             rel(g.d_h_scale, fd_h) < 1e-6,
             "H: {} vs {fd_h}",
             g.d_h_scale
         );
-        let fd_s = (loss(&maps, hs, light + eps) - loss(&maps, hs, light - eps)) / (2.0 * eps);
+        let fd_s =
+            (loss(&maps, hs, light + eps, f0) - loss(&maps, hs, light - eps, f0)) / (2.0 * eps);
         assert!(rel(g.d_light, fd_s) < 1e-6, "S: {} vs {fd_s}", g.d_light);
+        let fd_f0 =
+            (loss(&maps, hs, light, f0 + eps) - loss(&maps, hs, light, f0 - eps)) / (2.0 * eps);
+        assert!(
+            rel(g.d_specular, fd_f0) < 1e-6,
+            "F0: {} vs {fd_f0}",
+            g.d_specular
+        );
+        assert!(g.d_specular.abs() > 1e-3, "F0 carries no gradient");
         // Every channel must actually carry gradient, or the check proves little.
         for c in 0..5 {
             assert!(
@@ -404,12 +449,37 @@ mod tests {
 
     #[test]
     fn render_backward_matches_finite_differences() {
-        check_render_backward(10.0, 0.8, 11);
+        check_render_backward(10.0, 0.8, 0.04, 11);
     }
 
     #[test]
     fn render_backward_matches_finite_differences_with_negative_height_scale() {
-        check_render_backward(-60.0, 0.6, 12);
+        check_render_backward(-60.0, 0.6, 0.07, 12);
+    }
+
+    #[test]
+    fn the_specular_level_is_clamped_and_gives_no_gradient_outside_its_range() {
+        let r = 8;
+        let maps = random_maps(r, 13);
+        let w = Tensor::from_vec(3, r, r, vec![0.5; 3 * r * r]);
+        let (lo, hi) = SPECULAR_RANGE;
+        for (outside, edge) in [(0.0, lo), (-1.0, lo), (5.0, hi)] {
+            assert_eq!(
+                render(&maps, 10.0, 0.8, outside),
+                render(&maps, 10.0, 0.8, f64::from(edge))
+            );
+            let g = render_backward(&maps, 10.0, 0.8, outside, &w);
+            assert_eq!(g.d_specular, 0.0, "F0 = {outside}");
+            assert_eq!(
+                g.d_maps,
+                render_backward(&maps, 10.0, 0.8, f64::from(edge), &w).d_maps
+            );
+        }
+        // A higher level brightens the highlight.
+        let dim = render(&maps, 10.0, 0.8, 0.04);
+        let bright = render(&maps, 10.0, 0.8, 0.2);
+        assert!(bright.data.iter().zip(&dim.data).all(|(b, d)| b >= d));
+        assert!(bright.data.iter().zip(&dim.data).any(|(b, d)| b > d));
     }
 
     #[test]
@@ -418,15 +488,15 @@ mod tests {
         let maps = random_maps(r, 5);
         // A very bright light saturates every pixel: I = 1 and nothing flows back.
         let w = Tensor::from_vec(3, r, r, vec![1.0; 3 * r * r]);
-        let img = render(&maps, 10.0, 1e4);
+        let img = render(&maps, 10.0, 1e4, 0.04);
         assert!(img.data.iter().all(|&v| v == 1.0));
-        let g = render_backward(&maps, 10.0, 1e4, &w);
+        let g = render_backward(&maps, 10.0, 1e4, 0.04, &w);
         assert!(g.d_maps.data.iter().all(|&v| v == 0.0));
-        assert_eq!((g.d_h_scale, g.d_light), (0.0, 0.0));
+        assert_eq!((g.d_h_scale, g.d_light, g.d_specular), (0.0, 0.0, 0.0));
         // A negative light clamps at the bottom: I = 1e-6^(1/2.2), again no gradient.
-        let g = render_backward(&maps, 10.0, -1.0, &w);
+        let g = render_backward(&maps, 10.0, -1.0, 0.04, &w);
         assert!(g.d_maps.data.iter().all(|&v| v == 0.0));
-        let img = render(&maps, 10.0, -1.0);
+        let img = render(&maps, 10.0, -1.0, 0.04);
         assert!(
             img.data
                 .iter()
@@ -469,7 +539,7 @@ mod tests {
             maps.plane_mut(4)[k] = 0.3 + 0.06 * k as f64;
         }
         let (hs, light) = (50.0, 0.7);
-        let img = render(&maps, hs, light);
+        let img = render(&maps, hs, light, 0.04);
         let s = hs * 3.0 / 768.0;
         for (i, j, x, y) in [(1, 1, 0.0, 0.0), (0, 2, 4.0 / 3.0, 4.0 / 3.0)] {
             let at = |ii: usize, jj: usize| height[(ii % 3) * 3 + jj % 3];
@@ -501,7 +571,7 @@ mod tests {
         for c in 1..5 {
             maps.plane_mut(c).fill(1.0);
         }
-        let img = render(&maps, 10.0, 0.5);
+        let img = render(&maps, 10.0, 0.5, 0.04);
         let spec = 1.0 / (PI + 1e-6) * 0.04 / (4.0 + 1e-6);
         let want = ((1.0 / PI + spec) * 16.0 * PI * 0.5 / (16.0 + 1e-6)).powf(1.0 / 2.2);
         assert!((img.at(0, 1, 1) - want).abs() < 1e-12);
@@ -516,7 +586,7 @@ mod tests {
         for c in 1..5 {
             maps.plane_mut(c).fill(0.6);
         }
-        let img = render(&maps, 10.0, 1.0);
+        let img = render(&maps, 10.0, 1.0, 0.04);
         for i in 0..r {
             for j in 0..r {
                 let v = img.at(0, i, j);
@@ -535,14 +605,14 @@ mod tests {
         let r = 16;
         let maps = random_maps(r, 21);
         let m32: Tensor<f32> = maps.cast();
-        let a = render(&maps, 10.0, 0.8);
-        let b = render(&m32, 10.0, 0.8);
+        let a = render(&maps, 10.0, 0.8, 0.04);
+        let b = render(&m32, 10.0, 0.8, 0.04);
         for (x, y) in a.data.iter().zip(&b.data) {
             assert!((x - *y as f64).abs() < 1e-5);
         }
         let w = Tensor::from_vec(3, r, r, vec![0.3f32; 3 * r * r]);
-        let g1 = render_backward(&m32, 10.0, 0.8, &w);
-        let g2 = render_backward(&m32, 10.0, 0.8, &w);
+        let g1 = render_backward(&m32, 10.0, 0.8, 0.04, &w);
+        let g2 = render_backward(&m32, 10.0, 0.8, 0.04, &w);
         assert_eq!(g1, g2);
     }
 
@@ -553,12 +623,12 @@ mod tests {
         let w = Tensor::from_vec(3, r, r, vec![0.1f32; 3 * r * r]);
         // Best of three, after warming the thread pool: the machine is shared.
         let (mut fwd, mut bwd) = (f64::INFINITY, f64::INFINITY);
-        render(&maps, 10.0, 1.0);
+        render(&maps, 10.0, 1.0, 0.04);
         for _ in 0..3 {
             let t0 = std::time::Instant::now();
-            let img = render(&maps, 10.0, 1.0);
+            let img = render(&maps, 10.0, 1.0, 0.04);
             let t1 = std::time::Instant::now();
-            let g = render_backward(&maps, 10.0, 1.0, &w);
+            let g = render_backward(&maps, 10.0, 1.0, 0.04, &w);
             let t2 = std::time::Instant::now();
             assert!(img.data.iter().chain(&g.d_maps.data).all(|v| v.is_finite()));
             fwd = fwd.min((t1 - t0).as_secs_f64() * 1e3);

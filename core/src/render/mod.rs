@@ -4,7 +4,9 @@
 mod flash;
 mod normal;
 
-pub use flash::{RenderGrad, render, render_backward};
+pub use flash::{
+    DEFAULT_SPECULAR, RenderGrad, SPECULAR_RANGE, render, render_backward, specular_ior,
+};
 pub use normal::{
     NormalConvention, encode_normal_map, export_height, export_normal_scale, height_to_normal,
     height_to_normal_backward,

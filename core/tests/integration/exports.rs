@@ -38,6 +38,7 @@ fn material() -> (Material, MapSet) {
         weights: swatch_core::prior::init_weights(&arch, 11),
         height_scale: 24.0,
         light_scale: 1.0,
+        specular: swatch_core::render::DEFAULT_SPECULAR,
         patterns: class_defaults(MaterialClass::Stone, 11),
         detail: None,
     };

@@ -2,14 +2,17 @@
 //! `swatch_core::render::{render, render_backward}`: same maths, same clamp conventions
 //! (see the shader's header for the formulas).
 //!
-//! H and S are read from a flat array at given offsets (in the optimiser they sit after the
-//! prior's weights), and their gradients are written to another at given offsets.
+//! H, S and the specular level's parameter `u = ln(F0 / 0.04)` (as
+//! `swatch_optim::pipeline::specular_of` reads it) are read from a flat array at given
+//! offsets (in the optimiser they sit after the prior's weights), and their gradients are
+//! written to another at given offsets.
 
 use bytemuck::{Pod, Zeroable};
 
 use super::{mul, need, reduce, u32_of};
 use crate::shaders::{Kernel, RENDER};
 use crate::{GpuArray, GpuContext, GpuError};
+use swatch_core::render::{DEFAULT_SPECULAR, SPECULAR_RANGE};
 
 const FWD: Kernel = Kernel {
     shader: &RENDER,
@@ -27,13 +30,32 @@ const BWD_HEIGHT: Kernel = Kernel {
 /// The resolution at which H is defined (`s = H·R/768`, as in `swatch_core::render`).
 const REFERENCE_RESOLUTION: f64 = 768.0;
 
-/// Where the height scale H and the light scale S sit in a flat array.
+/// Where the height scale H, the light scale S and the specular level's parameter
+/// `u = ln(F0 / 0.04)` sit in a flat array.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ScalarsAt {
     /// Offset of H.
     pub h: usize,
     /// Offset of S.
     pub s: usize,
+    /// Offset of u.
+    pub f0: usize,
+}
+
+impl ScalarsAt {
+    /// The three in a row from `at`: H, S, u (the optimiser's order).
+    pub fn from(at: usize) -> Self {
+        Self {
+            h: at,
+            s: at + 1,
+            f0: at + 2,
+        }
+    }
+
+    /// The values an array must hold to have all three.
+    fn len(self) -> usize {
+        self.h.max(self.s).max(self.f0) + 1
+    }
 }
 
 #[repr(C)]
@@ -46,6 +68,10 @@ struct Params {
     inv_r: f32,
     r_over_ref: f32,
     groups: u32,
+    f0_at: u32,
+    f0_lo: f32,
+    f0_hi: f32,
+    f0_base: f32,
     _pad: u32,
 }
 
@@ -56,7 +82,7 @@ pub struct GpuRenderer {
     grid: [u32; 3],
     /// Per-pixel gradients of the forward differences (dx plane, then dy plane).
     ddxy: GpuArray,
-    /// Per-workgroup partial sums of ∂L/∂s and ∂L/∂S.
+    /// Per-workgroup partial sums of ∂L/∂s, ∂L/∂S and ∂L/∂u.
     partials: GpuArray,
 }
 
@@ -74,7 +100,7 @@ impl GpuRenderer {
             r,
             grid,
             ddxy: ctx.zeros(2 * n)?,
-            partials: ctx.zeros(2 * groups)?,
+            partials: ctx.zeros(3 * groups)?,
         })
     }
 
@@ -88,7 +114,7 @@ impl GpuRenderer {
     }
 
     fn params(&self, scalars: &GpuArray, at: ScalarsAt) -> Result<Params, GpuError> {
-        need(scalars, at.h.max(at.s) + 1, "scalars (H, S)")?;
+        need(scalars, at.len(), "scalars (H, S, u)")?;
         let r = self.r;
         Ok(Params {
             r: r as u32,
@@ -99,11 +125,15 @@ impl GpuRenderer {
             inv_r: 1.0 / r as f32,
             r_over_ref: (r as f64 / REFERENCE_RESOLUTION) as f32,
             groups: u32_of(self.groups(), "workgroups")?,
+            f0_at: u32_of(at.f0, "offset of F0")?,
+            f0_lo: SPECULAR_RANGE.0,
+            f0_hi: SPECULAR_RANGE.1,
+            f0_base: DEFAULT_SPECULAR,
             _pad: 0,
         })
     }
 
-    /// Records the render of `maps` (5 × R × R) under H and S read from `scalars` at `at`
+    /// Records the render of `maps` (5 × R × R) under H, S and u read from `scalars` at `at`
     /// into `image` (3 × R × R, display-referred, in [0, 1]).
     pub fn forward(
         &self,
@@ -128,7 +158,7 @@ impl GpuRenderer {
     }
 
     /// Records the backward pass: from `d_image` (3 × R × R) to `d_maps` (5 × R × R,
-    /// overwritten) and ∂L/∂H, ∂L/∂S, written into `grad` at `grad_at`. Sums are
+    /// overwritten) and ∂L/∂H, ∂L/∂S, ∂L/∂u, written into `grad` at `grad_at`. Sums are
     /// deterministic (fixed reduction trees).
     #[allow(clippy::too_many_arguments)]
     pub fn backward(
@@ -148,7 +178,7 @@ impl GpuRenderer {
         need(maps, 5 * n, "maps")?;
         need(d_image, 3 * n, "image gradient")?;
         need(d_maps, 5 * n, "map gradient")?;
-        need(grad, grad_at.h.max(grad_at.s) + 1, "scalar gradient")?;
+        need(grad, grad_at.len(), "scalar gradient")?;
         ctx.dispatch(
             enc,
             &BWD,
@@ -192,6 +222,17 @@ impl GpuRenderer {
             groups,
             grad,
             grad_at.s,
+            1.0,
+        )?;
+        reduce::rows(
+            ctx,
+            enc,
+            &self.partials,
+            2 * groups,
+            1,
+            groups,
+            grad,
+            grad_at.f0,
             1.0,
         )
     }

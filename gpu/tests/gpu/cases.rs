@@ -272,25 +272,35 @@ pub fn the_prior_backward_is_bitwise_deterministic(ctx: &GpuContext) -> Result<(
     Ok(())
 }
 
-/// GPU render and its backward for maps `m`, H, S; returns (image, d_maps, dH, dS).
+/// What the GPU renderer gives for one set of maps: the image, the map gradients, and the
+/// gradients of H, S and u = ln(F0 / 0.04), the optimiser's parameter of F0.
+struct GpuRender {
+    image: Vec<f32>,
+    d_maps: Vec<f32>,
+    scalars: [f32; 3],
+}
+
+/// GPU render and its backward for maps `m` under H, S and F0 (passed as the optimiser holds
+/// it, u).
 fn gpu_render(
     ctx: &GpuContext,
     m: &Tensor<f32>,
-    hs: f32,
-    light: f32,
+    [hs, light, f0]: [f32; 3],
     d_image: &Tensor<f32>,
-) -> Result<(Vec<f32>, Vec<f32>, f32, f32), GpuError> {
+) -> Result<GpuRender, GpuError> {
     let r = m.w;
     let rend = GpuRenderer::new(ctx, r)?;
     let maps = ctx.upload(&m.data)?;
-    // H and S at the end of a longer array, as in the optimiser's parameters.
-    let scalars = ctx.upload(&[1.0, 2.0, 3.0, hs, light])?;
-    let at = ScalarsAt { h: 3, s: 4 };
+    // The scalars at the end of a longer array, as in the optimiser's parameters.
+    let u = swatch_optim::pipeline::specular_param(f0);
+    let scalars = ctx.upload(&[1.0, 2.0, 3.0, hs, light, u])?;
+    let at = ScalarsAt::from(3);
     let image = ctx.zeros(3 * r * r)?;
     let di = ctx.upload(&d_image.data)?;
     let d_maps = ctx.zeros(5 * r * r)?;
-    let grad = ctx.upload(&[5.0; 4])?;
-    let gat = ScalarsAt { h: 2, s: 0 };
+    let grad = ctx.upload(&[5.0; 5])?;
+    // Out of order in the gradient array, so a swapped offset shows.
+    let gat = ScalarsAt { h: 2, s: 0, f0: 4 };
     let mut enc = ctx.encoder();
     rend.forward(ctx, &mut enc, &maps, &scalars, at, &image)?;
     rend.backward(ctx, &mut enc, &maps, &scalars, at, &di, &d_maps, &grad, gat)?;
@@ -301,66 +311,84 @@ fn gpu_render(
         [5.0, 5.0],
         "other gradient slots were touched"
     );
-    Ok((ctx.read(&image)?, ctx.read(&d_maps)?, g[2], g[0]))
+    Ok(GpuRender {
+        image: ctx.read(&image)?,
+        d_maps: ctx.read(&d_maps)?,
+        scalars: [g[2], g[0], g[4]],
+    })
 }
 
-fn check_render(
-    ctx: &GpuContext,
-    r: usize,
-    hs: f32,
-    light: f32,
-    seed: u64,
-) -> Result<(), GpuError> {
+fn check_render(ctx: &GpuContext, r: usize, scalars: [f32; 3], seed: u64) -> Result<(), GpuError> {
+    let [hs, light, f0] = scalars;
     let m = random_maps(r, seed);
     let d_image = Tensor::from_vec(3, r, r, random(3 * r * r, -1.0, 1.0, seed + 1));
-    let cpu_img = render::render(&m, hs, light);
-    let cpu = render::render_backward(&m, hs, light, &d_image);
-    let (img, d_maps, dh, ds) = gpu_render(ctx, &m, hs, light, &d_image)?;
-    let what = format!("render R = {r}, H = {hs}, S = {light}");
-    assert_close(&format!("{what}: image"), &img, &cpu_img.data);
+    let cpu_img = render::render(&m, hs, light, f0);
+    let cpu = render::render_backward(&m, hs, light, f0, &d_image);
+    let gpu = gpu_render(ctx, &m, scalars, &d_image)?;
+    let what = format!("render R = {r}, H = {hs}, S = {light}, F0 = {f0}");
+    assert_close(&format!("{what}: image"), &gpu.image, &cpu_img.data);
     let names = ["height", "albedo R", "albedo G", "albedo B", "roughness"];
     let n = r * r;
     for (c, name) in names.iter().enumerate() {
-        let plane = &d_maps[c * n..(c + 1) * n];
+        let plane = &gpu.d_maps[c * n..(c + 1) * n];
         assert_close(&format!("{what}: d {name}"), plane, cpu.d_maps.plane(c));
     }
-    // H and S gradients are sums over pixels whose terms cancel; measured against the
+    // The scalar gradients are sums over pixels whose terms cancel; measured against the
     // size of the terms, Σ|term|, not against the (possibly tiny) sum itself.
-    let (sh, ss) = scalar_term_sizes(&m, hs, light, &d_image);
-    assert_close_to(&format!("{what}: dH"), &[dh], &[cpu.d_h_scale], sh);
-    assert_close_to(&format!("{what}: dS"), &[ds], &[cpu.d_light], ss);
+    // The GPU's third is ∂L/∂u = F0·∂L/∂F0.
+    let mut sizes = scalar_term_sizes(&m, scalars, &d_image);
+    sizes[2] *= f64::from(f0);
+    let cpu_scalars = [cpu.d_h_scale, cpu.d_light, cpu.d_specular * f0];
+    for (k, name) in ["dH", "dS", "du"].iter().enumerate() {
+        if sizes[k] == 0.0 {
+            // Outside F0's range: no pixel passes a gradient, on either engine.
+            assert_eq!(gpu.scalars[k], 0.0, "{what}: {name}");
+            continue;
+        }
+        assert_close_to(
+            &format!("{what}: {name}"),
+            &[gpu.scalars[k]],
+            &[cpu_scalars[k]],
+            sizes[k],
+        );
+    }
     Ok(())
 }
 
-/// `(Σ_p |∂L/∂H from pixel p|, Σ_p |∂L/∂S from pixel p|)`, in f64: the CPU backward
-/// with the image gradient kept at one pixel at a time gives that pixel's terms alone.
-fn scalar_term_sizes(m: &Tensor<f32>, hs: f32, light: f32, d_image: &Tensor<f32>) -> (f64, f64) {
+/// `Σ_p |∂L/∂x from pixel p|` for x = H, S, F0, in f64: the CPU backward with the image
+/// gradient kept at one pixel at a time gives that pixel's terms alone.
+fn scalar_term_sizes(
+    m: &Tensor<f32>,
+    [hs, light, f0]: [f32; 3],
+    d_image: &Tensor<f32>,
+) -> [f64; 3] {
     let (m, di) = (m.cast::<f64>(), d_image.cast::<f64>());
     let n = m.w * m.w;
-    let (mut sh, mut ss) = (0.0, 0.0);
+    let mut sizes = [0.0; 3];
     for k in 0..n {
         let mut one = Tensor::zeros(3, m.w, m.w);
         for c in 0..3 {
             one.data[c * n + k] = di.data[c * n + k];
         }
-        let g = render::render_backward(&m, hs as f64, light as f64, &one);
-        sh += g.d_h_scale.abs();
-        ss += g.d_light.abs();
+        let g = render::render_backward(&m, hs as f64, light as f64, f0 as f64, &one);
+        sizes[0] += g.d_h_scale.abs();
+        sizes[1] += g.d_light.abs();
+        sizes[2] += g.d_specular.abs();
     }
-    (sh, ss)
+    sizes
 }
 
 pub fn render_forward_matches_the_cpu(ctx: &GpuContext) -> Result<(), GpuError> {
     // 20² = 400 pixels: the last workgroup is partial.
-    check_render(ctx, 16, 10.0, 0.8, 60)?;
-    check_render(ctx, 20, 25.0, 1.0, 61)
+    check_render(ctx, 16, [10.0, 0.8, 0.04], 60)?;
+    check_render(ctx, 20, [25.0, 1.0, 0.3], 61)
 }
 
 pub fn render_backward_matches_the_cpu_with_positive_and_negative_height_scale(
     ctx: &GpuContext,
 ) -> Result<(), GpuError> {
-    check_render(ctx, 16, 10.0, 0.8, 62)?;
-    check_render(ctx, 16, -60.0, 0.6, 63)
+    check_render(ctx, 16, [10.0, 0.8, 0.04], 62)?;
+    check_render(ctx, 16, [-60.0, 0.6, 0.12], 63)
 }
 
 pub fn render_backward_matches_the_cpu_where_pixels_saturate(
@@ -369,30 +397,34 @@ pub fn render_backward_matches_the_cpu_where_pixels_saturate(
     // A bright light clamps part of the image at 1, where no gradient may flow.
     let r = 16;
     let m = random_maps(r, 64);
-    let lin = render::render(&m, 10.0, 3.0);
+    let lin = render::render(&m, 10.0, 3.0, 0.04);
     let saturated = lin.data.iter().filter(|&&v| v >= 1.0).count();
     assert!(
         saturated > 0 && saturated < lin.data.len(),
         "test needs some clamped pixels"
     );
-    check_render(ctx, r, 10.0, 3.0, 64)
+    check_render(ctx, r, [10.0, 3.0, 0.04], 64)
+}
+
+pub fn render_clamps_the_specular_level_as_the_cpu_does(ctx: &GpuContext) -> Result<(), GpuError> {
+    // Below and above the range: clamped in the render, no F0 gradient.
+    check_render(ctx, 16, [10.0, 0.8, 0.01], 65)?;
+    check_render(ctx, 16, [10.0, 0.8, 2.0], 66)
 }
 
 pub fn render_backward_is_bitwise_deterministic(ctx: &GpuContext) -> Result<(), GpuError> {
     let r = 24;
     let m = random_maps(r, 70);
     let di = Tensor::from_vec(3, r, r, random(3 * r * r, -1.0, 1.0, 71));
-    let a = gpu_render(ctx, &m, 12.0, 0.9, &di)?;
-    let b = gpu_render(ctx, &m, 12.0, 0.9, &di)?;
+    let a = gpu_render(ctx, &m, [12.0, 0.9, 0.1], &di)?;
+    let b = gpu_render(ctx, &m, [12.0, 0.9, 0.1], &di)?;
     assert!(
-        a.1.iter()
-            .zip(&b.1)
+        a.d_maps
+            .iter()
+            .zip(&b.d_maps)
             .all(|(x, y)| x.to_bits() == y.to_bits())
     );
-    assert_eq!(
-        (a.2.to_bits(), a.3.to_bits()),
-        (b.2.to_bits(), b.3.to_bits())
-    );
+    assert_eq!(a.scalars.map(f32::to_bits), b.scalars.map(f32::to_bits));
     Ok(())
 }
 
@@ -474,14 +506,7 @@ pub fn mismatched_sizes_are_shape_errors_not_device_errors(
     ));
     assert!(matches!(GpuRenderer::new(ctx, 0), Err(GpuError::Shape(_))));
     let rend = GpuRenderer::new(ctx, 4)?;
-    let e = rend.forward(
-        ctx,
-        &mut enc,
-        &small,
-        &small,
-        ScalarsAt { h: 0, s: 1 },
-        &small,
-    );
+    let e = rend.forward(ctx, &mut enc, &small, &small, ScalarsAt::from(0), &small);
     assert!(matches!(e, Err(GpuError::Shape(_))), "{e:?}");
     // Nothing invalid reached the device.
     ctx.submit(enc)?;

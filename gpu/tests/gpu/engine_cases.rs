@@ -29,9 +29,9 @@ fn inputs(n: usize, r: usize, seed: u64) -> Tensor<f32> {
 
 fn target(arch: &Architecture, r: usize) -> Tensor<f32> {
     let mut p = initial_state(arch, 77).params;
-    let n = p.len();
-    p[n - 2] = -6.0;
-    p[n - 1] = 0.8;
+    let n = p.len() - swatch_optim::pipeline::SCALAR_COUNT;
+    // H, S and a glossier F0 than the start's, so all three have somewhere to go.
+    p[n..].copy_from_slice(&[-6.0, 0.8, 0.12]);
     swatch_optim::pipeline::render_image(arch, &p, &inputs(arch.inputs as usize, r, 3))
 }
 
@@ -224,7 +224,7 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
     let photo = target(&arch, r);
     // Guides drawn from another material's maps.
     let other = initial_state(&arch, 91).params;
-    let weights = &other[..other.len() - 2];
+    let weights = swatch_optim::pipeline::split(&other).0;
     let maps =
         swatch_core::prior::forward(&arch, weights, &inputs(arch.inputs as usize, r, 8)).maps;
     let guides: Vec<Guide> = [GuideMap::Albedo, GuideMap::Roughness]

@@ -480,13 +480,16 @@ pub fn material(
     state: &OptimState,
     patterns: Vec<PatternSpec>,
 ) -> Material {
-    let (w, h, s) = split(&state.params);
+    let (w, h, s, f0) = split(&state.params);
+    let (lo, hi) = swatch_core::render::SPECULAR_RANGE;
     Material {
         arch,
         r0,
         weights: w.to_vec(),
         height_scale: h,
         light_scale: s,
+        // As the renderer used it: the optimised value may sit past a bound.
+        specular: f0.clamp(lo, hi),
         patterns,
         detail: None,
     }
@@ -1009,7 +1012,15 @@ mod tests {
         assert_eq!(out.engine, "cpu");
         let m = p.material(&out.state);
         assert_eq!(m.patterns, p.patterns);
-        assert_eq!(m.weights.len() + 2, out.state.params.len());
+        assert_eq!(
+            m.weights.len() + crate::pipeline::SCALAR_COUNT,
+            out.state.params.len()
+        );
+        // The specular level is fitted with the rest: it has left SPEC.md's, and the
+        // material holds the level the last render used.
+        let (_, h, s, f0) = crate::pipeline::split(&out.state.params);
+        assert_eq!((m.height_scale, m.light_scale, m.specular), (h, s, f0));
+        assert_ne!(m.specular, swatch_core::render::DEFAULT_SPECULAR);
         // A 64 px photo at R0 = 64 has no pixels above the grid: no detail law.
         assert_eq!((p.detail, m.detail), (None, None));
     }

@@ -21,7 +21,7 @@ use crate::vgg::Vgg;
 /// Everything that changes while optimising: enough to resume a capture exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct OptimState {
-    /// Prior weights followed by height scale H and light scale S.
+    /// Prior weights followed by height scale H, light scale S and specular level F0.
     pub params: Vec<f32>,
     /// Adam's moments and step.
     pub adam: Adam,
@@ -133,11 +133,15 @@ impl EngineError {
     }
 }
 
-/// A fresh optimisation state: the seeded initial weights, H = 10, S = 1 (SPEC.md).
+/// A fresh optimisation state: the seeded initial weights, H = 10, S = 1 and F0 = 0.04
+/// (SPEC.md's, where F0 stays fixed).
 pub fn initial_state(arch: &Architecture, seed: u64) -> OptimState {
     let mut params = swatch_core::prior::init_weights(arch, seed);
     params.push(INITIAL_HEIGHT_SCALE);
     params.push(INITIAL_LIGHT_SCALE);
+    params.push(crate::pipeline::specular_param(
+        swatch_core::render::DEFAULT_SPECULAR,
+    ));
     let n = params.len();
     OptimState {
         params,

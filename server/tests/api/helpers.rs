@@ -217,16 +217,7 @@ pub use swatch_e2e::{flash_jpeg, png_claiming};
 pub fn test_material() -> Material {
     let arch = Architecture::default();
     let state = swatch_optim::engine::initial_state(&arch, 7);
-    let n = arch.param_count();
-    Material {
-        arch,
-        r0: 64,
-        weights: state.params[..n].to_vec(),
-        height_scale: state.params[n],
-        light_scale: state.params[n + 1],
-        patterns: class_defaults(MaterialClass::Stone, 0),
-        detail: None,
-    }
+    swatch_optim::capture::material(arch, 64, &state, class_defaults(MaterialClass::Stone, 0))
 }
 
 /// Reads a problem body, checking the media type.

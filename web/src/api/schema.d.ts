@@ -548,6 +548,10 @@ export interface components {
             };
             height_scale: number;
             light_scale: number;
+            /** @description Specular level F0, the reflectance at normal incidence, fitted with the rest of the material (0.04, a common dielectric's, in materials made before it was fitted). */
+            specular: number;
+            /** @description The index of refraction whose reflectance is `specular`: (1 + sqrt(F0)) / (1 - sqrt(F0)), as glTF's KHR_materials_ior and MaterialX's specular_IOR take it. */
+            ior: number;
             patterns: components["schemas"]["Pattern"][];
             pattern_spec: string;
             /** @description The photo's detail law above the optimised resolution, measured at capture time from the photo at its own resolution and stored in the blob: maps rendered above `resolution` get as much fine detail as the photo had. Null where the photo was no larger than `resolution` (and for imports of blobs without one); such maps continue their own spectrum. */

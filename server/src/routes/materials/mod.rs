@@ -165,6 +165,10 @@ pub struct MaterialView {
     pub height_scale: f32,
     /// Light scale S.
     pub light_scale: f32,
+    /// Specular level F0 (reflectance at normal incidence; 0.04 unless fitted).
+    pub specular: f32,
+    /// The index of refraction of that level, as glTF and MaterialX name it.
+    pub ior: f32,
     /// Input patterns in order.
     pub patterns: Vec<PatternView>,
     /// The same patterns in `--patterns` syntax.
@@ -217,6 +221,8 @@ impl MaterialView {
             },
             height_scale: material.height_scale,
             light_scale: material.light_scale,
+            specular: material.specular,
+            ior: swatch_core::render::specular_ior(material.specular),
             patterns: material.patterns.iter().map(PatternView::of).collect(),
             pattern_spec: patterns::format_list(&material.patterns),
             detail: material.detail.as_ref().map(DetailView::of),
