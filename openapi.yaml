@@ -1402,8 +1402,9 @@ components:
           minimum: 0.02
           maximum: 0.8
           description: >-
-            Specular level F0, the reflectance at normal incidence, fitted with the rest of the
-            material (0.04, a common dielectric's, in materials made before it was fitted).
+            Specular level F0, the reflectance at normal incidence: fitted with the rest of the
+            material by captures of fewer than 500 iterations, kept from the parent by edits, and
+            0.04 (a common dielectric's) otherwise.
         ior:
           type: number
           minimum: 1

@@ -34,7 +34,7 @@ pub struct GpuEngine {
     /// An edit's guide terms (none for a capture).
     guides: Vec<GpuGuide>,
     inputs: GpuArray,
-    /// Prior weights, then H, then S (as in [`OptimState::params`]).
+    /// Prior weights, then H, S and u (as in [`OptimState::params`]).
     params: GpuArray,
     grad: GpuArray,
     m: GpuArray,
@@ -43,6 +43,8 @@ pub struct GpuEngine {
     d_image: GpuArray,
     d_maps: GpuArray,
     scalars: ScalarsAt,
+    /// Whether the specular level moves (see [`swatch_optim::engine::Problem::fit_specular`]).
+    fit_specular: bool,
     config: AdamConfig,
     step: u64,
 }
@@ -161,6 +163,7 @@ impl GpuEngine {
             d_maps,
             guides,
             scalars: ScalarsAt::from(weights),
+            fit_specular: true,
             config: state.adam.config,
             step: state.adam.step,
             ctx,
@@ -170,6 +173,12 @@ impl GpuEngine {
             loss,
         };
         Ok(me)
+    }
+
+    /// The engine with the specular level fitted (the default) or held where the state has it.
+    pub fn fitting_specular(mut self, fit: bool) -> Self {
+        self.fit_specular = fit;
+        self
     }
 
     /// The context the engine runs on.
@@ -198,6 +207,7 @@ impl GpuEngine {
             &self.d_maps,
             &self.grad,
             self.scalars,
+            self.fit_specular,
         )?;
         for g in &mut self.guides {
             g.record(ctx, enc, self.prior.maps())?;

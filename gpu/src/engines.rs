@@ -76,6 +76,7 @@ impl EngineMaker for EngineChoice {
                 p.photo_term,
                 &p.guides,
             )
+            .map(|e| e.fitting_specular(p.fit_specular))
         };
         let cpu = |p: Problem| -> Result<Box<dyn Engine>, EngineError> {
             Ok(Box::new(CpuEngine::for_problem(p)?))

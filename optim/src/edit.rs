@@ -151,5 +151,7 @@ pub fn prepare(
     start.push(parent.light_scale);
     start.push(crate::pipeline::specular_param(parent.specular));
     prepared.start = Some(start);
+    // An edit changes the pattern, not the finish: the parent's specular level stays.
+    prepared.specular = capture::SpecularFit::Held(parent.specular);
     Ok(prepared)
 }

@@ -51,6 +51,14 @@ pub fn specular_of<T: Real>(u: T) -> T {
     T::c(f64::from(DEFAULT_SPECULAR)) * u.exp()
 }
 
+/// Zeroes the specular level's entry of a gradient, so that Adam leaves the level as it is
+/// (zero moments give a zero step).
+pub fn hold_specular<T: Real>(grad: &mut [T]) {
+    if let Some(g) = grad.last_mut() {
+        *g = T::c(0.0);
+    }
+}
+
 /// The optimised parameter that gives specular level `f0` (0 for SPEC.md's).
 pub fn specular_param(f0: f32) -> f32 {
     (f0 / DEFAULT_SPECULAR).ln()

@@ -183,6 +183,29 @@ mod edits {
     }
 
     #[test]
+    fn an_edit_keeps_its_parents_specular_level() {
+        let Some(vgg) = vgg() else { return };
+        let (photo, parent, _) = stone(&vgg);
+        // A parent whose level was fitted (a short capture's), off SPEC.md's 0.04.
+        let parent = Material {
+            specular: 0.1,
+            ..parent.clone()
+        };
+        let p = edit::prepare(
+            &parent,
+            PhotoSource::Bytes(photo),
+            &edit_spec(&["3=worley:seed=73"], 5),
+            &[],
+            &ImageInputs::new(),
+        )
+        .expect("edit");
+        assert!(!p.specular.is_fitted());
+        let child = p.material(&run(&p, &vgg).state);
+        assert_ne!(child.weights, parent.weights, "the edit fine-tuned nothing");
+        assert_eq!(child.specular, parent.specular);
+    }
+
+    #[test]
     fn a_fine_tune_starts_from_the_parent_and_ends_near_its_loss_where_scratch_does_not() {
         let Some(vgg) = vgg() else { return };
         let (photo, parent, parent_loss) = stone(&vgg);

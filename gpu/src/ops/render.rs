@@ -158,8 +158,9 @@ impl GpuRenderer {
     }
 
     /// Records the backward pass: from `d_image` (3 × R × R) to `d_maps` (5 × R × R,
-    /// overwritten) and ∂L/∂H, ∂L/∂S, ∂L/∂u, written into `grad` at `grad_at`. Sums are
-    /// deterministic (fixed reduction trees).
+    /// overwritten) and ∂L/∂H, ∂L/∂S, ∂L/∂u, written into `grad` at `grad_at` (∂L/∂u as 0
+    /// unless `fit_specular`, so Adam holds the level). Sums are deterministic (fixed
+    /// reduction trees).
     #[allow(clippy::too_many_arguments)]
     pub fn backward(
         &self,
@@ -172,6 +173,7 @@ impl GpuRenderer {
         d_maps: &GpuArray,
         grad: &GpuArray,
         grad_at: ScalarsAt,
+        fit_specular: bool,
     ) -> Result<(), GpuError> {
         let p = self.params(scalars, at)?;
         let n = self.r * self.r;
@@ -233,7 +235,7 @@ impl GpuRenderer {
             groups,
             grad,
             grad_at.f0,
-            1.0,
+            if fit_specular { 1.0 } else { 0.0 },
         )
     }
 }

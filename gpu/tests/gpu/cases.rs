@@ -281,12 +281,23 @@ struct GpuRender {
 }
 
 /// GPU render and its backward for maps `m` under H, S and F0 (passed as the optimiser holds
-/// it, u).
+/// it, u), the level fitted.
 fn gpu_render(
+    ctx: &GpuContext,
+    m: &Tensor<f32>,
+    scalars: [f32; 3],
+    d_image: &Tensor<f32>,
+) -> Result<GpuRender, GpuError> {
+    gpu_render_fitting(ctx, m, scalars, d_image, true)
+}
+
+/// [`gpu_render`] with the specular level fitted or held (`fit`).
+fn gpu_render_fitting(
     ctx: &GpuContext,
     m: &Tensor<f32>,
     [hs, light, f0]: [f32; 3],
     d_image: &Tensor<f32>,
+    fit: bool,
 ) -> Result<GpuRender, GpuError> {
     let r = m.w;
     let rend = GpuRenderer::new(ctx, r)?;
@@ -303,7 +314,9 @@ fn gpu_render(
     let gat = ScalarsAt { h: 2, s: 0, f0: 4 };
     let mut enc = ctx.encoder();
     rend.forward(ctx, &mut enc, &maps, &scalars, at, &image)?;
-    rend.backward(ctx, &mut enc, &maps, &scalars, at, &di, &d_maps, &grad, gat)?;
+    rend.backward(
+        ctx, &mut enc, &maps, &scalars, at, &di, &d_maps, &grad, gat, fit,
+    )?;
     ctx.submit(enc)?;
     let g = ctx.read(&grad)?;
     assert_eq!(
@@ -410,6 +423,30 @@ pub fn render_clamps_the_specular_level_as_the_cpu_does(ctx: &GpuContext) -> Res
     // Below and above the range: clamped in the render, no F0 gradient.
     check_render(ctx, 16, [10.0, 0.8, 0.01], 65)?;
     check_render(ctx, 16, [10.0, 0.8, 2.0], 66)
+}
+
+pub fn render_backward_holds_the_specular_level_when_asked(
+    ctx: &GpuContext,
+) -> Result<(), GpuError> {
+    let r = 16;
+    let m = random_maps(r, 67);
+    let di = Tensor::from_vec(3, r, r, random(3 * r * r, -1.0, 1.0, 68));
+    let fitted = gpu_render_fitting(ctx, &m, [10.0, 0.8, 0.1], &di, true)?;
+    let held = gpu_render_fitting(ctx, &m, [10.0, 0.8, 0.1], &di, false)?;
+    assert_ne!(fitted.scalars[2], 0.0, "the level has a gradient to hold back");
+    assert_eq!(held.scalars[2], 0.0, "a held level's gradient");
+    // Everything else as when fitted.
+    assert_eq!(
+        held.scalars[..2].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+        fitted.scalars[..2].iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    );
+    assert!(
+        held.d_maps
+            .iter()
+            .zip(&fitted.d_maps)
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+    );
+    Ok(())
 }
 
 pub fn render_backward_is_bitwise_deterministic(ctx: &GpuContext) -> Result<(), GpuError> {

@@ -211,8 +211,9 @@ pub fn f16_convolutions_change_the_final_loss_little(ctx: Arc<GpuContext>) -> Re
 }
 
 /// An edit's guided fine-tune (albedo and roughness guides, the captures' photo term with its
-/// tap balance and spectrum part) on both engines: the same losses, guide terms included,
-/// and the same parameters after ten steps.
+/// tap balance and spectrum part) on both engines, holding the specular level as edits do:
+/// the same losses, guide terms included, the same parameters after ten steps, and the level
+/// unmoved on both.
 pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result<(), GpuError> {
     use swatch_core::guide::{Guide, GuideMap, map_image};
     use swatch_optim::engine::Problem;
@@ -243,6 +244,7 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         state: state.clone(),
         guides,
         photo_term: PhotoTerm::CAPTURE,
+        fit_specular: false,
     };
     const { assert!(PhotoTerm::CAPTURE.spectrum_weight > 0.0 && PhotoTerm::CAPTURE.tap_balance > 0.0) };
     let mut cpu = CpuEngine::for_problem(problem(guides.clone())).expect("cpu engine");
@@ -257,7 +259,8 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         Default::default(),
         PhotoTerm::CAPTURE,
         &guides,
-    )?;
+    )?
+    .fitting_specular(false);
     let (mut hc, mut hg, mut hp) = (Vec::new(), Vec::new(), Vec::new());
     plain.run(1, &mut hp).expect("plain step");
     for _ in 0..10 {
@@ -293,6 +296,13 @@ pub fn a_guided_fine_tune_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Result
         .map(|(a, b)| (a - b).abs())
         .fold(0.0f32, f32::max);
     assert!(dp < 2e-3, "final parameters differ by up to {dp}");
+    let level = |p: &[f32]| p[p.len() - 1].to_bits();
+    let start = level(&state.params);
+    assert_eq!(
+        (level(&sc.params), level(&sg.params)),
+        (start, start),
+        "the held specular level moved"
+    );
     println!("guided engine: worst loss rel error {worst:.1e}, params max diff {dp:.1e}");
     Ok(())
 }

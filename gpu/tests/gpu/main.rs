@@ -104,6 +104,7 @@ gpu_tests!(
     render_backward_matches_the_cpu_with_positive_and_negative_height_scale,
     render_backward_matches_the_cpu_where_pixels_saturate,
     render_clamps_the_specular_level_as_the_cpu_does,
+    render_backward_holds_the_specular_level_when_asked,
     render_backward_is_bitwise_deterministic,
     adam_matches_the_pytorch_formula_over_several_steps,
     mismatched_sizes_are_shape_errors_not_device_errors,

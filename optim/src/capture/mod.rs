@@ -24,7 +24,7 @@ pub use plateau::{Plateau, PlateauRule, StopReason};
 use race::RaceEvent;
 pub use race::{MIN_RACE_TOTAL, MIN_RACE_TOTAL_AT_R0, RaceEntry, RacePlan, RaceRecord, RaceStep};
 pub use schedule::{Level, Schedule, ScheduleKind};
-pub use starts::{StartEvent, Starts, choose_start, start_state};
+pub use starts::{MATTE_START_BELOW, StartEvent, Starts, choose_start, start_state};
 
 use std::path::Path;
 use std::sync::Arc;
@@ -182,6 +182,55 @@ pub struct Prepared {
     pub start: Option<Vec<f32>>,
     /// Guide maps (edits only).
     pub guides: Vec<Guide>,
+    /// Whether the specular level is fitted or held ([`SpecularFit::for_capture`]); an edit
+    /// holds its parent's.
+    pub specular: SpecularFit,
+}
+
+/// What a capture does with the specular level F0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpecularFit {
+    /// Optimised with H and S, from the start's level.
+    Fitted,
+    /// Held at this level, which the material records exactly (the optimiser's parameter
+    /// `u = ln(F0/0.04)` does not round-trip every f32).
+    Held(f32),
+}
+
+impl SpecularFit {
+    /// A capture's of `iterations`: [`SpecularFit::Fitted`] where [`fits_specular`], else
+    /// SPEC.md's level held.
+    pub fn for_capture(iterations: u64) -> Self {
+        if fits_specular(iterations) {
+            SpecularFit::Fitted
+        } else {
+            SpecularFit::Held(swatch_core::render::DEFAULT_SPECULAR)
+        }
+    }
+
+    /// Whether the optimiser moves the level.
+    pub fn is_fitted(self) -> bool {
+        self == SpecularFit::Fitted
+    }
+
+    /// The level of a material whose optimised state holds `fitted`.
+    fn level(self, fitted: f32) -> f32 {
+        match self {
+            SpecularFit::Fitted => fitted,
+            SpecularFit::Held(v) => v,
+        }
+    }
+}
+
+/// Whether a capture of `iterations` fits the specular level F0 beside H and S, or keeps
+/// SPEC.md's 0.04: fitted below [`MATTE_START_BELOW`], the short captures that also start
+/// matte. Measured (release, 256², seed 1): at 300 iterations a fitted level is even on the
+/// metric over the ten photos (TD x0.99, spectrum x1.00), lifts the worst one against the
+/// reference (bricks_red_2, TD x1.26 to x1.09) and takes book_brown's lavender blotches away,
+/// which a fixed 0.04 makes the fit paint into the albedo; at 2000 the albedo has time to
+/// settle and the fitted level costs the leathers TD (x1.19 and x1.50), so SPEC's stays.
+pub fn fits_specular(iterations: u64) -> bool {
+    iterations < MATTE_START_BELOW
 }
 
 /// Checks `spec`, decodes the photo at R0 and generates the inputs (user images from
@@ -252,6 +301,7 @@ pub fn prepare(
         candidates.clear();
     }
     Ok(Prepared {
+        specular: SpecularFit::for_capture(u64::from(spec.iterations)),
         spec,
         arch: arch_for(&patterns),
         patterns,
@@ -377,6 +427,7 @@ impl Prepared {
             state,
             guides: self.guides.clone(),
             photo_term: self.photo_term(),
+            fit_specular: self.specular.is_fitted(),
         }
     }
 
@@ -404,6 +455,7 @@ impl Prepared {
                 Vec::new()
             },
             photo_term: self.photo_term(),
+            fit_specular: self.specular.is_fitted(),
         }
     }
 
@@ -423,6 +475,7 @@ impl Prepared {
             state,
             guides: self.guides.clone(),
             photo_term: self.photo_term(),
+            fit_specular: self.specular.is_fitted(),
         }
     }
 
@@ -433,19 +486,22 @@ impl Prepared {
             patterns: self.patterns.clone(),
             resolutions: self.schedule.levels.iter().map(|l| l.resolution).collect(),
             detail: self.detail.clone(),
+            specular: self.specular,
         }
     }
 
     /// The material an optimisation state of this capture describes.
     pub fn material(&self, state: &OptimState) -> Material {
+        let m = material(
+            self.arch,
+            self.spec.resolution,
+            state,
+            self.patterns.clone(),
+        );
         Material {
             detail: self.detail.clone(),
-            ..material(
-                self.arch,
-                self.spec.resolution,
-                state,
-                self.patterns.clone(),
-            )
+            specular: self.specular.level(m.specular),
+            ..m
         }
     }
 }
@@ -458,6 +514,7 @@ pub struct LevelMaterials {
     patterns: Vec<PatternSpec>,
     resolutions: Vec<u32>,
     detail: Option<DetailLaw>,
+    specular: SpecularFit,
 }
 
 impl LevelMaterials {
@@ -466,9 +523,11 @@ impl LevelMaterials {
     pub fn material(&self, level: usize, state: &OptimState) -> Material {
         let last = self.resolutions.last().copied().unwrap_or(0);
         let r0 = self.resolutions.get(level).copied().unwrap_or(last);
+        let m = material(self.arch, r0, state, self.patterns.clone());
         Material {
             detail: self.detail.clone(),
-            ..material(self.arch, r0, state, self.patterns.clone())
+            specular: self.specular.level(m.specular),
+            ..m
         }
     }
 }
@@ -1023,6 +1082,34 @@ mod tests {
         assert_ne!(m.specular, swatch_core::render::DEFAULT_SPECULAR);
         // A 64 px photo at R0 = 64 has no pixels above the grid: no detail law.
         assert_eq!((p.detail, m.detail), (None, None));
+    }
+
+    #[test]
+    fn short_captures_fit_the_specular_level_and_longer_ones_hold_specs() {
+        let png = photo_png();
+        let below = MATTE_START_BELOW as u32;
+        for (iterations, fitted) in [(below - 1, true), (below, false)] {
+            let p = prepare(
+                PhotoSource::Bytes(&png),
+                spec(iterations),
+                &ImageInputs::new(),
+            )
+            .unwrap();
+            assert_eq!(p.specular.is_fitted(), fitted, "{iterations} iterations");
+            let start = p.fresh_state();
+            let mut engine = CpuMaker
+                .make(p.problem(vgg(), start.clone()))
+                .expect("engine");
+            engine.run(5, &mut Vec::new()).expect("run");
+            let level = |s: &OptimState| crate::pipeline::split(&s.params).3;
+            let end = level(&engine.state().unwrap());
+            assert_eq!(level(&start), swatch_core::render::DEFAULT_SPECULAR);
+            if fitted {
+                assert_ne!(end, level(&start), "{iterations} iterations: the level stayed");
+            } else {
+                assert_eq!(end, level(&start), "{iterations} iterations: the level moved");
+            }
+        }
     }
 
     #[test]

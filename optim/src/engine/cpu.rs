@@ -16,6 +16,7 @@ pub struct CpuEngine {
     loss: GramLoss<f32>,
     guides: Vec<GuideTerm<f32>>,
     state: OptimState,
+    fit_specular: bool,
 }
 
 impl CpuEngine {
@@ -32,6 +33,7 @@ impl CpuEngine {
             loss,
             guides: Vec::new(),
             state,
+            fit_specular: true,
         }
     }
 
@@ -47,6 +49,7 @@ impl CpuEngine {
             .collect::<Result<Vec<_>, _>>()?;
         let mut me = Self::new(problem.arch, problem.inputs, loss, problem.state);
         me.guides = guides;
+        me.fit_specular = problem.fit_specular;
         Ok(me)
     }
 }
@@ -64,13 +67,16 @@ impl Engine for CpuEngine {
             spectrum: f64::NAN,
         };
         for _ in 0..n {
-            let (terms, grad) = pipeline::loss_and_grad_guided(
+            let (terms, mut grad) = pipeline::loss_and_grad_guided(
                 &self.arch,
                 &self.state.params,
                 &self.inputs,
                 &mut self.loss,
                 &mut self.guides,
             )?;
+            if !self.fit_specular {
+                pipeline::hold_specular(&mut grad);
+            }
             let iteration = self.state.adam.step + 1;
             if !terms.total.is_finite() || grad.iter().any(|g| !g.is_finite()) {
                 return Err(EngineError::NonFinite(iteration));
@@ -127,6 +133,7 @@ mod tests {
             vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
             state: initial_state(&arch, 0),
             guides: Vec::new(),
+            fit_specular: true,
             photo_term: crate::loss::PhotoTerm::PAPER,
         };
         let mut engine = CpuMaker.make(problem).unwrap();

@@ -86,6 +86,9 @@ pub struct Problem {
     pub guides: Vec<Guide>,
     /// How the photo term weighs its parts (see [`crate::loss::PhotoTerm`]).
     pub photo_term: crate::loss::PhotoTerm,
+    /// Whether the specular level is optimised; when not, its gradient is zero, so Adam
+    /// leaves it where the state holds it (see [`crate::capture::fits_specular`]).
+    pub fit_specular: bool,
 }
 
 /// Makes the engine for a problem (the CPU one, or whichever a device choice picks).

@@ -548,7 +548,7 @@ export interface components {
             };
             height_scale: number;
             light_scale: number;
-            /** @description Specular level F0, the reflectance at normal incidence, fitted with the rest of the material (0.04, a common dielectric's, in materials made before it was fitted). */
+            /** @description Specular level F0, the reflectance at normal incidence: fitted with the rest of the material by captures of fewer than 500 iterations, kept from the parent by edits, and 0.04 (a common dielectric's) otherwise. */
             specular: number;
             /** @description The index of refraction whose reflectance is `specular`: (1 + sqrt(F0)) / (1 - sqrt(F0)), as glTF's KHR_materials_ior and MaterialX's specular_IOR take it. */
             ior: number;
