@@ -433,12 +433,21 @@ pub fn render_backward_holds_the_specular_level_when_asked(
     let di = Tensor::from_vec(3, r, r, random(3 * r * r, -1.0, 1.0, 68));
     let fitted = gpu_render_fitting(ctx, &m, [10.0, 0.8, 0.1], &di, true)?;
     let held = gpu_render_fitting(ctx, &m, [10.0, 0.8, 0.1], &di, false)?;
-    assert_ne!(fitted.scalars[2], 0.0, "the level has a gradient to hold back");
+    assert_ne!(
+        fitted.scalars[2], 0.0,
+        "the level has a gradient to hold back"
+    );
     assert_eq!(held.scalars[2], 0.0, "a held level's gradient");
     // Everything else as when fitted.
     assert_eq!(
-        held.scalars[..2].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
-        fitted.scalars[..2].iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        held.scalars[..2]
+            .iter()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>(),
+        fitted.scalars[..2]
+            .iter()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
     );
     assert!(
         held.d_maps

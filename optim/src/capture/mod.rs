@@ -1105,9 +1105,17 @@ mod tests {
             let end = level(&engine.state().unwrap());
             assert_eq!(level(&start), swatch_core::render::DEFAULT_SPECULAR);
             if fitted {
-                assert_ne!(end, level(&start), "{iterations} iterations: the level stayed");
+                assert_ne!(
+                    end,
+                    level(&start),
+                    "{iterations} iterations: the level stayed"
+                );
             } else {
-                assert_eq!(end, level(&start), "{iterations} iterations: the level moved");
+                assert_eq!(
+                    end,
+                    level(&start),
+                    "{iterations} iterations: the level moved"
+                );
             }
         }
     }
