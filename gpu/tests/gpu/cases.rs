@@ -439,22 +439,9 @@ pub fn render_backward_holds_the_specular_level_when_asked(
     );
     assert_eq!(held.scalars[2], 0.0, "a held level's gradient");
     // Everything else as when fitted.
-    assert_eq!(
-        held.scalars[..2]
-            .iter()
-            .map(|v| v.to_bits())
-            .collect::<Vec<_>>(),
-        fitted.scalars[..2]
-            .iter()
-            .map(|v| v.to_bits())
-            .collect::<Vec<_>>()
-    );
-    assert!(
-        held.d_maps
-            .iter()
-            .zip(&fitted.d_maps)
-            .all(|(x, y)| x.to_bits() == y.to_bits())
-    );
+    let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&held.scalars[..2]), bits(&fitted.scalars[..2]));
+    assert_eq!(bits(&held.d_maps), bits(&fitted.d_maps));
     Ok(())
 }
 

@@ -213,11 +213,16 @@ impl SpecularFit {
         self == SpecularFit::Fitted
     }
 
-    /// The level of a material whose optimised state holds `fitted`.
-    fn level(self, fitted: f32) -> f32 {
-        match self {
-            SpecularFit::Fitted => fitted,
-            SpecularFit::Held(v) => v,
+    /// `m`, made from an optimised state by [`material`], as this capture describes it: with
+    /// the capture's detail law, and a held level as it was given.
+    fn finish(self, m: Material, detail: &Option<DetailLaw>) -> Material {
+        Material {
+            detail: detail.clone(),
+            specular: match self {
+                SpecularFit::Fitted => m.specular,
+                SpecularFit::Held(v) => v,
+            },
+            ..m
         }
     }
 }
@@ -498,11 +503,7 @@ impl Prepared {
             state,
             self.patterns.clone(),
         );
-        Material {
-            detail: self.detail.clone(),
-            specular: self.specular.level(m.specular),
-            ..m
-        }
+        self.specular.finish(m, &self.detail)
     }
 }
 
@@ -524,11 +525,7 @@ impl LevelMaterials {
         let last = self.resolutions.last().copied().unwrap_or(0);
         let r0 = self.resolutions.get(level).copied().unwrap_or(last);
         let m = material(self.arch, r0, state, self.patterns.clone());
-        Material {
-            detail: self.detail.clone(),
-            specular: self.specular.level(m.specular),
-            ..m
-        }
+        self.specular.finish(m, &self.detail)
     }
 }
 
