@@ -5,8 +5,9 @@
 //! spectrum, synthesis version 3), for the synthesis before its extension on the R0 maps
 //! (version 2), for a bicubic enlargement of its R0 maps, and for the photo's luminance at
 //! k·R0; and each one's ratio to the photo's share, with the share of the flash re-render of
-//! the maps at k·R0 beside the photo's (and of the maps with the height lifted by the law too,
-//! which the product does not do). A material captured before the law existed gets the law
+//! the maps at k·R0 beside the photo's (and of the maps with the height lifted to another part
+//! of the law, `SWATCH_BENCH_DETAIL_HEIGHT`, default 1: all of it; the product lifts it to
+//! `HEIGHT_LAW_POWER`). A material captured before the law existed gets the law
 //! measured from its photo, as a capture does.
 //!
 //! `SWATCH_BENCH_DETAIL=DIR cargo bench -p swatch-core --bench detail`, DIR holding
@@ -14,14 +15,17 @@
 //! the photos are read from `SWATCH_PHOTOS` (default `../shared/photos`) as `CLASS/NAME.jpg` or
 //! `.png`. `SWATCH_BENCH_DETAIL_FACTOR` sets k (default 2); `SWATCH_BENCH_DETAIL_OUT=DIR` also
 //! writes each albedo and height at 4·R0 there (product, version 2, plain and bicubic) to look
-//! at.
+//! at. `SWATCH_BENCH_DETAIL_FIT=DIR2` (same layout) holds captures of the same photos fitted at
+//! k·R0 itself, where the photo has that resolution: their maps' and re-render's shares above
+//! R0's Nyquist are what a fit at the photo's own resolution puts there, printed beside the
+//! product's.
 
 use std::path::{Path, PathBuf};
 
 use swatch_core::image_io::DecodedPhoto;
 use swatch_core::image_io::{PhotoLimits, load_photo_file};
 use swatch_core::maps::detail::{bicubic, channel, luminance, share_above};
-use swatch_core::maps::{DetailLaw, extend_with, inputs_at, maps_at, synthesize};
+use swatch_core::maps::{DetailLaw, HEIGHT_LAW_POWER, extend_with, inputs_at, maps_at, synthesize};
 use swatch_core::patterns::ImageInputs;
 use swatch_core::{Material, Tensor, blob};
 
@@ -31,19 +35,19 @@ fn planes(maps: &Tensor<f32>) -> [Vec<f64>; 2] {
 }
 
 /// The maps at `size` extended on the R0 maps with `law` (none: their own spectrum), the
-/// height lifted too when `lift_height`.
+/// height lifted to `height_power` of it.
 fn extended_maps(
     m: &Material,
     size: usize,
     law: Option<&DetailLaw>,
-    lift_height: bool,
+    height_power: f64,
 ) -> Option<Tensor<f32>> {
     let base = continued_maps(m, m.r0 as usize)?;
     Some(extend_with(
         &base,
         continued_maps(m, size)?,
         law,
-        lift_height,
+        height_power,
     ))
 }
 
@@ -120,6 +124,11 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(2);
+    // The comparison column's height lift (the product's is HEIGHT_LAW_POWER).
+    let other_height: f64 = std::env::var("SWATCH_BENCH_DETAIL_HEIGHT")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0);
     let look = std::env::var("SWATCH_BENCH_DETAIL_OUT")
         .ok()
         .map(PathBuf::from);
@@ -145,6 +154,11 @@ fn main() {
     let mut to_bicubic = vec![(Vec::new(), Vec::new()); 4];
     let mut to_photo = vec![(Vec::new(), Vec::new()); 4];
     let mut render_to_photo = (Vec::new(), Vec::new(), Vec::new());
+    let fitted_dir = std::env::var("SWATCH_BENCH_DETAIL_FIT")
+        .ok()
+        .map(PathBuf::from);
+    // Fitted at k·R0, to the photo: albedo, height and re-render shares over the photo's.
+    let mut fitted_to_photo = (Vec::new(), Vec::new(), Vec::new());
     for folder in folders {
         let path = Path::new(&dir).join(&folder).join("material.swatch");
         let Some(mut material) = std::fs::read(&path)
@@ -177,7 +191,7 @@ fn main() {
         let images = ImageInputs::new();
         let (Ok(product), Some(no_law), Some(v2), Ok(base)) = (
             maps_at(&material, size, &images),
-            extended_maps(&material, size, None, false),
+            extended_maps(&material, size, None, HEIGHT_LAW_POWER),
             continued_maps(&material, size),
             maps_at(&material, r0, &images),
         ) else {
@@ -218,12 +232,12 @@ fn main() {
             let img = material.render(maps);
             share(&luminance(&img, 0))
         };
-        let lifted = extended_maps(&material, size, law.as_ref(), true);
+        let lifted = extended_maps(&material, size, law.as_ref(), other_height);
         let (rp, rn, rh) = (lit(&product), lit(&no_law), lifted.as_ref().map(lit));
         let height_lifted = lifted.as_ref().map(|m| share(&channel(m, 0)));
         println!(
-            "  re-render at {k}·R0, luminance: product {:.3}%, no law {:.3}%, height lifted \
-             too {} (its height {})",
+            "  re-render at {k}·R0, luminance: product {:.3}%, no law {:.3}%, height at \
+             {other_height} of the law {} (its height {})",
             100.0 * rp,
             100.0 * rn,
             rh.map_or("-".into(), |v| format!("{:.3}%", 100.0 * v)),
@@ -243,6 +257,34 @@ fn main() {
             pct(columns[3]),
             photo.map_or("-".into(), |p| format!("{:.2}%", 100.0 * p))
         );
+        let fitted = fitted_dir.as_ref().and_then(|d| {
+            let bytes = std::fs::read(d.join(&folder).join("material.swatch")).ok()?;
+            let m = blob::decode(&bytes).ok()?;
+            if m.r0 as usize != size {
+                println!("  fitted at {size}: its R0 is {}, skipped", m.r0);
+                return None;
+            }
+            let maps = maps_at(&m, size, &images).ok()?;
+            let [a, h] = planes(&maps).map(|p| share(&p));
+            Some((a, h, share(&luminance(&m.render(&maps), 0))))
+        });
+        if let Some((a, h, r)) = fitted {
+            println!(
+                "  fitted at {k}·R0: albedo {:.3}%, height {:.3}%, re-render {:.3}% \
+                 (product: {:.3}%, {:.3}%, {:.3}%)",
+                100.0 * a,
+                100.0 * h,
+                100.0 * r,
+                100.0 * columns[0][0],
+                100.0 * columns[0][1],
+                100.0 * rp
+            );
+            if let Some(p) = photo.filter(|p| *p > 0.0) {
+                fitted_to_photo.0.push(a / p);
+                fitted_to_photo.1.push(h / p);
+                fitted_to_photo.2.push(r / p);
+            }
+        }
         let bic = columns[3];
         for (i, [a, h]) in columns.iter().enumerate() {
             to_bicubic[i].0.push(a / bic[0].max(1e-12));
@@ -258,10 +300,13 @@ fn main() {
             let name = folder.trim_start_matches("swatch-");
             let sets = [
                 ("product", maps_at(&material, big, &images).ok()),
-                ("nolaw", extended_maps(&material, big, None, false)),
+                (
+                    "nolaw",
+                    extended_maps(&material, big, None, HEIGHT_LAW_POWER),
+                ),
                 (
                     "liftheight",
-                    extended_maps(&material, big, law.as_ref(), true),
+                    extended_maps(&material, big, law.as_ref(), other_height),
                 ),
             ];
             for (label, maps) in sets {
@@ -293,10 +338,20 @@ fn main() {
         );
     }
     println!(
-        "geometric mean, re-render / photo: product ×{:.3}, no law ×{:.3}, height lifted too \
-         ×{:.3}",
+        "geometric mean, re-render / photo: product ×{:.3}, no law ×{:.3}, height at \
+         {other_height} of the law ×{:.3}",
         gmean(&render_to_photo.0),
         gmean(&render_to_photo.1),
         gmean(&render_to_photo.2)
     );
+    if !fitted_to_photo.0.is_empty() {
+        println!(
+            "geometric mean, fitted at {k}·R0 / photo ({} photos): albedo ×{:.3}, height ×{:.3}, \
+             re-render ×{:.3}",
+            fitted_to_photo.0.len(),
+            gmean(&fitted_to_photo.0),
+            gmean(&fitted_to_photo.1),
+            gmean(&fitted_to_photo.2)
+        );
+    }
 }

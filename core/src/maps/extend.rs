@@ -11,7 +11,7 @@
 //! R0 map's variance (so the map has, relative to what it holds below R0's Nyquist, the detail
 //! the photo has), or, for a material without a law, the R0 map's own spectrum extrapolated as
 //! a power law fitted over its top two octaves. The height's are kept as they are (see
-//! [`HEIGHT`]).
+//! [`HEIGHT_LAW_POWER`]).
 
 use std::sync::Arc;
 
@@ -36,27 +36,37 @@ pub const DETAIL_GAIN_MAX: f64 = 16.0;
 /// photo's detail power).
 pub const LAW_GAIN_RANGE: (f64, f64) = (1.0 / 16.0, 2.0 * DETAIL_GAIN_MAX);
 
-/// The height's channel in the maps: its detail is kept as the synthesis made it, not lifted.
-/// Through the normals a height's fine detail is amplified by its frequency, and a lifted one
-/// turned a black leather's re-render at 4·R0 into sparkle (38% of its variance above R0's
-/// Nyquist at 2·R0, the photo's 6%; without the lift 4%). Lifted to the photo's law it does
-/// the same (35.5% against the photo's 6.4%, the unlifted 17.4%).
+/// The height's channel in the maps, lifted to [`HEIGHT_LAW_POWER`] of the photo's law.
 const HEIGHT: usize = 0;
+
+/// Share of the photo's [`DetailLaw`] (in power) that the height's detail is lifted to (the
+/// albedo and roughness take all of it): none, so the height keeps the synthesis's detail.
+/// Through the normals a height's fine detail shows multiplied by its frequency, and lifting
+/// it amplifies the synthesis's own phases. Measured on ten photos, 256² captures rendered at
+/// 2·R0 (`benches/detail.rs`): at 0.5 the height holds ×0.46 of the photo's share of variance
+/// above R0's Nyquist (none: ×0.04) and its re-render ×2.1 of the photo's (none: ×0.9), and at
+/// 4·R0 a jeans' twill sharpens while concrete gains hairline cracks, bricks rings and leather
+/// dark specks that their photos do not have; the whole law turned a black leather to sparkle.
+/// A fit at the photo's own resolution (2·R0) itself put ×0.65 of the photo's share in the
+/// height, ×0.29 in the albedo, ×1.7 in the re-render.
+pub const HEIGHT_LAW_POWER: f64 = 0.0;
 
 /// `continued` (`c × R × R`, synthesised at `R ≥ R0`) rebuilt in place on the fitted maps
 /// `base` (`c × R0 × R0`): `base` inside R0's passband, the continued detail outside it (see
 /// the module's docs); values clamped to the maps' range [0, 1]. `continued` is returned as it
 /// is when it is not larger than `base` or the shapes do not fit.
 pub fn extend(base: &Tensor<f32>, continued: Tensor<f32>, law: Option<&DetailLaw>) -> Tensor<f32> {
-    extend_with(base, continued, law, false)
+    extend_with(base, continued, law, HEIGHT_LAW_POWER)
 }
 
-/// [`extend`], with the height lifted like the other maps when `lift_height`.
+/// [`extend`], with the height lifted to `height_power` of the law (0: the synthesis's
+/// detail kept as it is; 1: the whole law, as the other maps); without a law the height's
+/// detail is kept.
 pub fn extend_with(
     base: &Tensor<f32>,
     mut continued: Tensor<f32>,
     law: Option<&DetailLaw>,
-    lift_height: bool,
+    height_power: f64,
 ) -> Tensor<f32> {
     let (r0, r) = (base.h, continued.h);
     if r <= r0 || base.c != continued.c || base.w != r0 || continued.w != r || r0 < 8 {
@@ -65,16 +75,29 @@ pub fn extend_with(
     let small = Plan::new(r0);
     let big = Plan::new(r);
     for ch in 0..continued.c {
-        let lift = lift_height || !(continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT);
-        let plane = extend_plane(
-            base.plane(ch),
-            continued.plane(ch),
-            (&small, &big),
-            lift.then_some(law),
-        );
+        let is_height = continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT;
+        // The height follows a photo's law only: extrapolating its own spectrum is a guess
+        // that the normals would multiply.
+        let lift = if is_height {
+            (height_power > 0.0 && law.is_some()).then_some(Lift {
+                law,
+                power: height_power,
+            })
+        } else {
+            Some(Lift { law, power: 1.0 })
+        };
+        let plane = extend_plane(base.plane(ch), continued.plane(ch), (&small, &big), lift);
         continued.plane_mut(ch).copy_from_slice(&plane);
     }
     continued
+}
+
+/// How a plane's detail is lifted: towards `power` times the photo's law where there is one,
+/// else towards the base's own spectrum extrapolated (`power` times it).
+#[derive(Clone, Copy)]
+struct Lift<'a> {
+    law: Option<&'a DetailLaw>,
+    power: f64,
 }
 
 /// Forward and inverse FFTs of one square size.
@@ -184,7 +207,7 @@ fn extend_plane(
     base: &[f32],
     continued: &[f32],
     (small, big): (&Plan, &Plan),
-    lift: Option<Option<&DetailLaw>>,
+    lift: Option<Lift<'_>>,
 ) -> Vec<f32> {
     let (r0, r) = (small.n, big.n);
     let low = small.spectrum(base);
@@ -195,7 +218,8 @@ fn extend_plane(
     let own = radial_power(&low, r0, r0, 0.0);
     // The wanted power per radius and the gain's bounds: a photo's law is a measurement, so
     // the synthesis's detail is also lowered to it; the maps' own extrapolation only lifts.
-    let (want, range): (PowerAt, (f64, f64)) = match lift {
+    let power = lift.map_or(0.0, |l| l.power);
+    let (want, range): (PowerAt, (f64, f64)) = match lift.map(|l| l.law) {
         None => (Box::new(|_| 0.0), (1.0, 1.0)),
         Some(Some(law)) => {
             let variance = variance_of(&low, r0);
@@ -208,7 +232,8 @@ fn extend_plane(
             let edge = law.relative_power(last);
             (
                 Box::new(move |k| {
-                    variance
+                    power
+                        * variance
                         * if k <= last {
                             law.relative_power(k)
                         } else {
@@ -220,7 +245,7 @@ fn extend_plane(
         }
         Some(None) => match power_law(&own, r0) {
             Some((a, s)) => (
-                Box::new(move |k: f64| (a + s * k.ln()).exp()),
+                Box::new(move |k: f64| power * (a + s * k.ln()).exp()),
                 (1.0, DETAIL_GAIN_MAX),
             ),
             None => (Box::new(|_| 0.0), (1.0, 1.0)),
@@ -412,6 +437,44 @@ mod tests {
             kept > 2.0 * want,
             "without the law the detail stays: {kept} vs {want}"
         );
+    }
+
+    #[test]
+    fn the_height_takes_the_part_of_the_law_it_is_given() {
+        let (r0, r) = (32, 64);
+        let o = crate::Architecture::OUTPUTS;
+        let truth = power_law_plane(r, -2.0, r / 2, 9);
+        let poor = scale_above(&truth, r, r0, 0.2);
+        let base_plane = truncate(&truth, r, r0);
+        let stack = |p: &[f32], n: usize| {
+            Tensor::from_vec(o, n, n, (0..o).flat_map(|_| p.iter().copied()).collect())
+        };
+        let law = DetailLaw {
+            at: (r0 / 2) as u16,
+            levels: vec![2e-4, 1e-4, 5e-5],
+        };
+        let lifted =
+            |power: f64| extend_with(&stack(&base_plane, r0), stack(&poor, r), Some(&law), power);
+        let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
+        let (none, quarter, all) = (lifted(0.0), lifted(0.25), lifted(1.0));
+        // All of the law: the height is lifted exactly as the albedo (the same planes in).
+        assert_eq!(all.plane(HEIGHT), all.plane(1));
+        // None of it: the synthesis's detail, as without a law.
+        assert_eq!(
+            none.plane(HEIGHT),
+            extend(&stack(&base_plane, r0), stack(&poor, r), None).plane(HEIGHT)
+        );
+        let (n, q, a) = (
+            share(none.plane(HEIGHT)),
+            share(quarter.plane(HEIGHT)),
+            share(all.plane(HEIGHT)),
+        );
+        assert!(n < q && q < a, "none {n} quarter {q} all {a}");
+        // A quarter of the power is half the amplitude: its detail's share is about a quarter
+        // of the whole law's (shares this small are nearly proportional to power).
+        assert!((0.15..0.4).contains(&(q / a)), "quarter {q} all {a}");
+        // The albedo takes the whole law whatever the height's part.
+        assert_eq!(quarter.plane(1), all.plane(1));
     }
 
     #[test]

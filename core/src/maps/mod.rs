@@ -21,7 +21,7 @@ use std::ops::Range;
 use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
-pub use extend::{DETAIL_GAIN_MAX, LAW_GAIN_RANGE, extend, extend_with};
+pub use extend::{DETAIL_GAIN_MAX, HEIGHT_LAW_POWER, LAW_GAIN_RANGE, extend, extend_with};
 pub use kernel::{KernelRule, Resampled};
 pub use law::{DetailLaw, MAX_BANDS, MEASURE_MAX_FACTOR};
 pub use request::{
