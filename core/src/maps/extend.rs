@@ -93,7 +93,8 @@ pub fn extend_with(
 }
 
 /// How a plane's detail is lifted: towards `power` times the photo's law where there is one,
-/// else towards the base's own spectrum extrapolated (`power` times it).
+/// else towards the base's own spectrum extrapolated (in full: only the height takes a part,
+/// and only of a law).
 #[derive(Clone, Copy)]
 struct Lift<'a> {
     law: Option<&'a DetailLaw>,
@@ -245,7 +246,7 @@ fn extend_plane(
         }
         Some(None) => match power_law(&own, r0) {
             Some((a, s)) => (
-                Box::new(move |k: f64| power * (a + s * k.ln()).exp()),
+                Box::new(move |k: f64| (a + s * k.ln()).exp()),
                 (1.0, DETAIL_GAIN_MAX),
             ),
             None => (Box::new(|_| 0.0), (1.0, 1.0)),
@@ -439,8 +440,10 @@ mod tests {
         );
     }
 
-    #[test]
-    fn the_height_takes_the_part_of_the_law_it_is_given() {
+    /// A 5-channel map stack whose every plane is one power-law field: the R0 (32²) base and
+    /// a 64² continuation with a fifth of the true detail amplitude, and the synthesis's
+    /// (`poor`) plane.
+    fn poor_stack() -> (Tensor<f32>, Tensor<f32>, Vec<f32>) {
         let (r0, r) = (32, 64);
         let o = crate::Architecture::OUTPUTS;
         let truth = power_law_plane(r, -2.0, r / 2, 9);
@@ -449,12 +452,18 @@ mod tests {
         let stack = |p: &[f32], n: usize| {
             Tensor::from_vec(o, n, n, (0..o).flat_map(|_| p.iter().copied()).collect())
         };
+        (stack(&base_plane, r0), stack(&poor, r), poor)
+    }
+
+    #[test]
+    fn the_height_takes_the_part_of_the_law_it_is_given() {
+        let (r0, r) = (32, 64);
+        let (base, continued, _) = poor_stack();
         let law = DetailLaw {
             at: (r0 / 2) as u16,
             levels: vec![2e-4, 1e-4, 5e-5],
         };
-        let lifted =
-            |power: f64| extend_with(&stack(&base_plane, r0), stack(&poor, r), Some(&law), power);
+        let lifted = |power: f64| extend_with(&base, continued.clone(), Some(&law), power);
         let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
         let (none, quarter, all) = (lifted(0.0), lifted(0.25), lifted(1.0));
         // All of the law: the height is lifted exactly as the albedo (the same planes in).
@@ -462,7 +471,7 @@ mod tests {
         // None of it: the synthesis's detail, as without a law.
         assert_eq!(
             none.plane(HEIGHT),
-            extend(&stack(&base_plane, r0), stack(&poor, r), None).plane(HEIGHT)
+            extend(&base, continued.clone(), None).plane(HEIGHT)
         );
         let (n, q, a) = (
             share(none.plane(HEIGHT)),
@@ -480,14 +489,8 @@ mod tests {
     #[test]
     fn the_height_keeps_the_synthesis_detail_and_the_albedo_is_lifted() {
         let (r0, r) = (32, 64);
-        let o = crate::Architecture::OUTPUTS;
-        let truth = power_law_plane(r, -2.0, r / 2, 9);
-        let poor = scale_above(&truth, r, r0, 0.2);
-        let base_plane = truncate(&truth, r, r0);
-        let stack = |p: &[f32], n: usize| {
-            Tensor::from_vec(o, n, n, (0..o).flat_map(|_| p.iter().copied()).collect())
-        };
-        let out = extend(&stack(&base_plane, r0), stack(&poor, r), None);
+        let (base, continued, poor) = poor_stack();
+        let out = extend(&base, continued, None);
         let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
         let (height, albedo) = (share(out.plane(HEIGHT)), share(out.plane(1)));
         // The height's detail is the synthesis's: the same share as `poor` (its passband is
