@@ -3,7 +3,7 @@
 //!
 //! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
-//! (default 5), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
+//! (default 5), `SWATCH_BENCH_TIMING_RES` (the timed resolutions, default `256,512`), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
 //! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONE_START` (no choice between
 //! initialisations), `SWATCH_BENCH_SCHEDULES` (comma-separated schedules run on every photo,
 //! side by side, e.g. `paper,pyramid`; default `paper`: wall time, time to the first level's
@@ -132,9 +132,13 @@ fn timing(vgg16: &Vgg<f32>, photo: &Path) {
         "== seconds per iteration (CPU engine, {} rayon threads)",
         rayon::current_num_threads()
     );
+    let resolutions: Vec<usize> = std::env::var("SWATCH_BENCH_TIMING_RES")
+        .ok()
+        .map(|v| v.split(',').filter_map(|r| r.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![256, 512]);
     let vgg19: Vgg<f32> = Vgg::random(VggArch::Vgg19, 1, [64, 128, 256, 512, 512]);
     for (name, vgg) in [("VGG16", vgg16), ("VGG19 (random weights)", &vgg19)] {
-        for res in [256usize, 512] {
+        for &res in &resolutions {
             let Ok(target) = load_photo_file(photo, res as u32, &PhotoLimits::default()) else {
                 println!("cannot read {}", photo.display());
                 return;
@@ -143,15 +147,69 @@ fn timing(vgg16: &Vgg<f32>, photo: &Path) {
             let inputs = generate_inputs(&specs, res, &ImageInputs::new()).expect("patterns");
             let arch = Architecture::default();
             let loss = GramLoss::new(vgg.clone(), &target).expect("loss");
-            let mut engine = CpuEngine::new(arch, inputs, loss, initial_state(&arch, 0));
+            let mut engine = CpuEngine::new(arch, inputs.clone(), loss, initial_state(&arch, 0));
             let mut hist = Vec::new();
             engine.run(1, &mut hist).expect("warm-up");
             let t0 = Instant::now();
             engine.run(iters as u32, &mut hist).expect("run");
             let per = t0.elapsed().as_secs_f64() / iters as f64;
             println!("{name:<24} {res}x{res}: {per:.3} s/iteration ({iters} iterations)");
+            if std::env::var_os("SWATCH_BENCH_TIMING_STAGES").is_some() {
+                stages(
+                    &arch,
+                    &engine.state().expect("state").params,
+                    &inputs,
+                    vgg,
+                    &target,
+                );
+            }
         }
     }
+}
+
+/// One iteration's stages, each timed alone (`SWATCH_BENCH_TIMING_STAGES`): where the time
+/// outside the VGG goes.
+fn stages(
+    arch: &Architecture,
+    params: &[f32],
+    inputs: &Tensor<f32>,
+    vgg: &Vgg<f32>,
+    target: &Tensor<f32>,
+) {
+    use swatch_core::{prior, render};
+    let reps = 10;
+    let time = |f: &mut dyn FnMut()| {
+        f();
+        let t = Instant::now();
+        for _ in 0..reps {
+            f();
+        }
+        t.elapsed().as_secs_f64() / reps as f64 * 1e3
+    };
+    let (w, h, s, f0) = swatch_optim::pipeline::split(params);
+    let fwd = prior::forward(arch, w, inputs);
+    let image = render::render(&fwd.maps, h, s, f0);
+    let mut loss = GramLoss::new(vgg.clone(), target).expect("loss");
+    let eval = loss.evaluate(&image).expect("loss");
+    let back = render::render_backward(&fwd.maps, h, s, f0, &eval.grad);
+    let t_prior = time(&mut || {
+        std::hint::black_box(prior::forward(arch, w, inputs));
+    });
+    let t_render = time(&mut || {
+        std::hint::black_box(render::render(&fwd.maps, h, s, f0));
+    });
+    let t_loss = time(&mut || {
+        std::hint::black_box(loss.evaluate(&image).expect("loss"));
+    });
+    let t_render_b = time(&mut || {
+        std::hint::black_box(render::render_backward(&fwd.maps, h, s, f0, &eval.grad));
+    });
+    let t_prior_b = time(&mut || {
+        std::hint::black_box(prior::backward(arch, w, &fwd, &back.d_maps));
+    });
+    println!(
+        "    ms: prior {t_prior:.2}, render {t_render:.2}, loss (VGG, Gram, L1, spectrum) {t_loss:.2}, render backward {t_render_b:.2}, prior backward {t_prior_b:.2}"
+    );
 }
 
 /// Notes when the first level ended (where a preview would be published).
@@ -293,7 +351,7 @@ fn quality(vgg: &Vgg<f32>) {
             }
             let first_s = watch.at.map_or("-".into(), |s| format!("{s:.1}"));
             println!(
-                "{name:<28} {:<8} {td:>9.5} {l1:>8.4} {spec:>9.4} | {:>25.5} {flat_spec:>9.4} | {per:>6.3} {seconds:>7.1} {first_s:>7} {done:>6}",
+                "{name:<28} {:<8} {td:>9.3e} {l1:>8.4} {spec:>9.4} | {:>25.3e} {flat_spec:>9.4} | {per:>6.3} {seconds:>7.1} {first_s:>7} {done:>6}",
                 kind.name(),
                 flat_td
             );
@@ -317,7 +375,7 @@ fn quality(vgg: &Vgg<f32>) {
     if n > 0 {
         let m: Vec<f64> = sums.iter().map(|s| s / n as f64).collect();
         println!(
-            "{:<28} {:>9.5} {:>8.4} {:>9.4} | {:>25.5} {:>9.4}",
+            "{:<28} {:>9.3e} {:>8.4} {:>9.4} | {:>25.3e} {:>9.4}",
             "mean", m[0], m[1], m[2], m[3], m[4]
         );
         for (ki, kind) in kinds.iter().enumerate().skip(1) {

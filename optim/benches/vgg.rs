@@ -4,7 +4,8 @@
 //!
 //! Uses the weights at `SWATCH_VGG_WEIGHTS` for VGG16 when set, random ImageNet-width
 //! weights otherwise (the timing does not depend on the values). `VGG_BENCH_QUICK=1` runs
-//! VGG16 at 256² only; `VGG_BENCH_LAYERS=1` prints every layer.
+//! VGG16 at 256² only; `VGG_BENCH_SIZES=64,128` picks the sizes; `VGG_BENCH_LAYERS=1` prints
+//! every layer.
 
 use std::time::Instant;
 
@@ -93,7 +94,11 @@ fn main() {
     } else {
         &[VggArch::Vgg16, VggArch::Vgg19]
     };
-    let sizes: &[usize] = if quick { &[256] } else { &[256, 512] };
+    let sizes: Vec<usize> = match std::env::var("VGG_BENCH_SIZES") {
+        Ok(v) => v.split(',').filter_map(|r| r.trim().parse().ok()).collect(),
+        Err(_) if quick => vec![256],
+        Err(_) => vec![256, 512],
+    };
     for &arch in archs {
         let vgg = match (arch, std::env::var("SWATCH_VGG_WEIGHTS")) {
             (VggArch::Vgg16, Ok(p)) => match Vgg::load_safetensors(&p) {
@@ -109,7 +114,7 @@ fn main() {
             _ => Vgg::random(arch, 1, VggArch::IMAGENET_WIDTHS),
         };
         let vgg = std::sync::Arc::new(vgg);
-        for &r in sizes {
+        for &r in &sizes {
             let target = image(r, 1);
             let x = image(r, 2);
             let t = Instant::now();

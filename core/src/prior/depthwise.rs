@@ -9,6 +9,7 @@
 
 use rayon::prelude::*;
 
+use super::lanes::{self, LANES};
 use crate::Real;
 
 /// Rows of output computed per work item.
@@ -48,10 +49,7 @@ pub fn correlate_rows<T: Real>(
                     // Horizontally wrapped copy of the input rows this block reads.
                     let mut padded = vec![T::zero(); (nrows + k - 1) * pw];
                     for (yy, prow) in padded.chunks_mut(pw).enumerate() {
-                        let src = &plane_in[(y0 + yy) * width..(y0 + yy + 1) * width];
-                        for (xx, p) in prow.iter_mut().enumerate() {
-                            *p = src[(xx + width * (r / width + 1) - r) % width];
-                        }
+                        wrap_row(&plane_in[(y0 + yy) * width..(y0 + yy + 1) * width], r, prow);
                     }
                     for (yy, orow) in rows.chunks_mut(width).enumerate() {
                         orow.fill(b);
@@ -68,6 +66,22 @@ pub fn correlate_rows<T: Real>(
                 });
         });
     out
+}
+
+/// Fills `out` (`src.len() + 2r` long) with `src` wrapped horizontally by `r` on each side:
+/// `out[x] = src[(x − r) mod w]`.
+fn wrap_row<T: Real>(src: &[T], r: usize, out: &mut [T]) {
+    let w = src.len();
+    if r <= w {
+        out[..r].copy_from_slice(&src[w - r..]);
+        out[r..r + w].copy_from_slice(src);
+        out[r + w..].copy_from_slice(&src[..r]);
+    } else {
+        // A plane narrower than the kernel's reach wraps more than once.
+        for (x, p) in out.iter_mut().enumerate() {
+            *p = src[(x + w * (r / w + 1) - r) % w];
+        }
+    }
 }
 
 /// Wraps each `h × w` plane vertically by `r` rows on each side (the halo of
@@ -131,36 +145,31 @@ pub fn backward<T: Real>(
     }
     let dx = correlate_rows(&wrap_rows(g, c, h, w, r), c, w, &flipped, k, None);
 
-    // ∂L/∂K and ∂L/∂b, one channel per task, rows summed in order (deterministic).
+    // ∂L/∂K and ∂L/∂b, one channel per task. The plane is wrapped by r on all sides once,
+    // then each tap's sum runs over lanes (fixed order: deterministic).
     let n = h * w;
+    let pw = w + k - 1;
     let per_channel: Vec<(Vec<T>, T)> = (0..c)
         .into_par_iter()
         .map(|ch| {
             let plane = &x[ch * n..(ch + 1) * n];
             let gp = &g[ch * n..(ch + 1) * n];
-            let mut dk = vec![T::zero(); k * k];
-            let mut row_acc = vec![T::zero(); k * k];
-            let mut prow = vec![T::zero(); w + k - 1];
-            for y in 0..h {
-                row_acc.fill(T::zero());
-                let grow = &gp[y * w..(y + 1) * w];
+            let mut padded = vec![T::zero(); (h + k - 1) * pw];
+            for (yy, prow) in padded.chunks_mut(pw).enumerate() {
+                let sy = (yy + h * (r / h + 1) - r) % h;
+                wrap_row(&plane[sy * w..(sy + 1) * w], r, prow);
+            }
+            let mut acc = vec![[T::zero(); LANES]; k * k];
+            for (y, grow) in gp.chunks_exact(w).enumerate() {
                 for u in 0..k {
-                    let sy = (y + u + h * (r / h + 1) - r) % h;
-                    let src = &plane[sy * w..(sy + 1) * w];
-                    for (xx, p) in prow.iter_mut().enumerate() {
-                        *p = src[(xx + w * (r / w + 1) - r) % w];
-                    }
+                    let prow = &padded[(y + u) * pw..(y + u + 1) * pw];
                     for v in 0..k {
-                        row_acc[u * k + v] =
-                            grow.iter().zip(&prow[v..v + w]).map(|(&a, &b)| a * b).sum();
+                        lanes::dot_into(&mut acc[u * k + v], grow, &prow[v..v + w]);
                     }
-                }
-                for (d, a) in dk.iter_mut().zip(&row_acc) {
-                    *d += *a;
                 }
             }
-            let db = gp.chunks(w).map(|row| row.iter().copied().sum::<T>()).sum();
-            (dk, db)
+            let dk = acc.iter().map(lanes::total).collect();
+            (dk, lanes::sum(gp))
         })
         .collect();
     let mut dk = Vec::with_capacity(c * k * k);

@@ -6,6 +6,7 @@
 
 pub mod activation;
 pub mod depthwise;
+pub mod lanes;
 pub mod pointwise;
 
 use std::ops::Range;

@@ -6,6 +6,7 @@
 
 use rayon::prelude::*;
 
+use super::lanes;
 use crate::Real;
 
 /// Pixels per work item. Fixed (not derived from the thread count) so that reductions are
@@ -86,10 +87,10 @@ pub fn backward<T: Real>(
             };
             for o in 0..cout {
                 let gs = &g[o * n + p0..o * n + p1];
-                db[o] = gs.iter().copied().sum();
+                db[o] = lanes::sum(gs);
                 for i in 0..cin {
                     let xs = &x[i * n + p0..i * n + p1];
-                    dw[o * cin + i] = gs.iter().zip(xs).map(|(&a, &b)| a * b).sum();
+                    dw[o * cin + i] = lanes::dot(gs, xs);
                     if need_dx {
                         let wi = w[o * cin + i];
                         for (d, &gv) in dx[i * m..(i + 1) * m].iter_mut().zip(gs) {

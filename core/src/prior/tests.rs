@@ -76,18 +76,20 @@ fn depthwise_matches_the_definition_including_planes_smaller_than_the_kernel() {
 #[test]
 fn depthwise_backward_matches_finite_differences() {
     let mut rng = ChaCha8Rng::seed_from_u64(2);
-    let (c, h, w, k) = (2, 6, 7, 5);
-    let x = rand_vec(&mut rng, c * h * w, -1.0, 1.0);
-    let kern = rand_vec(&mut rng, c * k * k, -1.0, 1.0);
-    let bias = rand_vec(&mut rng, c, -1.0, 1.0);
-    let probe = rand_vec(&mut rng, c * h * w, -1.0, 1.0);
-    let g = depthwise::backward(&x, c, h, w, &kern, k, &probe);
-    let loss = |x: &[f64], kern: &[f64], b: &[f64]| {
-        dot(&depthwise::forward(x, c, h, w, kern, k, b), &probe)
-    };
-    check_directional(|v| loss(v, &kern, &bias), &x, &g.dx, 3, "depthwise dx");
-    check_directional(|v| loss(&x, v, &bias), &kern, &g.dk, 4, "depthwise dk");
-    check_directional(|v| loss(&x, &kern, v), &bias, &g.db, 5, "depthwise db");
+    // Rows narrower than the kernel's reach, and rows longer than the sums' lanes.
+    for (c, h, w, k) in [(2, 6, 7, 5), (2, 3, 2, 5), (2, 5, 70, 5)] {
+        let x = rand_vec(&mut rng, c * h * w, -1.0, 1.0);
+        let kern = rand_vec(&mut rng, c * k * k, -1.0, 1.0);
+        let bias = rand_vec(&mut rng, c, -1.0, 1.0);
+        let probe = rand_vec(&mut rng, c * h * w, -1.0, 1.0);
+        let g = depthwise::backward(&x, c, h, w, &kern, k, &probe);
+        let loss = |x: &[f64], kern: &[f64], b: &[f64]| {
+            dot(&depthwise::forward(x, c, h, w, kern, k, b), &probe)
+        };
+        check_directional(|v| loss(v, &kern, &bias), &x, &g.dx, 3, "depthwise dx");
+        check_directional(|v| loss(&x, v, &bias), &kern, &g.dk, 4, "depthwise dk");
+        check_directional(|v| loss(&x, &kern, v), &bias, &g.db, 5, "depthwise db");
+    }
 }
 
 #[test]
