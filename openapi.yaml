@@ -1117,9 +1117,9 @@ components:
       default: pyramid
       description: >-
         How a capture spreads its iterations. `pyramid` (the default): coarse to fine, a quarter of
-        the iterations at R0/4, a quarter at R0/2 (where those are valid resolutions), then a fifth
-        at R0 (at short budgets up to 200, from what the coarse levels left), stopping earlier on a
-        plateau (never before 200 iterations there); the weights and Adam's moments carry over
+        the iterations at R0/4 (at most 300), a quarter at R0/2 (at most 400; where those are valid
+        resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels
+        left), stopping earlier on a plateau (never before 200 iterations there); the weights and Adam's moments carry over
         between levels, and each finished level is published as a preview (`preview` of the
         capture). `paper`: every iteration at R0, as the paper does. `plateau`: the same, stopping
         once the smoothed loss fell by under 1% over 200 iterations (never before 400).

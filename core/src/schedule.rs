@@ -11,8 +11,8 @@ pub enum ScheduleKind {
     Paper,
     /// The paper's levels, stopping on a plateau of the smoothed loss.
     Plateau,
-    /// Coarse to fine: a quarter of the iterations at R0/4 and at R0/2 (where they are valid
-    /// resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels
+    /// Coarse to fine: a quarter of the iterations at R0/4 and at R0/2 (at most 300 and 400;
+    /// where they are valid resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels
     /// left), ending earlier on a plateau. The default: the paper's quality in about a third of its
     /// time.
     #[default]

@@ -41,9 +41,9 @@ pub struct Args {
     /// Seeds the prior's initialisation and the default noises.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Iteration schedule: `pyramid` (the default) runs a quarter of the iterations at R0/4, a
-    /// quarter at R0/2, then a fifth at R0 (at short budgets up to 200, from what the coarse levels
-    /// left), stopping earlier on a plateau (never before 200 there); `paper` runs every iteration
+    /// Iteration schedule: `pyramid` (the default) runs a quarter of the iterations at R0/4 (at
+    /// most 300), a quarter at R0/2 (at most 400), then a fifth at R0 (at short budgets up to 200,
+    /// from what the coarse levels left), stopping earlier on a plateau (never before 200 there); `paper` runs every iteration
     /// at R0; `plateau` stops once the smoothed loss has fallen by under 1% over 200 iterations
     /// (never before 400).
     #[arg(long, default_value = capture::ScheduleKind::default().name(),

@@ -39,9 +39,14 @@ pub struct Schedule {
     pub stop: Option<PlateauRule>,
 }
 
-/// Share of a pyramid's iterations run at each level below R0: on the CPU engine an iteration
-/// at R0/4 and R0/2 costs about an eighth and 0.3 of one at R0 (its pixels, plus fixed costs).
+/// Share of a pyramid's iterations run at each level below R0, up to [`COARSE_CAPS`].
 const LEVEL_SHARE: f64 = 0.25;
+/// The most iterations run at R0/4 and at R0/2. On the CPU engine an iteration there costs about
+/// a fifth and 0.38 of one at R0 (its pixels, plus the VGG's fixed costs), and past a few hundred
+/// the coarse levels add little that R0 does not redo: capped, a pyramid of 2000 (300 + 400 +
+/// 400) took x0.29 of the paper's time over the ten shared photos at TD x1.06, against x0.34 at
+/// TD x1.08 uncapped (500 + 500 + 400). Short budgets never reach the caps.
+const COARSE_CAPS: [u64; COARSE_LEVELS as usize] = [300, 400];
 /// Share run at R0 (more at short budgets, up to [`PYRAMID_FLOOR`]). With a quarter at each of
 /// 64², 128² and 256² a pyramid of 2000 took ×0.35 of the paper's time on the CPU engine (most
 /// of it at R0); with a fifth at R0 it takes ×0.32 (black leather: 407 s against ~1257 s on two
@@ -78,18 +83,19 @@ impl Schedule {
                 stop: Some(PlateauRule::default()),
             },
             ScheduleKind::Pyramid => {
-                let coarse: Vec<u32> = (1..=COARSE_LEVELS)
+                // (resolution, cap) of each level below R0, coarsest first.
+                let coarse: Vec<(u32, u64)> = (1..=COARSE_LEVELS)
                     .rev()
                     .filter(|&k| resolution.is_multiple_of(1 << k))
-                    .map(|k| resolution >> k)
-                    .filter(|&r| limits::check_resolution(r).is_ok())
+                    .map(|k| (resolution >> k, COARSE_CAPS[(COARSE_LEVELS - k) as usize]))
+                    .filter(|&(r, _)| limits::check_resolution(r).is_ok())
                     .collect();
                 let each = (iterations as f64 * LEVEL_SHARE).round() as u64;
                 let mut levels: Vec<Level> = coarse
                     .iter()
-                    .map(|&r| Level {
+                    .map(|&(r, cap)| Level {
                         resolution: r,
-                        iterations: each,
+                        iterations: each.min(cap),
                         lr,
                     })
                     .collect();
@@ -101,7 +107,8 @@ impl Schedule {
                     // A fifth of a short budget is below the plateau's floor: R0 then gets up
                     // to the floor from what the coarse levels left (at 300: 75 + 75 + 150;
                     // over ten photos TD went from x0.68 to x0.56 of the reference's).
-                    let left = iterations.saturating_sub(each * levels.len() as u64);
+                    let coarse_total: u64 = levels.iter().map(|l| l.iterations).sum();
+                    let left = iterations.saturating_sub(coarse_total);
                     ((iterations as f64 * LAST_LEVEL_SHARE).round() as u64)
                         .max(left.min(PYRAMID_FLOOR))
                         .max(MIN_LEVEL_ITERATIONS)
@@ -191,8 +198,8 @@ mod tests {
         let res: Vec<u32> = s.levels.iter().map(|l| l.resolution).collect();
         assert_eq!(res, [64, 128, 256]);
         let its: Vec<u64> = s.levels.iter().map(|l| l.iterations).collect();
-        assert_eq!(its, [500, 500, 400]);
-        assert_eq!(s.total(), 1400);
+        assert_eq!(its, [300, 400, 400]);
+        assert_eq!(s.total(), 1100);
         assert_eq!(s.stop.unwrap().floor, PYRAMID_FLOOR);
         // 64 is the smallest resolution; 96 has no valid half.
         for (r0, want) in [
@@ -225,19 +232,30 @@ mod tests {
         assert_eq!(its(300), [75, 75, 150]);
         assert_eq!(its(600), [150, 150, 200]);
         assert_eq!(its(1000), [250, 250, 200]);
+        // Long budgets: the coarse levels stop at their caps, R0 takes its fifth.
+        assert_eq!(its(1400), [300, 350, 280]);
+        assert_eq!(its(10000), [300, 400, 2000]);
+        // One level below R0 (128²: only 64²) takes R0/2's cap.
+        let s = Schedule::plan(ScheduleKind::Pyramid, 128, 4000);
+        let got: Vec<(u32, u64)> = s
+            .levels
+            .iter()
+            .map(|l| (l.resolution, l.iterations))
+            .collect();
+        assert_eq!(got, [(64, 400), (128, 800)]);
     }
 
     #[test]
     fn levels_follow_from_the_step_and_a_race_comes_off_the_first() {
         let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
-        assert_eq!(s.ends(0), [500, 1000, 1400]);
-        assert_eq!(s.ends(100), [400, 900, 1300]);
+        assert_eq!(s.ends(0), [300, 700, 1100]);
+        assert_eq!(s.ends(100), [200, 600, 1000]);
         assert_eq!(s.level_at(0, 0), 0);
-        assert_eq!(s.level_at(499, 0), 0);
-        assert_eq!(s.level_at(500, 0), 1);
-        assert_eq!(s.level_at(1000, 0), 2);
+        assert_eq!(s.level_at(299, 0), 0);
+        assert_eq!(s.level_at(300, 0), 1);
+        assert_eq!(s.level_at(700, 0), 2);
         assert_eq!(s.level_at(1500, 0), 2);
-        assert_eq!(s.level_at(450, 100), 1);
-        assert_eq!(s.first_iterations(), 500);
+        assert_eq!(s.level_at(250, 100), 1);
+        assert_eq!(s.first_iterations(), 300);
     }
 }
