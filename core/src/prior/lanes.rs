@@ -49,7 +49,8 @@ pub fn total<T: Real>(acc: &[T; LANES]) -> T {
     while n > 1 {
         n /= 2;
         for l in 0..n {
-            v[l] = v[l] + v[l + n];
+            let upper = v[l + n];
+            v[l] += upper;
         }
     }
     v[0]
