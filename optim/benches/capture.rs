@@ -3,8 +3,10 @@
 //!
 //! `cargo bench -p swatch-optim --bench capture`. Environment: `SWATCH_BENCH_ITERS` (quality
 //! budget, default 200), `SWATCH_BENCH_RES` (default 256), `SWATCH_BENCH_TIMING_ITERS`
-//! (default 5), `SWATCH_BENCH_TIMING_RES` (the timed resolutions, default `256,512`), `SWATCH_BENCH_SKIP` (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class
-//! defaults as they are, not fitted to the photo), `SWATCH_BENCH_ONE_START` (no choice between
+//! (default 5), `SWATCH_BENCH_TIMING_RES` (the timed resolutions, default `256,512`),
+//! `SWATCH_BENCH_TIMING_STAGES` (one iteration's stages timed apart), `SWATCH_BENCH_SKIP`
+//! (`timing` or `quality`), `SWATCH_BENCH_NO_ADAPT` (class defaults as they are, not fitted to
+//! the photo), `SWATCH_BENCH_ONE_START` (no choice between
 //! initialisations), `SWATCH_BENCH_SCHEDULES` (comma-separated schedules run on every photo,
 //! side by side, e.g. `paper,pyramid`; default `paper`: wall time, time to the first level's
 //! end, the metrics, and per schedule the geometric means of its ratios to the first one's),

@@ -155,9 +155,9 @@ pub fn backward<T: Real>(
             let plane = &x[ch * n..(ch + 1) * n];
             let gp = &g[ch * n..(ch + 1) * n];
             let mut padded = vec![T::zero(); (h + k - 1) * pw];
-            for (yy, prow) in padded.chunks_mut(pw).enumerate() {
-                let sy = (yy + h * (r / h + 1) - r) % h;
-                wrap_row(&plane[sy * w..(sy + 1) * w], r, prow);
+            let rows = wrap_rows(plane, 1, h, w, r);
+            for (prow, src) in padded.chunks_mut(pw).zip(rows.chunks_exact(w)) {
+                wrap_row(src, r, prow);
             }
             let mut acc = vec![[T::zero(); LANES]; k * k];
             for (y, grow) in gp.chunks_exact(w).enumerate() {
