@@ -10,7 +10,8 @@
 //! initialisations), `SWATCH_BENCH_SCHEDULES` (comma-separated schedules run on every photo,
 //! side by side, e.g. `paper,pyramid`; default `paper`: wall time, time to the first level's
 //! end, the metrics, and per schedule the geometric means of its ratios to the first one's),
-//! `SWATCH_BENCH_ONLY` (photos
+//! `SWATCH_BENCH_SEED` (the captures' seed, default 0: the noise of a single seed's TD is
+//! several per cent in geometric mean over the ten photos), `SWATCH_BENCH_ONLY` (photos
 //! whose path contains one of these comma-separated texts), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
 //! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
@@ -265,10 +266,14 @@ fn schedules() -> Vec<ScheduleKind> {
 fn quality(vgg: &Vgg<f32>) {
     let iters = env_usize("SWATCH_BENCH_ITERS", 200) as u64;
     let res = env_usize("SWATCH_BENCH_RES", 256);
+    let seed = env_usize("SWATCH_BENCH_SEED", 0) as u64;
     let kinds = schedules();
-    println!(
-        "== quality after {iters} iterations at {res}x{res} (VGG16, class default patterns, seed 0)"
-    );
+    let patterns = if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
+        "class default patterns"
+    } else {
+        "patterns raced (auto)"
+    };
+    println!("== quality after {iters} iterations at {res}x{res} (VGG16, {patterns}, seed {seed})");
     println!(
         "{:<28} {:<8} {:>9} {:>8} {:>9} | flat reference: {:>9} {:>9} | {:>6} {:>7} {:>7} {:>6}",
         "photo",
@@ -298,6 +303,7 @@ fn quality(vgg: &Vgg<f32>) {
                 resolution: res as u32,
                 iterations: iters as u32,
                 schedule: kind,
+                seed,
                 ..CaptureSpec::new(class)
             };
             if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
