@@ -268,7 +268,9 @@ fn quality(vgg: &Vgg<f32>) {
     let res = env_usize("SWATCH_BENCH_RES", 256);
     let seed = env_usize("SWATCH_BENCH_SEED", 0) as u64;
     let kinds = schedules();
-    let patterns = if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
+    // Read once: the header and every capture must agree on the patterns.
+    let no_adapt = std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some();
+    let patterns = if no_adapt {
         "class default patterns"
     } else {
         "patterns raced (auto)"
@@ -306,7 +308,7 @@ fn quality(vgg: &Vgg<f32>) {
                 seed,
                 ..CaptureSpec::new(class)
             };
-            if std::env::var_os("SWATCH_BENCH_NO_ADAPT").is_some() {
+            if no_adapt {
                 spec.patterns = PatternChoice::Explicit(class_defaults(class, spec.seed));
             }
             if std::env::var_os("SWATCH_BENCH_ONE_START").is_some() {
