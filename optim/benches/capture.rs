@@ -14,7 +14,9 @@
 //! several per cent in geometric mean over the ten photos), `SWATCH_BENCH_ONLY` (photos
 //! whose path contains one of these comma-separated texts), `SWATCH_BENCH_OUT` (a folder: each photo's preview strip
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
-//! `<class>_<name>.png`, to look at), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
+//! `<class>_<name>.png`, to look at), `SWATCH_BENCH_TRACE` (a folder: each capture's
+//! TD, L1₃₂, spectrum and net seconds at every report of its last level, and its loss history,
+//! as CSV, to judge stopping rules from one long run), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
 //! data directory's imported VGG16).
 
 use std::path::{Path, PathBuf};
@@ -215,13 +217,42 @@ fn stages(
     );
 }
 
-/// Notes when the first level ended (where a preview would be published).
+/// Notes when the first level ended (where a preview would be published) and, with
+/// `SWATCH_BENCH_TRACE`, the metrics of its state at every report at R0.
 struct FirstLevel {
     started: Instant,
     at: Option<f64>,
+    trace: Option<Trace>,
+}
+
+/// The metrics at R0 as it goes: one row per report, the bench's own evaluation of
+/// the state there, its time net of these evaluations (so a rule that stops at any report can
+/// be judged from one long run).
+struct Trace {
+    loss: GramLoss<f32>,
+    target: Tensor<f32>,
+    /// The capture's architecture and inputs once the optimisation proper starts, with the
+    /// index of its last level (R0).
+    run: Option<(Architecture, Tensor<f32>, usize)>,
+    /// Seconds spent on these evaluations so far.
+    spent: f64,
+    /// `(iteration, net seconds, TD, L1, spectrum)`.
+    rows: Vec<(u64, f64, f32, f32, f64)>,
 }
 
 impl Observer for FirstLevel {
+    fn optimise_from(
+        &mut self,
+        _: u64,
+        _: Option<f64>,
+        prepared: &swatch_optim::capture::Prepared,
+    ) {
+        if let Some(t) = &mut self.trace {
+            let last = prepared.schedule.levels.len().saturating_sub(1);
+            t.run = Some((prepared.arch, prepared.inputs.clone(), last));
+        }
+    }
+
     fn level_finished(
         &mut self,
         _: usize,
@@ -235,11 +266,54 @@ impl Observer for FirstLevel {
 
     fn progress(
         &mut self,
-        _: &Progress,
-        _: &dyn Engine,
+        progress: &Progress,
+        engine: &dyn Engine,
         _: &[LossRecord],
     ) -> Result<Control, EngineError> {
+        let Some(t) = &mut self.trace else {
+            return Ok(Control::Continue);
+        };
+        let Some((arch, inputs, last)) = &t.run else {
+            return Ok(Control::Continue);
+        };
+        if progress.level == *last {
+            let t0 = Instant::now();
+            let state = engine.state()?;
+            let image = render_image(arch, &state.params, inputs);
+            let (_, td, l1) = t.loss.value_only(&image).expect("loss");
+            let spec = spectrum_distance(&image, &t.target);
+            let net = self.started.elapsed().as_secs_f64() - t.spent;
+            t.spent += t0.elapsed().as_secs_f64();
+            t.rows.push((progress.iteration, net, td, l1, spec));
+        }
         Ok(Control::Continue)
+    }
+}
+
+/// Writes a capture's trace and loss history to `SWATCH_BENCH_TRACE` as
+/// `<name>.trace.csv` and `<name>.history.csv`.
+fn write_trace(name: &str, trace: &Trace, history: &[LossRecord]) {
+    let Some(dir) = std::env::var_os("SWATCH_BENCH_TRACE").map(PathBuf::from) else {
+        return;
+    };
+    let base = name.replace(['/', '.'], "_");
+    let mut rows = String::from("iteration,seconds,td,l1,spectrum\n");
+    for (i, s, td, l1, sp) in &trace.rows {
+        rows += &format!("{i},{s:.3},{td:.6e},{l1:.6},{sp:.6}\n");
+    }
+    let mut hist = String::from("iteration,total,td,l1,spectrum\n");
+    for r in history {
+        let t = &r.terms;
+        hist += &format!(
+            "{},{:.6e},{:.6e},{:.6},{:.6}\n",
+            r.iteration, t.total, t.td, t.l1, t.spectrum
+        );
+    }
+    let written = std::fs::create_dir_all(&dir)
+        .and_then(|()| std::fs::write(dir.join(format!("{base}.trace.csv")), rows))
+        .and_then(|()| std::fs::write(dir.join(format!("{base}.history.csv")), hist));
+    if let Err(e) = written {
+        println!("cannot write the trace of {name}: {e}");
     }
 }
 
@@ -327,13 +401,20 @@ fn quality(vgg: &Vgg<f32>) {
             let mut watch = FirstLevel {
                 started: t0,
                 at: None,
+                trace: std::env::var_os("SWATCH_BENCH_TRACE").map(|_| Trace {
+                    loss: GramLoss::new(vgg.clone(), target).expect("loss"),
+                    target: target.clone(),
+                    run: None,
+                    spent: 0.0,
+                    rows: Vec::new(),
+                }),
             };
             let out = run(
                 &mut prepared,
                 shared.clone(),
                 &CpuMaker,
                 None,
-                50,
+                swatch_optim::capture::REPORT_EVERY,
                 &mut watch,
             )
             .expect("optimise");
@@ -356,6 +437,9 @@ fn quality(vgg: &Vgg<f32>) {
                 name.clone()
             };
             write_preview(&shown, &fitted, &prepared.inputs, target);
+            if let Some(t) = &watch.trace {
+                write_trace(&format!("{shown}-seed{seed}"), t, &out.history);
+            }
             if let Some(k) = out.chosen_start {
                 println!("  {name}: start {k} of {}", prepared.spec.starts.count);
             }
