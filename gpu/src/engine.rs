@@ -304,6 +304,10 @@ impl Engine for GpuEngine {
         self.download().map_err(device_error)
     }
 
+    fn params(&self) -> Result<Vec<f32>, EngineError> {
+        self.ctx.read(&self.params).map_err(device_error)
+    }
+
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError> {
         state.check_len(self.params.len())?;
         let ctx = &self.ctx;

@@ -238,6 +238,98 @@ struct Trace {
     spent: f64,
     /// `(iteration, net seconds, TD, L1, spectrum)`.
     rows: Vec<(u64, f64, f32, f32, f64)>,
+    /// With `SWATCH_BENCH_AVERAGES`: averages of the last level's iterates, judged beside the
+    /// iterate itself (the bench then sees every iteration).
+    averages: Option<Averages>,
+}
+
+/// TD, L1₃₂ and spectrum distance of one set of parameters.
+type Judged = (f32, f32, f64);
+
+/// Averages of the parameters over the last level's iterates: uniform over the last `k` of
+/// them, and exponential with a half-life in iterations.
+struct Averages {
+    tails: Vec<usize>,
+    half_lives: Vec<f64>,
+    recent: std::collections::VecDeque<Vec<f32>>,
+    emas: Vec<Vec<f64>>,
+    /// Evaluations start this many iterations into the last level.
+    after: u64,
+    origin: Option<u64>,
+    /// Per report: the iteration and the judged averages, per tail then per half-life.
+    rows: Vec<(u64, Vec<Judged>)>,
+}
+
+impl Averages {
+    /// `SWATCH_BENCH_AVERAGES`, e.g. `2,10,25,50,e10,e25`.
+    fn from_env() -> Option<Self> {
+        let v = std::env::var("SWATCH_BENCH_AVERAGES").ok()?;
+        let (mut tails, mut half_lives) = (Vec::new(), Vec::new());
+        for t in v.split(',') {
+            if let Some(h) = t.strip_prefix('e') {
+                half_lives.extend(h.parse::<f64>().ok());
+            } else {
+                tails.extend(t.parse::<usize>().ok());
+            }
+        }
+        Some(Self {
+            tails,
+            half_lives,
+            recent: Default::default(),
+            emas: Vec::new(),
+            after: env_usize("SWATCH_BENCH_AVERAGES_AFTER", 100) as u64,
+            origin: None,
+            rows: Vec::new(),
+        })
+    }
+
+    fn names(&self) -> Vec<String> {
+        let t = self.tails.iter().map(|k| format!("tail{k}"));
+        t.chain(self.half_lives.iter().map(|h| format!("ema{h}")))
+            .collect()
+    }
+
+    /// Takes one iterate in.
+    fn push(&mut self, iteration: u64, params: &[f32]) {
+        self.origin.get_or_insert(iteration);
+        let keep = self.tails.iter().copied().max().unwrap_or(0);
+        self.recent.push_back(params.to_vec());
+        while self.recent.len() > keep {
+            self.recent.pop_front();
+        }
+        if self.emas.is_empty() {
+            self.emas = vec![params.iter().map(|&p| p as f64).collect(); self.half_lives.len()];
+        } else {
+            for (e, h) in self.emas.iter_mut().zip(&self.half_lives) {
+                let a = 0.5f64.powf(1.0 / h);
+                for (x, &p) in e.iter_mut().zip(params) {
+                    *x = a * *x + (1.0 - a) * p as f64;
+                }
+            }
+        }
+    }
+
+    /// The averaged parameters to judge now, or none this early in the level.
+    fn due(&self, iteration: u64) -> Option<Vec<Vec<f32>>> {
+        if iteration < self.origin? + self.after {
+            return None;
+        }
+        let mut out = Vec::new();
+        for &k in &self.tails {
+            let k = k.min(self.recent.len());
+            let mut sum = vec![0f64; self.recent[0].len()];
+            for p in self.recent.iter().rev().take(k) {
+                sum.iter_mut().zip(p).for_each(|(s, &v)| *s += v as f64);
+            }
+            out.push(sum.iter().map(|s| (s / k as f64) as f32).collect());
+        }
+        out.extend(
+            self.emas
+                .iter()
+                .map(|e| e.iter().map(|&x| x as f32).collect()),
+        );
+        Some(out)
+    }
 }
 
 impl Observer for FirstLevel {
@@ -279,6 +371,27 @@ impl Observer for FirstLevel {
         if progress.level == *last {
             let t0 = Instant::now();
             let state = engine.state()?;
+            if let Some(a) = &mut t.averages {
+                a.push(progress.iteration, &state.params);
+                if !progress
+                    .iteration
+                    .is_multiple_of(u64::from(swatch_optim::capture::REPORT_EVERY))
+                {
+                    t.spent += t0.elapsed().as_secs_f64();
+                    return Ok(Control::Continue);
+                }
+                if let Some(sets) = a.due(progress.iteration) {
+                    let judged = sets
+                        .iter()
+                        .map(|p| {
+                            let image = render_image(arch, p, inputs);
+                            let (_, td, l1) = t.loss.value_only(&image).expect("loss");
+                            (td, l1, spectrum_distance(&image, &t.target))
+                        })
+                        .collect();
+                    a.rows.push((progress.iteration, judged));
+                }
+            }
             let image = render_image(arch, &state.params, inputs);
             let (_, td, l1) = t.loss.value_only(&image).expect("loss");
             let spec = spectrum_distance(&image, &t.target);
@@ -309,9 +422,23 @@ fn write_trace(name: &str, trace: &Trace, history: &[LossRecord]) {
             r.iteration, t.total, t.td, t.l1, t.spectrum
         );
     }
+    let mut avg = String::new();
+    if let Some(a) = &trace.averages {
+        avg += "iteration,average,td,l1,spectrum\n";
+        let names = a.names();
+        for (i, judged) in &a.rows {
+            for (n, (td, l1, sp)) in names.iter().zip(judged) {
+                avg += &format!("{i},{n},{td:.6e},{l1:.6},{sp:.6}\n");
+            }
+        }
+    }
     let written = std::fs::create_dir_all(&dir)
         .and_then(|()| std::fs::write(dir.join(format!("{base}.trace.csv")), rows))
-        .and_then(|()| std::fs::write(dir.join(format!("{base}.history.csv")), hist));
+        .and_then(|()| std::fs::write(dir.join(format!("{base}.history.csv")), hist))
+        .and_then(|()| match avg.is_empty() {
+            true => Ok(()),
+            false => std::fs::write(dir.join(format!("{base}.averages.csv")), avg),
+        });
     if let Err(e) = written {
         println!("cannot write the trace of {name}: {e}");
     }
@@ -407,6 +534,7 @@ fn quality(vgg: &Vgg<f32>) {
                     run: None,
                     spent: 0.0,
                     rows: Vec::new(),
+                    averages: Averages::from_env(),
                 }),
             };
             let out = run(
@@ -414,7 +542,11 @@ fn quality(vgg: &Vgg<f32>) {
                 shared.clone(),
                 &CpuMaker,
                 None,
-                swatch_optim::capture::REPORT_EVERY,
+                // Averages need every iterate; otherwise the product's cadence.
+                match watch.trace.as_ref().is_some_and(|t| t.averages.is_some()) {
+                    true => 1,
+                    false => swatch_optim::capture::REPORT_EVERY,
+                },
                 &mut watch,
             )
             .expect("optimise");

@@ -847,6 +847,8 @@ pub fn run(
             .stop
             .map(|rule| (Plateau::new(rule, origin, &history), history.len()));
         let mut level = prepared.schedule.level_at(engine.iteration(), offset);
+        // A checkpoint taken where the plateau was reached resumes finished.
+        plateaued = plateau.as_ref().and_then(|(d, _)| d.reached());
         // Stopped by the observer (at a level's end too, where the iteration says nothing).
         let mut halted = false;
         // The start choice and the race ran at SPEC.md's rate; the level's own goes on.
@@ -864,42 +866,64 @@ pub fn run(
                 .map(|l| l.iterations as f64 * (f64::from(l.resolution) / here).powi(2))
                 .sum();
             let first = engine.iteration();
-            optimise_into(
-                engine.as_mut(),
-                ends[level],
-                report_every,
-                &mut history,
-                |p, e, h| {
-                    let per = p.elapsed.as_secs_f64() / (p.iteration - first).max(1) as f64;
-                    let shown = Progress {
-                        iteration: p.iteration + offset,
-                        total: planned,
-                        level,
-                        eta: p.eta + std::time::Duration::from_secs_f64(per * later),
-                        ..*p
-                    };
-                    match observer.progress(&shown, e, h) {
-                        Ok(Control::Continue) => {}
-                        Ok(Control::Stop) => {
-                            halted = true;
-                            return Control::Stop;
+            // The material averages the last level's last iterates; the levels below end on
+            // their last (their weights carry on).
+            let average_last = match level == last {
+                true => prepared.schedule.average_last,
+                false => 1,
+            };
+            if plateaued.is_none() {
+                optimise_into(
+                    engine.as_mut(),
+                    ends[level],
+                    report_every,
+                    average_last,
+                    &mut history,
+                    |p, e, h, mean| {
+                        if let Some((detector, seen)) = &mut plateau {
+                            h[*seen..].iter().for_each(|r| detector.push(r));
+                            *seen = h.len();
+                            plateaued = plateaued.or(detector.reached());
                         }
-                        Err(err) => {
-                            failure = Some(err);
-                            return Control::Stop;
+                        // The run ends here: its state takes the mean before the observer
+                        // sees it, so a checkpoint taken now holds the material's weights.
+                        let ends_here = plateaued.is_some() || p.iteration >= ends[last];
+                        if let (true, Some(mean)) = (level == last && ends_here, mean) {
+                            let averaged = e.state().and_then(|mut s| {
+                                s.params = mean.to_vec();
+                                e.set_state(s)
+                            });
+                            if let Err(err) = averaged {
+                                failure = Some(err);
+                                return Control::Stop;
+                            }
                         }
-                    }
-                    if let Some((detector, seen)) = &mut plateau {
-                        h[*seen..].iter().for_each(|r| detector.push(r));
-                        *seen = h.len();
-                        if let Some(reason) = detector.reached() {
-                            plateaued = Some(reason);
-                            return Control::Stop;
+                        let per = p.elapsed.as_secs_f64() / (p.iteration - first).max(1) as f64;
+                        let shown = Progress {
+                            iteration: p.iteration + offset,
+                            total: planned,
+                            level,
+                            eta: p.eta + std::time::Duration::from_secs_f64(per * later),
+                            ..*p
+                        };
+                        match observer.progress(&shown, &*e, h) {
+                            Ok(Control::Continue) => {}
+                            Ok(Control::Stop) => {
+                                halted = true;
+                                return Control::Stop;
+                            }
+                            Err(err) => {
+                                failure = Some(err);
+                                return Control::Stop;
+                            }
                         }
-                    }
-                    Control::Continue
-                },
-            )?;
+                        match plateaued {
+                            Some(_) => Control::Stop,
+                            None => Control::Continue,
+                        }
+                    },
+                )?;
+            }
             if let Some(e) = failure {
                 return Err(e.into());
             }
@@ -1551,6 +1575,27 @@ mod tests {
         .unwrap();
         assert_eq!(rest.stop, whole.stop);
         assert_eq!(rest.state, whole.state);
+        // Checkpointed where it stopped, resumed: finished, with nothing run.
+        let resume = Resume {
+            state: whole.state.clone(),
+            history: whole.history.clone(),
+            race: None,
+        };
+        let mut seen = 0;
+        let again = run(
+            &mut p,
+            vgg(),
+            &CpuMaker,
+            Some(resume),
+            4,
+            &mut Watch(|_: &Progress| {
+                seen += 1;
+                Control::Continue
+            }),
+        )
+        .unwrap();
+        assert_eq!((again.stop, seen), (whole.stop, 0));
+        assert_eq!(again.state, whole.state);
         // Without a rule every iteration runs.
         let mut p = prepare(PhotoSource::Bytes(&png), spec(16), &ImageInputs::new()).unwrap();
         let out = run(
@@ -1628,18 +1673,34 @@ mod tests {
         let m = p.level_materials();
         assert_eq!(m.material(0, &whole.state).r0, 64);
         assert_eq!(m.material(1, &whole.state), p.material(&whole.state));
-        assert_eq!(climb.seen, [4, 8, 10, 14, 18, 22, 26, 30, 34, 38, 40]);
+        // The last chunk takes in the 10 iterates the material averages.
+        assert_eq!(p.schedule.average_last, 10);
+        assert_eq!(climb.seen, [4, 8, 10, 14, 18, 22, 26, 30, 40]);
         assert_eq!(p.material(&whole.state).r0, 128);
-        // Stopped in the first level (at 4), at its end (10) or in the second (14), resumed:
-        // the same state.
-        for reports in [1, 3, 4] {
+        // Its weights are the mean of the last 10 iterates, which a run keeping the last
+        // iterate shows one by one; Adam's state and the history are that run's.
+        let mut plain = p.clone();
+        plain.schedule.average_last = 1;
+        let mut each = Iterates::default();
+        let last = run(&mut plain, vgg(), &CpuMaker, None, 1, &mut each).unwrap();
+        assert_eq!(last.state.adam, whole.state.adam);
+        assert_eq!(last.history, whole.history);
+        let tail = &each.0[each.0.len() - 10..];
+        let mean: Vec<f32> = (0..tail[0].len())
+            .map(|j| (tail.iter().map(|p| f64::from(p[j])).sum::<f64>() / 10.0) as f32)
+            .collect();
+        assert_eq!(whole.state.params, mean);
+        assert_ne!(whole.state.params, last.state.params);
+        // Stopped in the first level (at 4), at its end (10), in the second (14) or just
+        // before the averaged chunk (30), resumed: the same state.
+        for reports in [1, 3, 4, 8] {
             let mut stop = Climb {
                 stop_after: Some(reports),
                 ..Climb::default()
             };
             let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
             assert!(!half.complete);
-            let want = [4, 8, 10, 14][reports - 1];
+            let want = climb.seen[reports - 1];
             assert_eq!(
                 half.state.iteration(),
                 want,
@@ -1656,6 +1717,40 @@ mod tests {
             assert_eq!(out.state, whole.state, "stopped after {reports} reports");
             assert_eq!(out.history, whole.history);
             assert_eq!(rest.levels.len(), usize::from(reports < 3));
+        }
+        // Stopped at the last report (a checkpoint of the finished run), resumed: nothing
+        // left to run, the averaged state as it was.
+        let mut stop = Climb {
+            stop_after: Some(climb.seen.len()),
+            ..Climb::default()
+        };
+        let end = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
+        assert!(end.complete);
+        assert_eq!(end.state, whole.state);
+        let resume = Resume {
+            state: end.state,
+            history: end.history,
+            race: None,
+        };
+        let mut rest = Climb::default();
+        let out = run(&mut p, vgg(), &CpuMaker, Some(resume), 4, &mut rest).unwrap();
+        assert!(out.complete && rest.seen.is_empty());
+        assert_eq!(out.state, whole.state);
+    }
+
+    /// Records the parameters at every report.
+    #[derive(Default)]
+    struct Iterates(Vec<Vec<f32>>);
+
+    impl Observer for Iterates {
+        fn progress(
+            &mut self,
+            _: &Progress,
+            engine: &dyn Engine,
+            _: &[LossRecord],
+        ) -> Result<Control, EngineError> {
+            self.0.push(engine.params()?);
+            Ok(Control::Continue)
         }
     }
 

@@ -37,7 +37,22 @@ pub struct Schedule {
     pub levels: Vec<Level>,
     /// Early stopping on the last level (`None`: every iteration runs).
     pub stop: Option<PlateauRule>,
+    /// The material is the mean of the parameters over the last level's last this many
+    /// iterations (1: the last iterate, as the paper takes; materials from before it read 1).
+    #[serde(default = "one")]
+    pub average_last: u32,
 }
+
+fn one() -> u32 {
+    1
+}
+
+/// Iterates a pyramid's material averages at the end of R0. There Adam's steps make TD swing
+/// by several per cent from one iteration to the next; over 20 default captures (the ten
+/// photos, seeds 0 and 1) the mean of the last 10 iterates had TD x0.95 of the last iterate's
+/// at spectrum x0.99, and its TD wandered a fifth as much from report to report. The mean of
+/// the last 2 or 3 cancels less of the swing; more than 10 gains nothing.
+pub const PYRAMID_AVERAGE_LAST: u32 = 10;
 
 /// Share of a pyramid's iterations run at each level below R0, up to [`COARSE_CAPS`].
 const LEVEL_SHARE: f64 = 0.25;
@@ -77,11 +92,13 @@ impl Schedule {
                 kind,
                 levels: single(),
                 stop: None,
+                average_last: 1,
             },
             ScheduleKind::Plateau => Self {
                 kind,
                 levels: single(),
                 stop: Some(PlateauRule::default()),
+                average_last: 1,
             },
             ScheduleKind::Pyramid => {
                 // (resolution, cap) of each level below R0, coarsest first.
@@ -126,6 +143,7 @@ impl Schedule {
                         floor: PYRAMID_FLOOR,
                         ..PlateauRule::default()
                     }),
+                    average_last: PYRAMID_AVERAGE_LAST,
                 }
             }
         }
@@ -184,6 +202,7 @@ mod tests {
         );
         assert_eq!(s.levels[0].lr, AdamConfig::default().lr);
         assert!(s.stop.is_none());
+        assert_eq!(s.average_last, 1);
         assert!(!s.starts_coarse());
         assert!(
             Schedule::plan(ScheduleKind::Plateau, 256, 2000)
@@ -202,6 +221,7 @@ mod tests {
         assert_eq!(its, [300, 400, 400]);
         assert_eq!(s.total(), 1100);
         assert_eq!(s.stop.unwrap().floor, PYRAMID_FLOOR);
+        assert_eq!(s.average_last, PYRAMID_AVERAGE_LAST);
         // 64 is the smallest resolution; 96 has no valid half.
         for (r0, want) in [
             (64u32, vec![64u32]),
@@ -244,6 +264,17 @@ mod tests {
             .map(|l| (l.resolution, l.iterations))
             .collect();
         assert_eq!(got, [(64, 400), (128, 800)]);
+    }
+
+    #[test]
+    fn a_schedule_recorded_before_averaging_reads_as_the_last_iterate() {
+        let s = Schedule::plan(ScheduleKind::Pyramid, 256, 2000);
+        let mut json = serde_json::to_value(&s).unwrap();
+        assert_eq!(json["average_last"], PYRAMID_AVERAGE_LAST);
+        json.as_object_mut().unwrap().remove("average_last");
+        let old: Schedule = serde_json::from_value(json).unwrap();
+        assert_eq!(old.average_last, 1);
+        assert_eq!(old.levels, s.levels);
     }
 
     #[test]

@@ -104,3 +104,10 @@ pub(crate) fn counter() -> Counter {
         adam: Adam::new(3, AdamConfig::default()),
     })
 }
+
+pub(crate) fn bowl(params: Vec<f32>) -> Bowl {
+    Bowl(OptimState {
+        adam: Adam::new(params.len(), AdamConfig::default()),
+        params,
+    })
+}

@@ -65,6 +65,10 @@ pub trait Engine: Send {
     fn iteration(&self) -> u64;
     /// The current state; an error when it cannot be read (never an older state instead).
     fn state(&self) -> Result<OptimState, EngineError>;
+    /// The current parameters alone (a device engine reads back less than [`Engine::state`]).
+    fn params(&self) -> Result<Vec<f32>, EngineError> {
+        self.state().map(|s| s.params)
+    }
     /// Replaces the state (to resume from a checkpoint); a state of the wrong size is refused.
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError>;
 }

@@ -420,7 +420,7 @@ export interface components {
             levels: number[];
         };
         /**
-         * @description How a capture spreads its iterations. `pyramid` (the default): coarse to fine, a quarter of the iterations at R0/4 (at most 300), a quarter at R0/2 (at most 400; where those are valid resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels left), stopping earlier on a plateau (never before 200 iterations there); the weights and Adam's moments carry over between levels, and each finished level is published as a preview (`preview` of the capture). `paper`: every iteration at R0, as the paper does. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400).
+         * @description How a capture spreads its iterations. `pyramid` (the default): coarse to fine, a quarter of the iterations at R0/4 (at most 300), a quarter at R0/2 (at most 400; where those are valid resolutions), then a fifth at R0 (at short budgets up to 200, from what the coarse levels left), stopping earlier on a plateau (never before 200 iterations there), its material the mean of the last 10 iterates there; the weights and Adam's moments carry over between levels, and each finished level is published as a preview (`preview` of the capture). `paper`: every iteration at R0, as the paper does. `plateau`: the same, stopping once the smoothed loss fell by under 1% over 200 iterations (never before 400).
          * @default pyramid
          * @enum {string}
          */
@@ -434,6 +434,11 @@ export interface components {
                 /** @description Adam's learning rate at this level. */
                 lr: number;
             }[];
+            /**
+             * @description The material's weights are the mean of the last level's last this many iterates (1: the last iterate, as the paper takes it; 10 for `pyramid`). Materials made before it was recorded read 1.
+             * @default 1
+             */
+            average_last: number;
             /** @description Early stopping on the last level; null when every iteration runs. */
             stop?: null | {
                 floor: number;
