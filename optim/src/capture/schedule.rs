@@ -49,9 +49,10 @@ fn one() -> u32 {
 
 /// Iterates a pyramid's material averages at the end of R0. There Adam's steps make TD swing
 /// by several per cent from one iteration to the next; over 20 default captures (the ten
-/// photos, seeds 0 and 1) the mean of the last 10 iterates had TD x0.95 of the last iterate's
-/// at spectrum x0.99, and its TD wandered a fifth as much from report to report. The mean of
-/// the last 2 or 3 cancels less of the swing; more than 10 gains nothing.
+/// photos, seeds 0 and 1) the mean of the last 10 iterates had TD x0.96 of the last iterate's
+/// (95%: x0.93-0.99) at spectrum x1.00 and L1 x0.99, and over R0's last 100 iterations its
+/// TD wandered a fifth as much from report to report. The mean of the last 2 or 3 cancels
+/// less of the swing (x0.99, x0.97); of 25 or 50, or a moving average, gains no more.
 pub const PYRAMID_AVERAGE_LAST: u32 = 10;
 
 /// Share of a pyramid's iterations run at each level below R0, up to [`COARSE_CAPS`].
