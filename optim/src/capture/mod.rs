@@ -8,7 +8,8 @@
 //! 2. [`run`]: make the engine (any [`EngineMaker`]), resume a checkpoint's state if one is
 //!    given; else [`race`] the candidate sets or [`choose_start`] among seeded
 //!    initialisations; then [`optimise_into`] with progress, checkpoints and a stop between
-//!    chunks, all through one [`Observer`].
+//!    chunks, all through one [`Observer`]; at the end the state takes the mean of the last
+//!    level's last iterates ([`Schedule::average_last`]).
 //! 3. [`Prepared::material`]: the material the final state describes.
 
 mod drive;
