@@ -62,7 +62,8 @@ const LEVEL_SHARE: f64 = 0.25;
 /// the coarse levels add little that R0 does not redo: capped, a pyramid of 2000 (300 + 400 +
 /// 400) took x0.29 of the paper's time over the ten shared photos at TD x1.06 (seed 0), against
 /// x0.34 at TD x1.08 uncapped (500 + 500 + 400); over 48 photo-seed pairs (seeds 0 to 4) it took
-/// x0.28 at TD x1.01 and spectrum x0.95. Short budgets never reach the caps.
+/// x0.28 at TD x1.01 and spectrum x0.95 (TD x0.97 with the material the mean of R0's last
+/// [`PYRAMID_AVERAGE_LAST`] iterates). Short budgets never reach the caps.
 const COARSE_CAPS: [u64; COARSE_LEVELS as usize] = [300, 400];
 /// Share run at R0 (more at short budgets, up to [`PYRAMID_FLOOR`]). With a quarter at each of
 /// 64², 128² and 256² a pyramid of 2000 took ×0.35 of the paper's time on the CPU engine (most
