@@ -79,7 +79,8 @@ pub fn optimise_into(
             n = total - done;
         }
         let (loss, mean) = if tail > 1 {
-            run_averaging(engine, n, tail.min(n), history)?
+            let (loss, mean) = run_averaging(engine, n, tail.min(n), history)?;
+            (loss, Some(mean))
         } else {
             (engine.run(n as u32, history)?, None)
         };
@@ -102,31 +103,27 @@ pub fn optimise_into(
     Ok(())
 }
 
-/// Runs `n` iterations, the last `k` one by one, and returns the last loss and the mean of
-/// those `k` iterates' parameters (summed in f64, in order).
+/// Runs `n` iterations, the last `k` (1 to `n`) one by one, and returns the last loss and the
+/// mean of those `k` iterates' parameters (summed in f64, in order).
 fn run_averaging(
     engine: &mut dyn Engine,
     n: u64,
     k: u64,
     history: &mut Vec<LossRecord>,
-) -> Result<(LossTerms, Option<Vec<f32>>), EngineError> {
-    let mut loss = None;
+) -> Result<(LossTerms, Vec<f32>), EngineError> {
     if n > k {
-        loss = Some(engine.run((n - k) as u32, history)?);
+        engine.run((n - k) as u32, history)?;
     }
-    let mut sum: Vec<f64> = Vec::new();
-    for _ in 0..k {
-        loss = Some(engine.run(1, history)?);
+    let mut loss = engine.run(1, history)?;
+    let mut sum: Vec<f64> = engine.params()?.iter().map(|&p| f64::from(p)).collect();
+    for _ in 1..k {
+        loss = engine.run(1, history)?;
         let params = engine.params()?;
-        if sum.is_empty() {
-            sum = vec![0.0; params.len()];
-        }
         sum.iter_mut()
             .zip(&params)
             .for_each(|(s, &p)| *s += f64::from(p));
     }
-    let loss = loss.ok_or_else(|| EngineError::Invalid("no iteration to run".into()))?;
-    let mean = (k > 0).then(|| sum.iter().map(|s| (s / k as f64) as f32).collect());
+    let mean = sum.iter().map(|s| (s / k as f64) as f32).collect();
     Ok((loss, mean))
 }
 

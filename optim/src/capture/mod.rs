@@ -1560,11 +1560,7 @@ mod tests {
         };
         let half = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
         assert!(!half.complete && half.stop.is_none());
-        let resume = Resume {
-            state: half.state,
-            history: half.history,
-            race: None,
-        };
+        let resume = checkpoint_of(&half);
         let rest = run(
             &mut p,
             vgg(),
@@ -1577,11 +1573,7 @@ mod tests {
         assert_eq!(rest.stop, whole.stop);
         assert_eq!(rest.state, whole.state);
         // Checkpointed where it stopped, resumed: finished, with nothing run.
-        let resume = Resume {
-            state: whole.state.clone(),
-            history: whole.history.clone(),
-            race: None,
-        };
+        let resume = checkpoint_of(&whole);
         let mut seen = 0;
         let again = run(
             &mut p,
@@ -1707,11 +1699,7 @@ mod tests {
                 want,
                 "stopped after {reports} reports"
             );
-            let resume = Resume {
-                state: half.state,
-                history: half.history,
-                race: None,
-            };
+            let resume = checkpoint_of(&half);
             let mut rest = Climb::default();
             let out = run(&mut p, vgg(), &CpuMaker, Some(resume), 4, &mut rest).unwrap();
             assert!(out.resume_refused.is_none());
@@ -1728,15 +1716,20 @@ mod tests {
         let end = run(&mut p, vgg(), &CpuMaker, None, 4, &mut stop).unwrap();
         assert!(end.complete);
         assert_eq!(end.state, whole.state);
-        let resume = Resume {
-            state: end.state,
-            history: end.history,
-            race: None,
-        };
+        let resume = checkpoint_of(&end);
         let mut rest = Climb::default();
         let out = run(&mut p, vgg(), &CpuMaker, Some(resume), 4, &mut rest).unwrap();
         assert!(out.complete && rest.seen.is_empty());
         assert_eq!(out.state, whole.state);
+    }
+
+    /// The checkpoint a run's end makes: its state, history and race.
+    fn checkpoint_of(c: &Captured) -> Resume {
+        Resume {
+            state: c.state.clone(),
+            history: c.history.clone(),
+            race: c.race.clone(),
+        }
     }
 
     /// Records the parameters at every report.
