@@ -74,6 +74,19 @@ pub fn a_twenty_step_capture_follows_the_cpu_engine(ctx: Arc<GpuContext>) -> Res
         gpu.state().expect("gpu state"),
     );
     assert_eq!(sg.adam.step, 20);
+    // The loss at the reached weights (a material's own), the state left as it was.
+    let (ec, eg) = (
+        cpu.evaluate().expect("cpu evaluate"),
+        gpu.evaluate().expect("gpu evaluate"),
+    );
+    let rel = (ec.total - eg.total).abs() / ec.total.abs();
+    assert!(
+        rel < 1e-3,
+        "evaluated: cpu {} vs gpu {}",
+        ec.total,
+        eg.total
+    );
+    assert_eq!(gpu.state().expect("gpu state"), sg);
     let dp = sc
         .params
         .iter()

@@ -119,24 +119,43 @@ mod tests {
     use crate::engine::initial_state;
     use crate::vgg::{Vgg, VggArch};
 
-    #[test]
-    fn set_state_refuses_a_state_short_in_any_length() {
+    /// A 32² one-input problem from seed 0's start.
+    fn problem() -> Problem {
         let arch = Architecture {
             inputs: 1,
             ..Architecture::default()
         };
         let photo = Tensor::from_vec(3, 32, 32, vec![0.5; 3 * 32 * 32]);
-        let problem = Problem {
+        let inputs = (0..32 * 32).map(|i| ((i * 37) % 101) as f32 / 101.0);
+        Problem {
             arch,
-            inputs: Tensor::from_vec(1, 32, 32, vec![0.5; 32 * 32]),
+            inputs: Tensor::from_vec(1, 32, 32, inputs.collect()),
             photo,
             vgg: Arc::new(Vgg::random(VggArch::Vgg16, 0, [2; 5])),
             state: initial_state(&arch, 0),
             guides: Vec::new(),
             fit_specular: true,
             photo_term: crate::loss::PhotoTerm::PAPER,
-        };
-        let mut engine = CpuMaker.make(problem).unwrap();
+        }
+    }
+
+    #[test]
+    fn evaluate_gives_the_loss_the_next_iteration_records_and_leaves_the_state() {
+        let mut engine = CpuMaker.make(problem()).unwrap();
+        engine.run(3, &mut Vec::new()).unwrap();
+        let before = engine.state().unwrap();
+        let terms = engine.evaluate().unwrap();
+        assert_eq!(engine.state().unwrap(), before);
+        let mut history = Vec::new();
+        engine.run(1, &mut history).unwrap();
+        assert_eq!(history.len(), 1);
+        assert_eq!(history[0].terms, terms);
+        assert!(terms.total.is_finite() && terms.total > 0.0);
+    }
+
+    #[test]
+    fn set_state_refuses_a_state_short_in_any_length() {
+        let mut engine = CpuMaker.make(problem()).unwrap();
         let good = engine.state().unwrap();
         let mut short_v = good.clone();
         short_v.adam.v.pop();

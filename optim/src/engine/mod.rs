@@ -71,6 +71,14 @@ pub trait Engine: Send {
     }
     /// Replaces the state (to resume from a checkpoint); a state of the wrong size is refused.
     fn set_state(&mut self, state: OptimState) -> Result<(), EngineError>;
+    /// The loss at the current parameters, the state left as it was. The default runs one
+    /// iteration (whose recorded loss is the one before its update) and puts the state back.
+    fn evaluate(&mut self) -> Result<LossTerms, EngineError> {
+        let state = self.state()?;
+        let terms = self.run(1, &mut Vec::new());
+        self.set_state(state)?;
+        terms
+    }
 }
 
 /// Everything an engine needs to optimise one capture.
