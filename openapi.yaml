@@ -1438,6 +1438,10 @@ components:
             - $ref: '#/components/schemas/DetailLaw'
         loss:
           type: [number, 'null']
+          description: >-
+            The training loss of the material's own weights (for a capture whose schedule
+            averages its last iterates, that of their mean, evaluated once more at the end;
+            for a preview, the iterate's when it was published); null for imports.
         capture:
           type: [string, 'null']
           description: The capture or edit job that made it; null for imports and previews.

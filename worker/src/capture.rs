@@ -534,7 +534,7 @@ pub(crate) fn run_metadata(f: &Finished, blob_bytes: usize, attempt: u32) -> ser
         "patterns": patterns::format_list(&f.prepared.patterns),
         "resolution": f.prepared.spec.resolution,
         "iterations": f.prepared.spec.iterations,
-        "loss": f.captured.history.last().map(|r| r.terms),
+        "loss": f.captured.loss,
         "engine": f.captured.engine,
         "seconds": f.seconds,
         "resumed_from": f.captured.resumed_from,
@@ -605,9 +605,8 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         .map_err(|e| JobError::permanent(format!("encoding the material: {e}")))?;
     let loss = finished
         .captured
-        .history
-        .last()
-        .map(|r| r.terms.total)
+        .loss
+        .map(|l| l.total)
         .filter(|l| l.is_finite());
     let mut metadata = run_metadata(&finished, blob.len(), claimed.attempt);
     let extra = json!({

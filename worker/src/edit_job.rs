@@ -116,7 +116,7 @@ pub(crate) async fn execute(inner: &Arc<Inner>, claimed: &ClaimedJob) -> Result<
         .map_err(|e| JobError::permanent(format!("encoding the material: {e}")))?;
     // The loss against the photo alone (the guide terms left out), comparable with the
     // parent's.
-    let terms = finished.captured.history.last().map(|r| r.terms);
+    let terms = finished.captured.loss;
     let loss = terms
         .map(|t| {
             let spectrum = finished.prepared.photo_term().spectrum_weight;

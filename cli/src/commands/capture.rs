@@ -334,11 +334,7 @@ pub fn fit_and_write(
         let json = serde_json::to_vec_pretty(race).context("serialising the race")?;
         write(&engine.out.join("race.json"), &json)?;
     }
-    let last = out
-        .history
-        .last()
-        .map(|h| h.terms.total)
-        .unwrap_or(f64::NAN);
+    let last = out.loss.map_or(f64::NAN, |l| l.total);
     if let Some(capture::StopReason::Plateau { iteration, gain }) = out.stop {
         println!(
             "stopped on a plateau at iteration {iteration} (smoothed loss fell {:.2}% over the last window)",

@@ -119,7 +119,7 @@ pub fn run(args: Args) -> Result<()> {
         out: args.out,
     };
     let (_, run) = fit_and_write(&mut prepared, &engine)?;
-    let last = run.history.last().map(|r| r.terms);
+    let last = run.loss;
     let lineage = serde_json::json!({
         "parent": args.material.display().to_string(),
         "photo": args.photo.display().to_string(),

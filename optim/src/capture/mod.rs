@@ -43,7 +43,7 @@ use swatch_core::{Architecture, Material, Tensor};
 
 use crate::adam::{Adam, AdamConfig};
 use crate::engine::{Engine, EngineError, EngineMaker, LossRecord, OptimState, Problem};
-use crate::pipeline::split;
+use crate::pipeline::{LossTerms, split};
 use crate::vgg::Vgg;
 
 /// Iterations between progress reports (and stop checks) unless a caller asks otherwise.
@@ -647,6 +647,9 @@ pub struct Captured {
     pub complete: bool,
     /// Why it ended, when it is complete.
     pub stop: Option<StopReason>,
+    /// The material's loss: that of the weights in `state`, evaluated once more when the run
+    /// ended on a mean of iterates; else the last iterate's (none before any iteration).
+    pub loss: Option<LossTerms>,
     /// The start the choice picked, when there was one.
     pub chosen_start: Option<u32>,
     /// The race's outcome, when there was one (also in [`Prepared::race`]).
@@ -955,9 +958,16 @@ pub fn run(
     } else {
         None
     };
+    // A finished run's weights are the mean of its last iterates ([`Schedule::average_last`]),
+    // whose loss no iteration recorded.
+    let loss = match stop.is_some() && prepared.schedule.average_last > 1 {
+        true => Some(engine.evaluate()?),
+        false => history.last().map(|r| r.terms),
+    };
     Ok(Captured {
         complete: stop.is_some(),
         stop,
+        loss,
         state,
         history,
         chosen_start,
@@ -1684,6 +1694,15 @@ mod tests {
             .collect();
         assert_eq!(whole.state.params, mean);
         assert_ne!(whole.state.params, last.state.params);
+        // The recorded loss is the mean's own, which no iteration saw; without averaging it
+        // is the last iterate's.
+        let mut judge = CpuMaker
+            .make(p.level_problem(1, vgg(), whole.state.clone()))
+            .unwrap();
+        let own = judge.run(1, &mut Vec::new()).unwrap();
+        assert_eq!(whole.loss, Some(own));
+        assert_ne!(whole.loss, whole.history.last().map(|r| r.terms));
+        assert_eq!(last.loss, last.history.last().map(|r| r.terms));
         // Stopped in the first level (at 4), at its end (10), in the second (14) or just
         // before the averaged chunk (30), resumed: the same state.
         for reports in [1, 3, 4, 8] {
@@ -1721,6 +1740,7 @@ mod tests {
         let out = run(&mut p, vgg(), &CpuMaker, Some(resume), 4, &mut rest).unwrap();
         assert!(out.complete && rest.seen.is_empty());
         assert_eq!(out.state, whole.state);
+        assert_eq!(out.loss, whole.loss);
     }
 
     /// The checkpoint a run's end makes: its state, history and race.

@@ -561,6 +561,7 @@ export interface components {
             pattern_spec: string;
             /** @description The photo's detail law above the optimised resolution, measured at capture time from the photo at its own resolution and stored in the blob: maps rendered above `resolution` get as much fine detail as the photo had. Null where the photo was no larger than `resolution` (and for imports of blobs without one); such maps continue their own spectrum. */
             detail: null | components["schemas"]["DetailLaw"];
+            /** @description The training loss of the material's own weights (for a capture whose schedule averages its last iterates, that of their mean, evaluated once more at the end; for a preview, the iterate's when it was published); null for imports. */
             loss: number | null;
             /** @description The capture or edit job that made it; null for imports and previews. */
             capture: string | null;
