@@ -1614,7 +1614,10 @@ components:
           type: string
         points:
           type: array
-          description: Loss records, oldest first (at most 200, evenly spread, the last kept).
+          description: >-
+            The iterates' loss records, oldest first (at most 200, evenly spread, the last
+            kept). A material that averages its last iterates has its own loss in the
+            Material's `loss`, which none of these points is.
           items:
             type: object
 

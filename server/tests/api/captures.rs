@@ -304,7 +304,12 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
         .await;
     let points = history["points"].as_array().unwrap();
     assert!(!points.is_empty(), "{history}");
-    assert_eq!(points.last().unwrap()["total"], material["loss"]);
+    // The history's last point is the last iterate's; the material averages the last
+    // iterates, so its loss is evaluated apart and is not that point's.
+    let last = points.last().unwrap();
+    assert_eq!(last["iteration"], shown["total"], "{history}");
+    assert!(last["total"].as_f64().unwrap().is_finite(), "{history}");
+    assert_ne!(last["total"], material["loss"], "{history}\n{material}");
     let r = app
         .get(&format!("{url}/maps/albedo?size=32"))
         .send()

@@ -654,7 +654,7 @@ export interface components {
         };
         History: {
             material: string;
-            /** @description Loss records, oldest first (at most 200, evenly spread, the last kept). */
+            /** @description The iterates' loss records, oldest first (at most 200, evenly spread, the last kept). A material that averages its last iterates has its own loss in the Material's `loss`, which none of these points is. */
             points: Record<string, never>[];
         };
         RenderQueued: {
