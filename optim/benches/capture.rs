@@ -16,7 +16,8 @@
 //! `photo | re-render | albedo | normal | roughness | height` is written there as
 //! `<class>_<name>.png`, to look at), `SWATCH_BENCH_TRACE` (a folder: each capture's
 //! TD, L1₃₂, spectrum and net seconds at every report of its last level, and its loss history,
-//! as CSV, to judge stopping rules from one long run), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
+//! as CSV, to judge stopping rules from one long run), `SWATCH_BENCH_AVERAGE_LAST` (the
+//! iterates the material averages, in place of the schedule's), `SWATCH_PHOTOS`, `SWATCH_VGG_WEIGHTS` (default: the
 //! data directory's imported VGG16).
 
 use std::path::{Path, PathBuf};
@@ -517,6 +518,9 @@ fn quality(vgg: &Vgg<f32>) {
             }
             let mut prepared =
                 prepare(PhotoSource::Bytes(&bytes), spec, &ImageInputs::new()).expect("prepare");
+            if let Ok(k) = std::env::var("SWATCH_BENCH_AVERAGE_LAST") {
+                prepared.schedule.average_last = k.parse().expect("SWATCH_BENCH_AVERAGE_LAST");
+            }
             if !prepared.adapted.is_empty() {
                 println!("  {}: {}", path.display(), prepared.adapted.join(", "));
             }
