@@ -1439,9 +1439,10 @@ components:
         loss:
           type: [number, 'null']
           description: >-
-            The training loss of the material's own weights (for a capture whose schedule
-            averages its last iterates, that of their mean, evaluated once more at the end;
-            for a preview, the iterate's when it was published); null for imports.
+            The training loss of the material's own weights (for a capture or edit, its
+            final weights, evaluated once more at the end: the mean of the last iterates
+            where its schedule averages them; for a preview, the iterate's when it was
+            published); null for imports.
         capture:
           type: [string, 'null']
           description: The capture or edit job that made it; null for imports and previews.
@@ -1616,7 +1617,7 @@ components:
           type: array
           description: >-
             The iterates' loss records, oldest first (at most 200, evenly spread, the last
-            kept). A material that averages its last iterates has its own loss in the
+            kept), each taken before its update. The final weights' own loss is the
             Material's `loss`, which none of these points is.
           items:
             type: object

@@ -647,8 +647,8 @@ pub struct Captured {
     pub complete: bool,
     /// Why it ended, when it is complete.
     pub stop: Option<StopReason>,
-    /// The material's loss: that of the weights in `state`, evaluated once more when the run
-    /// ended on a mean of iterates; else the last iterate's (none before any iteration).
+    /// The material's loss: that of the weights in `state`, evaluated once more, when the run
+    /// is complete; else the last iteration's record (none before any iteration).
     pub loss: Option<LossTerms>,
     /// The start the choice picked, when there was one.
     pub chosen_start: Option<u32>,
@@ -958,11 +958,11 @@ pub fn run(
     } else {
         None
     };
-    // A finished run's weights are the mean of its last iterates ([`Schedule::average_last`]),
-    // whose loss no iteration recorded.
-    let loss = match stop.is_some() && prepared.schedule.average_last > 1 {
-        true => Some(engine.evaluate()?),
-        false => history.last().map(|r| r.terms),
+    // No iteration recorded the loss of a finished run's weights: each records the loss before
+    // its update, and the weights may be a mean of iterates ([`Schedule::average_last`]).
+    let loss = match stop {
+        Some(_) => Some(engine.evaluate()?),
+        None => history.last().map(|r| r.terms),
     };
     Ok(Captured {
         complete: stop.is_some(),
@@ -1694,15 +1694,18 @@ mod tests {
             .collect();
         assert_eq!(whole.state.params, mean);
         assert_ne!(whole.state.params, last.state.params);
-        // The recorded loss is the mean's own, which no iteration saw; without averaging it
-        // is the last iterate's.
-        let mut judge = CpuMaker
-            .make(p.level_problem(1, vgg(), whole.state.clone()))
-            .unwrap();
-        let own = judge.run(1, &mut Vec::new()).unwrap();
-        assert_eq!(whole.loss, Some(own));
+        // The recorded loss is the final weights' own, which no iteration saw (each records
+        // the loss before its update), with or without averaging.
+        let own = |state: &OptimState| {
+            let mut judge = CpuMaker
+                .make(p.level_problem(1, vgg(), state.clone()))
+                .unwrap();
+            judge.run(1, &mut Vec::new()).unwrap()
+        };
+        assert_eq!(whole.loss, Some(own(&whole.state)));
         assert_ne!(whole.loss, whole.history.last().map(|r| r.terms));
-        assert_eq!(last.loss, last.history.last().map(|r| r.terms));
+        assert_eq!(last.loss, Some(own(&last.state)));
+        assert_ne!(last.loss, last.history.last().map(|r| r.terms));
         // Stopped in the first level (at 4), at its end (10), in the second (14) or just
         // before the averaged chunk (30), resumed: the same state.
         for reports in [1, 3, 4, 8] {

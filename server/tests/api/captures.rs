@@ -304,8 +304,8 @@ async fn a_small_capture_runs_to_a_material_whose_maps_render() {
         .await;
     let points = history["points"].as_array().unwrap();
     assert!(!points.is_empty(), "{history}");
-    // The history's last point is the last iterate's; the material averages the last
-    // iterates, so its loss is evaluated apart and is not that point's.
+    // The history's last point is the loss before the last update; the material's loss is
+    // its final weights' (here the mean of the last iterates), evaluated apart.
     let last = points.last().unwrap();
     assert_eq!(last["iteration"], shown["total"], "{history}");
     assert!(last["total"].as_f64().unwrap().is_finite(), "{history}");

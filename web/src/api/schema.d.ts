@@ -561,7 +561,7 @@ export interface components {
             pattern_spec: string;
             /** @description The photo's detail law above the optimised resolution, measured at capture time from the photo at its own resolution and stored in the blob: maps rendered above `resolution` get as much fine detail as the photo had. Null where the photo was no larger than `resolution` (and for imports of blobs without one); such maps continue their own spectrum. */
             detail: null | components["schemas"]["DetailLaw"];
-            /** @description The training loss of the material's own weights (for a capture whose schedule averages its last iterates, that of their mean, evaluated once more at the end; for a preview, the iterate's when it was published); null for imports. */
+            /** @description The training loss of the material's own weights (for a capture or edit, its final weights, evaluated once more at the end: the mean of the last iterates where its schedule averages them; for a preview, the iterate's when it was published); null for imports. */
             loss: number | null;
             /** @description The capture or edit job that made it; null for imports and previews. */
             capture: string | null;
@@ -654,7 +654,7 @@ export interface components {
         };
         History: {
             material: string;
-            /** @description The iterates' loss records, oldest first (at most 200, evenly spread, the last kept). A material that averages its last iterates has its own loss in the Material's `loss`, which none of these points is. */
+            /** @description The iterates' loss records, oldest first (at most 200, evenly spread, the last kept), each taken before its update. The final weights' own loss is the Material's `loss`, which none of these points is. */
             points: Record<string, never>[];
         };
         RenderQueued: {
