@@ -1,7 +1,7 @@
 //! Reading VGG weights from a safetensors file in torchvision's `features.N` layout.
 //!
-//! Tensors: `features.N.weight` (`[out, in, 3, 3]`) and `features.N.bias` (`[out]`), F32 or
-//! F64, for every convolution index of the architecture. Metadata: `arch` (`vgg16`/`vgg19`),
+//! Tensors: `features.N.weight` (`[out, in, 3, 3]`) and `features.N.bias` (`[out]`), F32,
+//! F64, F16 or BF16, for every convolution index of the architecture. Metadata: `arch` (`vgg16`/`vgg19`),
 //! `preprocess` (`torchvision`/`caffe`) and `gram_scale` (a float written as a string).
 //! `swatch weights import` writes such a file; every error says so.
 
@@ -170,7 +170,8 @@ impl Vgg<f32> {
     }
 }
 
-/// Reads one tensor as f32 values with its shape; rejects other types and non-finite values.
+/// Reads one tensor (F32, F64, F16 or BF16) as f32 values with its shape; rejects other types
+/// and non-finite values.
 fn read_f32(st: &SafeTensors<'_>, name: &str) -> Result<(Vec<usize>, Vec<f32>), WeightsError> {
     let view = st
         .tensor(name)
@@ -189,7 +190,21 @@ fn read_f32(st: &SafeTensors<'_>, name: &str) -> Result<(Vec<usize>, Vec<f32>), 
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]) as f32)
             .collect(),
-        other => return Err(bad(format!("type {other:?}, expected F32 or F64"))),
+        // Half-precision files are half the size (for carrying weights to a benchmark
+        // machine); the loss still computes in f32.
+        Dtype::F16 => data
+            .chunks_exact(2)
+            .map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32())
+            .collect(),
+        Dtype::BF16 => data
+            .chunks_exact(2)
+            .map(|c| half::bf16::from_le_bytes([c[0], c[1]]).to_f32())
+            .collect(),
+        other => {
+            return Err(bad(format!(
+                "type {other:?}, expected F32, F64, F16 or BF16"
+            )));
+        }
     };
     let shape = view.shape().to_vec();
     if shape.iter().product::<usize>() != values.len() {
@@ -272,6 +287,70 @@ mod tests {
         for (a, b) in back.convs().iter().zip(vgg.convs()) {
             assert_eq!(a.weight(), b.weight());
             assert_eq!(a.bias(), b.bias());
+        }
+    }
+
+    /// `vgg`'s tensors in half precision, written by the safetensors crate's own serializer
+    /// (a writer independent of the hand-rolled one above).
+    fn to_half_safetensors(vgg: &Vgg<f32>, dtype: Dtype) -> Vec<u8> {
+        let encode = |v: &[f32]| -> Vec<u8> {
+            v.iter()
+                .flat_map(|&x| match dtype {
+                    Dtype::F16 => half::f16::from_f32(x).to_le_bytes(),
+                    _ => half::bf16::from_f32(x).to_le_bytes(),
+                })
+                .collect()
+        };
+        let mut tensors = Vec::new();
+        for (layer, idx) in vgg.convs().iter().zip(vgg.arch().conv_indices()) {
+            let shape = vec![layer.cout(), layer.cin(), 3, 3];
+            tensors.push((
+                format!("features.{idx}.weight"),
+                shape,
+                encode(layer.weight()),
+            ));
+            let shape = vec![layer.cout()];
+            tensors.push((format!("features.{idx}.bias"), shape, encode(layer.bias())));
+        }
+        let views: Vec<(String, safetensors::tensor::TensorView<'_>)> = tensors
+            .iter()
+            .map(|(n, shape, bytes)| {
+                let view = safetensors::tensor::TensorView::new(dtype, shape.clone(), bytes)
+                    .expect("view");
+                (n.clone(), view)
+            })
+            .collect();
+        let meta = good_meta()
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        safetensors::serialize(views, Some(meta)).expect("serialize")
+    }
+
+    #[test]
+    fn half_precision_files_load_as_their_values_widened_to_f32() {
+        let vgg = Vgg::<f32>::random(VggArch::Vgg16, 3, [4, 8, 8, 8, 8]);
+        for dtype in [Dtype::F16, Dtype::BF16] {
+            let back = Vgg::from_safetensors_bytes(&to_half_safetensors(&vgg, dtype))
+                .unwrap_or_else(|e| panic!("{dtype:?} loads: {e}"));
+            let round = |x: f32| match dtype {
+                Dtype::F16 => half::f16::from_f32(x).to_f32(),
+                _ => half::bf16::from_f32(x).to_f32(),
+            };
+            let mut changed = false;
+            for (a, b) in back.convs().iter().zip(vgg.convs()) {
+                for (got, want) in a
+                    .weight()
+                    .iter()
+                    .chain(a.bias())
+                    .zip(b.weight().iter().chain(b.bias()))
+                {
+                    assert_eq!(*got, round(*want), "{dtype:?}");
+                    changed |= got != want;
+                }
+            }
+            // The rounding is real: the file did not carry f32 values.
+            assert!(changed, "{dtype:?}");
         }
     }
 
