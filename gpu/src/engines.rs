@@ -60,23 +60,9 @@ impl EngineMaker for EngineChoice {
     /// when the adapter cannot take the problem), `auto` the GPU engine where it can and the
     /// CPU engine otherwise.
     fn make(&self, problem: Problem) -> Result<Box<dyn Engine>, EngineError> {
-        let options = VggOptions {
+        let gpu = |context| GpuMaker {
+            context,
             precision: self.precision,
-            ..VggOptions::default()
-        };
-        let gpu = |ctx, p: &Problem| {
-            GpuEngine::with_options(
-                ctx,
-                p.arch,
-                &p.inputs,
-                &p.photo,
-                &p.vgg,
-                p.state.clone(),
-                options,
-                p.photo_term,
-                &p.guides,
-            )
-            .map(|e| e.fitting_specular(p.fit_specular))
         };
         let cpu = |p: Problem| -> Result<Box<dyn Engine>, EngineError> {
             Ok(Box::new(CpuEngine::for_problem(p)?))
@@ -85,10 +71,10 @@ impl EngineMaker for EngineChoice {
             Device::Cpu => cpu(problem),
             Device::Gpu => {
                 let ctx = shared_gpu_context().map_err(EngineError::Unavailable)?;
-                Ok(Box::new(gpu(ctx, &problem)?))
+                gpu(ctx).make(problem)
             }
             Device::Auto => match shared_gpu_context() {
-                Ok(ctx) => match gpu(ctx, &problem) {
+                Ok(ctx) => match gpu(ctx).engine(&problem) {
                     Ok(engine) => Ok(Box::new(engine)),
                     // A GPU that cannot take this capture (memory, limits, no f16): the CPU can.
                     Err(_) => cpu(problem),
@@ -96,6 +82,44 @@ impl EngineMaker for EngineChoice {
                 Err(_) => cpu(problem),
             },
         }
+    }
+}
+
+/// GPU engines on one given context: what [`EngineChoice`] uses for `gpu`, and what a
+/// benchmark uses to run on an adapter of its choosing (a software one, for a dry run).
+#[derive(Clone)]
+pub struct GpuMaker {
+    /// The device the engines run on.
+    pub context: Arc<GpuContext>,
+    /// The VGG convolution arithmetic.
+    pub precision: Precision,
+}
+
+impl GpuMaker {
+    /// The GPU engine for `problem`, or why this device cannot take it.
+    pub fn engine(&self, p: &Problem) -> Result<GpuEngine, EngineError> {
+        let options = VggOptions {
+            precision: self.precision,
+            ..VggOptions::default()
+        };
+        let engine = GpuEngine::with_options(
+            self.context.clone(),
+            p.arch,
+            &p.inputs,
+            &p.photo,
+            &p.vgg,
+            p.state.clone(),
+            options,
+            p.photo_term,
+            &p.guides,
+        )?;
+        Ok(engine.fitting_specular(p.fit_specular))
+    }
+}
+
+impl EngineMaker for GpuMaker {
+    fn make(&self, problem: Problem) -> Result<Box<dyn Engine>, EngineError> {
+        Ok(Box::new(self.engine(&problem)?))
     }
 }
 
