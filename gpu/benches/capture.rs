@@ -36,9 +36,9 @@ use swatch_core::patterns::{
 };
 use swatch_core::render::NormalConvention;
 use swatch_core::{Architecture, Tensor, export};
+use swatch_gpu::GpuContext;
 use swatch_gpu::engines::GpuMaker;
 use swatch_gpu::ops::conv3x3::Precision;
-use swatch_gpu::{AdapterOptions, Device, GpuContext};
 use swatch_optim::capture::LevelMaterials;
 use swatch_optim::capture::{
     CaptureSpec, Control, Level, Observer, PhotoSource, Progress, ScheduleKind, prepare, run,
@@ -502,14 +502,9 @@ fn engine_maker() -> (Box<dyn EngineMaker>, String) {
                 .unwrap_or_else(|_| "f32".into())
                 .parse()
                 .expect("SWATCH_BENCH_PRECISION: f32, f16-forward or f16");
-            let allow_software = std::env::var("SWATCH_ALLOW_SOFTWARE").as_deref() == Ok("1");
             let t0 = Instant::now();
-            let context = GpuContext::with_options(AdapterOptions {
-                preference: Device::Gpu,
-                allow_software,
-            })
-            .expect("opening the GPU")
-            .expect("no GPU adapter (SWATCH_ALLOW_SOFTWARE=1 takes a software one)");
+            let context = GpuContext::for_benchmarks()
+                .expect("a GPU adapter (SWATCH_ALLOW_SOFTWARE=1 takes a software one)");
             let info = context.adapter_info();
             let name = format!(
                 "GPU engine on {} ({:?}), {precision:?}, opened in {:.2} s",
@@ -575,9 +570,9 @@ fn quality(vgg: &Vgg<f32>) {
             break;
         }
         let mut first_row = None;
+        let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
+        let bytes = std::fs::read(&path).expect("photo");
         for (ki, &kind) in kinds.iter().enumerate() {
-            let class = MaterialClass::from_name(&class_name).unwrap_or(MaterialClass::Stone);
-            let bytes = std::fs::read(&path).expect("photo");
             // The preview's time counts from here, as from an upload: decoding and the pattern
             // race are part of it.
             let t0 = Instant::now();
@@ -640,8 +635,7 @@ fn quality(vgg: &Vgg<f32>) {
             let per = seconds / done.max(1) as f64;
             let image = render_image(&prepared.arch, &out.state.params, &prepared.inputs);
             let fitted = prepared.material(&out.state);
-            let mut eval = GramLoss::new(vgg.clone(), target).expect("loss");
-            let (_, td, l1) = eval.value_only(&image).expect("loss");
+            let (_, td, l1) = loss.value_only(&image).expect("loss");
             let spec = spectrum_distance(&image, target);
             let flat_spec = spectrum_distance(&flat, target);
             let name = format!(

@@ -17,7 +17,7 @@ use swatch_core::{Architecture, Material, Tensor};
 use swatch_gpu::ops::conv3x3::Precision;
 use swatch_gpu::synth::{self, SynthOptions};
 use swatch_gpu::vgg::VggOptions;
-use swatch_gpu::{AdapterOptions, Device, GpuContext, GpuEngine};
+use swatch_gpu::{GpuContext, GpuEngine};
 use swatch_optim::engine::{Engine, initial_state};
 use swatch_optim::vgg::{Vgg, VggArch};
 
@@ -73,12 +73,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             other => return Err(format!("unknown argument {other:?}").into()),
         }
     }
-    let allow_software = std::env::var("SWATCH_ALLOW_SOFTWARE").as_deref() == Ok("1");
-    let ctx = GpuContext::with_options(AdapterOptions {
-        preference: Device::Gpu,
-        allow_software,
-    })?
-    .ok_or("no adapter")?;
+    let ctx = GpuContext::for_benchmarks()?;
     let info = ctx.adapter_info();
     println!(
         "adapter: {} ({:?}, {:?})",

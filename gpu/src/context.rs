@@ -136,6 +136,19 @@ impl GpuContext {
         })
     }
 
+    /// A context for benchmarks: a real GPU, or with `SWATCH_ALLOW_SOFTWARE=1` a software
+    /// adapter (for a dry run of a benchmark meant for a GPU machine); an error without either.
+    pub fn for_benchmarks() -> Result<Self, GpuError> {
+        let options = AdapterOptions {
+            preference: Device::Gpu,
+            allow_software: std::env::var("SWATCH_ALLOW_SOFTWARE").as_deref() == Ok("1"),
+        };
+        // With `Device::Gpu`, no adapter is an error, not `None`.
+        Self::with_options(options)?.ok_or(GpuError::NoAdapter {
+            seen: String::new(),
+        })
+    }
+
     /// A context chosen by `options`; backends follow `WGPU_BACKEND` when it is set.
     pub fn with_options(options: AdapterOptions) -> Result<Option<Self>, GpuError> {
         if options.preference == Device::Cpu {
