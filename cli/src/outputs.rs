@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use swatch_core::maps::{MapFormat, MapKind, MapSet, synthesize};
+use swatch_core::maps::{MapPlanes, MapSet, MapView, synthesize};
 use swatch_core::render::NormalConvention;
 use swatch_core::{Material, Tensor, export};
 use swatch_optim::engine::LossRecord;
@@ -13,21 +13,10 @@ fn write(dir: &Path, name: &str, bytes: &[u8]) -> Result<()> {
     std::fs::write(&path, bytes).with_context(|| format!("writing {}", path.display()))
 }
 
-/// Writes albedo.png, height.png (16-bit), height.exr, roughness.png and normal.png.
-pub fn write_maps(dir: &Path, set: &MapSet, normals: NormalConvention) -> Result<()> {
-    let files = [
-        ("albedo.png", MapKind::Albedo, MapFormat::Png),
-        ("height.png", MapKind::Height, MapFormat::Png16),
-        ("height.exr", MapKind::Height, MapFormat::Exr),
-        ("roughness.png", MapKind::Roughness, MapFormat::Png),
-        ("normal.png", MapKind::Normal, MapFormat::Png),
-    ];
-    for (name, kind, format) in files {
-        let bytes = set
-            .encode(kind, format, normals)
-            .with_context(|| format!("encoding {name}"))?;
-        write(dir, name, &bytes)?;
-    }
+/// Writes the full set of maps ([`swatch_core::maps::MAP_FILES`]: albedo, 16-bit height,
+/// height EXR, roughness, normal, re-render) into `dir`.
+pub fn write_maps(dir: &Path, view: &MapView, normals: NormalConvention) -> Result<()> {
+    view.write_files(dir, normals)?;
     Ok(())
 }
 
@@ -41,11 +30,10 @@ pub fn write_capture(
     normals: NormalConvention,
 ) -> Result<()> {
     let maps = synthesize(material, inputs);
-    let set = MapSet::new(material, &maps);
-    write_maps(dir, &set, normals)?;
+    let planes = MapPlanes::from_tensor(&maps);
+    write_maps(dir, &MapView::new(material, &planes), normals)?;
     let image = material.render(&maps);
-    write(dir, "render.png", &export::png_rgb8(&image)?)?;
-    let preview = set.preview(photo, &image, normals);
+    let preview = MapSet::new(material, &maps).preview(photo, &image, normals);
     write(dir, "preview.png", &export::png_rgb8(&preview)?)?;
     let json = serde_json::to_vec_pretty(history).context("serialising the loss history")?;
     write(dir, "loss.json", &json)

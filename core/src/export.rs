@@ -6,9 +6,8 @@
 //! applies [`srgb_encode`] where a map needs it (albedo). EXR writers store values unchanged.
 
 use crate::Tensor;
-use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-use image::{ExtendedColorType, ImageEncoder};
-use std::io::Cursor;
+use rayon::prelude::*;
+use std::io::{Cursor, Seek, Write};
 use thiserror::Error;
 
 /// Largest width or height any writer accepts (PNG's and EXR's own limit).
@@ -33,7 +32,10 @@ pub enum ExportError {
     },
     /// The PNG encoder failed.
     #[error("PNG encoding failed: {0}")]
-    Png(#[from] image::ImageError),
+    Png(#[from] png::EncodingError),
+    /// The writer failed.
+    #[error("writing the image failed: {0}")]
+    Io(#[from] std::io::Error),
     /// The EXR encoder failed.
     #[error("EXR encoding failed: {0}")]
     Exr(#[from] exr::error::Error),
@@ -107,105 +109,214 @@ fn q16(v: f32) -> u16 {
     quantize(v, 65535.0) as u16
 }
 
-/// Channel-major planes to interleaved samples.
-fn interleave<S>(t: &Tensor<f32>, n: usize, mut push: impl FnMut(f32) -> S) -> Vec<S> {
-    let mut out = Vec::with_capacity(3 * n);
-    for i in 0..n {
-        for c in 0..3 {
-            out.push(push(t.data[c * n + i]));
-        }
-    }
-    out
+/// Sample depth of a PNG.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Depth {
+    /// 8 bits per sample.
+    Eight,
+    /// 16 bits per sample.
+    Sixteen,
 }
 
-fn png(buf: &[u8], w: usize, h: usize, color: ExtendedColorType) -> Result<Vec<u8>, ExportError> {
+/// Rows made together (in parallel) before they are compressed in order.
+const ROW_BLOCK: usize = 32;
+
+/// Above this many pixels a PNG is compressed with fdeflate's fast mode rather than balanced
+/// zlib: several times faster, for files a few percent larger (`docs/method.md`, "Large
+/// maps"). 2048² keeps the balanced mode.
+const FAST_PNG_PIXELS: usize = 2048 * 2048;
+
+/// Writes a `w × h` PNG of `channels` samples per pixel (1: gray, 3: RGB) to `out`, row by
+/// row: `rows(y, buf)` fills row `y`'s interleaved values (`channels × w`), which are clamped
+/// to [0, 1] (NaN to 0) and quantised to `depth`. Holds a few rows, whatever the size.
+pub fn write_png<W: Write>(
+    out: W,
+    w: usize,
+    h: usize,
+    channels: usize,
+    depth: Depth,
+    rows: impl Fn(usize, &mut [f32]) + Sync,
+) -> Result<(), ExportError> {
+    check_plane(w * h, w, h)?;
+    let color = match channels {
+        1 => png::ColorType::Grayscale,
+        3 => png::ColorType::Rgb,
+        c => return Err(ExportError::Shape(format!("{c} channels, expected 1 or 3"))),
+    };
+    let (Ok(wu), Ok(hu)) = (u32::try_from(w), u32::try_from(h)) else {
+        return Err(ExportError::TooLarge { w, h });
+    };
+    let mut enc = png::Encoder::new(out, wu, hu);
+    enc.set_color(color);
+    enc.set_depth(match depth {
+        Depth::Eight => png::BitDepth::Eight,
+        Depth::Sixteen => png::BitDepth::Sixteen,
+    });
+    enc.set_compression(if w * h > FAST_PNG_PIXELS {
+        png::Compression::Fast
+    } else {
+        png::Compression::Balanced
+    });
+    enc.set_filter(png::Filter::Adaptive);
+    let mut writer = enc.write_header()?;
+    let mut stream = writer.stream_writer()?;
+    let n = channels * w;
+    let bytes_per = if depth == Depth::Eight { 1 } else { 2 };
+    let mut block = vec![0u8; ROW_BLOCK * n * bytes_per];
+    for y0 in (0..h).step_by(ROW_BLOCK) {
+        let count = ROW_BLOCK.min(h - y0);
+        block[..count * n * bytes_per]
+            .par_chunks_mut(n * bytes_per)
+            .enumerate()
+            .for_each_init(
+                || vec![0f32; n],
+                |values, (i, bytes)| {
+                    rows(y0 + i, values);
+                    match depth {
+                        Depth::Eight => bytes
+                            .iter_mut()
+                            .zip(values.iter())
+                            .for_each(|(b, &v)| *b = q8(v)),
+                        // PNG stores 16-bit samples big-endian.
+                        Depth::Sixteen => bytes
+                            .chunks_mut(2)
+                            .zip(values.iter())
+                            .for_each(|(b, &v)| b.copy_from_slice(&q16(v).to_be_bytes())),
+                    }
+                },
+            );
+        stream.write_all(&block[..count * n * bytes_per])?;
+    }
+    stream.finish()?;
+    writer.finish()?;
+    Ok(())
+}
+
+fn png_bytes(
+    w: usize,
+    h: usize,
+    channels: usize,
+    depth: Depth,
+    rows: impl Fn(usize, &mut [f32]) + Sync,
+) -> Result<Vec<u8>, ExportError> {
     let mut out = Vec::new();
-    // Balanced zlib with adaptive filters: a fair size for serving without being slow.
-    let enc =
-        PngEncoder::new_with_quality(&mut out, CompressionType::Default, FilterType::Adaptive);
-    // Sides were checked against MAX_SIDE, so they fit in u32.
-    enc.write_image(buf, w as u32, h as u32, color)?;
+    write_png(&mut out, w, h, channels, depth, rows)?;
     Ok(out)
 }
 
-fn u16_bytes(samples: &[u16]) -> Vec<u8> {
-    // The PNG encoder takes 16-bit samples in native byte order.
-    samples.iter().flat_map(|s| s.to_ne_bytes()).collect()
+/// Row `y` of a channel-major `3 × h × w` tensor, interleaved.
+fn rgb_row(t: &Tensor<f32>, y: usize, buf: &mut [f32]) {
+    let (n, w) = (t.h * t.w, t.w);
+    for (x, px) in buf.chunks_mut(3).enumerate() {
+        for (c, v) in px.iter_mut().enumerate() {
+            *v = t.data[c * n + y * w + x];
+        }
+    }
 }
 
 /// An 8-bit RGB PNG of a `3 × h × w` tensor, values clamped to [0, 1].
 pub fn png_rgb8(t: &Tensor<f32>) -> Result<Vec<u8>, ExportError> {
-    let n = check_rgb(t)?;
-    png(&interleave(t, n, q8), t.w, t.h, ExtendedColorType::Rgb8)
+    check_rgb(t)?;
+    png_bytes(t.w, t.h, 3, Depth::Eight, |y, buf| rgb_row(t, y, buf))
 }
 
 /// A 16-bit RGB PNG of a `3 × h × w` tensor, values clamped to [0, 1].
 pub fn png_rgb16(t: &Tensor<f32>) -> Result<Vec<u8>, ExportError> {
-    let n = check_rgb(t)?;
-    png(
-        &u16_bytes(&interleave(t, n, q16)),
-        t.w,
-        t.h,
-        ExtendedColorType::Rgb16,
-    )
+    check_rgb(t)?;
+    png_bytes(t.w, t.h, 3, Depth::Sixteen, |y, buf| rgb_row(t, y, buf))
 }
 
 /// An 8-bit grayscale PNG of a row-major `w × h` plane, values clamped to [0, 1].
 pub fn png_gray8(plane: &[f32], w: usize, h: usize) -> Result<Vec<u8>, ExportError> {
     check_plane(plane.len(), w, h)?;
-    let buf: Vec<u8> = plane.iter().map(|&v| q8(v)).collect();
-    png(&buf, w, h, ExtendedColorType::L8)
+    png_bytes(w, h, 1, Depth::Eight, |y, buf| {
+        buf.copy_from_slice(&plane[y * w..(y + 1) * w])
+    })
 }
 
 /// A 16-bit grayscale PNG of a row-major `w × h` plane, values clamped to [0, 1].
 pub fn png_gray16(plane: &[f32], w: usize, h: usize) -> Result<Vec<u8>, ExportError> {
     check_plane(plane.len(), w, h)?;
-    let samples: Vec<u16> = plane.iter().map(|&v| q16(v)).collect();
-    png(&u16_bytes(&samples), w, h, ExtendedColorType::L16)
+    png_bytes(w, h, 1, Depth::Sixteen, |y, buf| {
+        buf.copy_from_slice(&plane[y * w..(y + 1) * w])
+    })
 }
 
-/// A ZIP-compressed scan-line EXR holding the named 32-bit float channels of a `w × h` image.
-fn exr(
+/// Writes a ZIP-compressed scan-line EXR of `w × h` pixels to `out`: one 32-bit float channel
+/// `Y` (`channels` 1) or `R`, `G`, `B` (`channels` 3), values unchanged, each pixel asked of
+/// `pixel(y, x)` once (the first `channels` values count). Holds one block of lines.
+pub fn write_exr<W: Write + Seek>(
+    out: W,
     w: usize,
     h: usize,
-    channels: Vec<(&'static str, Vec<f32>)>,
-) -> Result<Vec<u8>, ExportError> {
+    channels: usize,
+    pixel: impl Fn(usize, usize) -> [f32; 3] + Sync,
+) -> Result<(), ExportError> {
     use exr::prelude::*;
-    let list: SmallVec<[AnyChannel<FlatSamples>; 4]> = channels
-        .into_iter()
-        .map(|(name, values)| AnyChannel::new(name, FlatSamples::F32(values)))
-        .collect();
-    let layer = Layer::new(
-        (w, h),
-        LayerAttributes::default(),
-        Encoding::SMALL_LOSSLESS,
-        AnyChannels::sort(list),
-    );
+    check_plane(w * h, w, h)?;
+    let mut out = out;
+    match channels {
+        1 => {
+            let chans = SpecificChannels::build()
+                .with_channel::<f32>("Y")
+                .with_pixel_fn(|p: Vec2<usize>| (pixel(p.y(), p.x())[0],));
+            let layer = Layer::new(
+                (w, h),
+                LayerAttributes::default(),
+                Encoding::SMALL_LOSSLESS,
+                chans,
+            );
+            Image::from_layer(layer)
+                .write()
+                .non_parallel()
+                .to_buffered(&mut out)?;
+        }
+        3 => {
+            let chans = SpecificChannels::rgb(|p: Vec2<usize>| {
+                let v = pixel(p.y(), p.x());
+                (v[0], v[1], v[2])
+            });
+            let layer = Layer::new(
+                (w, h),
+                LayerAttributes::default(),
+                Encoding::SMALL_LOSSLESS,
+                chans,
+            );
+            Image::from_layer(layer)
+                .write()
+                .non_parallel()
+                .to_buffered(&mut out)?;
+        }
+        c => return Err(ExportError::Shape(format!("{c} channels, expected 1 or 3"))),
+    }
+    Ok(())
+}
+
+fn exr_bytes(
+    w: usize,
+    h: usize,
+    channels: usize,
+    pixel: impl Fn(usize, usize) -> [f32; 3] + Sync,
+) -> Result<Vec<u8>, ExportError> {
     let mut out = Cursor::new(Vec::new());
-    Image::from_layer(layer)
-        .write()
-        .non_parallel()
-        .to_buffered(&mut out)?;
+    write_exr(&mut out, w, h, channels, pixel)?;
     Ok(out.into_inner())
 }
 
 /// A 32-bit float single-channel (`Y`) EXR of a row-major `w × h` plane, values unchanged.
 pub fn exr_gray32(plane: &[f32], w: usize, h: usize) -> Result<Vec<u8>, ExportError> {
     check_plane(plane.len(), w, h)?;
-    exr(w, h, vec![("Y", plane.to_vec())])
+    exr_bytes(w, h, 1, |y, x| [plane[y * w + x]; 3])
 }
 
 /// A 32-bit float RGB EXR of a `3 × h × w` tensor, values unchanged (linear).
 pub fn exr_rgb32(t: &Tensor<f32>) -> Result<Vec<u8>, ExportError> {
-    check_rgb(t)?;
-    let planes = ["R", "G", "B"].into_iter().enumerate();
-    exr(
-        t.w,
-        t.h,
-        planes
-            .map(|(c, name)| (name, t.plane(c).to_vec()))
-            .collect(),
-    )
+    let n = check_rgb(t)?;
+    let w = t.w;
+    exr_bytes(w, t.h, 3, |y, x| {
+        let i = y * w + x;
+        [t.data[i], t.data[n + i], t.data[2 * n + i]]
+    })
 }
 
 /// Places images left to right with `gap` black columns between them, as one RGB image.

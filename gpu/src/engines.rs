@@ -8,6 +8,7 @@
 use std::sync::{Arc, OnceLock};
 
 use swatch_core::Tensor;
+use swatch_core::maps::MapPlanes;
 use swatch_optim::engine::{CpuEngine, Device, Engine, EngineError, EngineMaker, Problem};
 
 use crate::ops::conv3x3::Precision;
@@ -145,11 +146,23 @@ pub fn maps_at(
     size: usize,
     images: &swatch_core::patterns::ImageInputs,
 ) -> Result<Tensor<f32>, MapsChoiceError> {
+    Ok(planes_at(device, material, size, images)?.to_tensor())
+}
+
+/// [`maps_at`] as planes (see `swatch_core::maps::MapPlanes`): what large maps are written
+/// from, row by row.
+pub fn planes_at(
+    device: Device,
+    material: &swatch_core::Material,
+    size: usize,
+    images: &swatch_core::patterns::ImageInputs,
+) -> Result<MapPlanes, MapsChoiceError> {
     let gpu = |ctx: Arc<GpuContext>| {
-        crate::synth::maps_at(&ctx, material, size, images, Default::default())
+        crate::synth::planes_at(&ctx, material, size, images, Default::default())
     };
+    let cpu = || swatch_core::maps::planes_at(material, size, images);
     match device {
-        Device::Cpu => Ok(swatch_core::maps::maps_at(material, size, images)?),
+        Device::Cpu => Ok(cpu()?),
         Device::Gpu => {
             let ctx = shared_gpu_context().map_err(MapsChoiceError::GpuUnavailable)?;
             Ok(gpu(ctx)?)
@@ -160,9 +173,7 @@ pub fn maps_at(
             Ok(Err(
                 e @ (crate::synth::SynthError::Size(_) | crate::synth::SynthError::Pattern(_)),
             )) => Err(e.into()),
-            Ok(Err(crate::synth::SynthError::Gpu(_))) | Err(_) => {
-                Ok(swatch_core::maps::maps_at(material, size, images)?)
-            }
+            Ok(Err(crate::synth::SynthError::Gpu(_))) | Err(_) => Ok(cpu()?),
         },
     }
 }
@@ -185,6 +196,8 @@ pub fn draw_on(
     images: &swatch_core::patterns::ImageInputs,
     request: &swatch_core::maps::MapRequest,
 ) -> Result<swatch_core::maps::EncodedMap, DrawOnError> {
-    let maps = maps_at(device, material, request.size as usize, images)?;
-    Ok(swatch_core::maps::encode(material, &maps, request)?)
+    let planes = planes_at(device, material, request.size as usize, images)?;
+    Ok(swatch_core::maps::encode_planes(
+        material, &planes, request,
+    )?)
 }

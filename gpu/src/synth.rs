@@ -8,8 +8,8 @@
 //! the tile's own pixels come back. Buffers are allocated once for the largest tile, so
 //! memory is bounded by the tile size, not by the map size: 8192² maps take a few hundred MB.
 
-use swatch_core::maps::{KernelRule, MAX_SIZE, downsample, kernel};
-use swatch_core::patterns::ImageInputs;
+use swatch_core::maps::{KernelRule, MAX_SIZE, MapPlanes, downsample, kernel};
+use swatch_core::patterns::{ImageInputs, InputSampler};
 use swatch_core::prior::Layout;
 use swatch_core::{Architecture, Material, Tensor};
 
@@ -52,18 +52,53 @@ pub fn synthesize(
     inputs: &Tensor<f32>,
     options: SynthOptions,
 ) -> Result<Tensor<f32>, GpuError> {
-    let arch = material.arch;
-    let (n, c, k) = (
-        arch.inputs as usize,
-        arch.channels as usize,
-        arch.kernel as usize,
-    );
+    let n = material.arch.inputs as usize;
     let (h, w) = (inputs.h, inputs.w);
     if inputs.c != n || h == 0 || w == 0 || inputs.data.len() != n * h * w {
         return Err(GpuError::Shape(format!(
             "inputs {}×{h}×{w} for a prior of {n} inputs",
             inputs.c
         )));
+    }
+    let o = Architecture::OUTPUTS;
+    let mut out = Tensor::zeros(o, h, w);
+    let rows = |list: &[usize]| {
+        let mut x = Vec::with_capacity(n * list.len() * w);
+        for ch in 0..n {
+            let plane = inputs.plane(ch);
+            for &y in list {
+                x.extend_from_slice(&plane[y * w..(y + 1) * w]);
+            }
+        }
+        Tensor::from_vec(n, list.len(), w, x)
+    };
+    synthesize_bands(ctx, material, (h, w), rows, options, |y0, band| {
+        for ch in 0..o {
+            out.plane_mut(ch)[y0 * w..(y0 + band.h) * w].copy_from_slice(band.plane(ch));
+        }
+    })?;
+    Ok(out)
+}
+
+/// [`synthesize`] over an `h × w` map one band of tiles at a time: `rows(list)` gives the
+/// input rows in `list` (`N × list.len() × w`), and `sink(y0, band)` takes each band's 5 maps
+/// (`5 × rows × w`), in order. Neither the inputs nor the maps are held whole.
+pub fn synthesize_bands(
+    ctx: &GpuContext,
+    material: &Material,
+    (h, w): (usize, usize),
+    rows: impl Fn(&[usize]) -> Tensor<f32>,
+    options: SynthOptions,
+    mut sink: impl FnMut(usize, &Tensor<f32>),
+) -> Result<(), GpuError> {
+    let arch = material.arch;
+    let (n, c, k) = (
+        arch.inputs as usize,
+        arch.channels as usize,
+        arch.kernel as usize,
+    );
+    if h == 0 || w == 0 {
+        return Err(GpuError::Shape(format!("a {h}×{w} map")));
     }
     let l = Layout::new(&arch);
     if material.weights.len() != l.len() {
@@ -98,14 +133,30 @@ pub fn synthesize(
         taps1: ctx.upload(&k1.taps)?,
         taps2: ctx.upload(&k2.taps)?,
     };
-    let mut out = Tensor::zeros(o, h, w);
     let mut gathered = Vec::with_capacity(n * hin_max * win_max);
     for y0 in (0..h).step_by(tile) {
+        let th = tile.min(h - y0);
+        // Input rows y0 − 2r .. y0 + th + 2r, wrapped: the band's halo.
+        let list: Vec<usize> = (0..th + 4 * r)
+            .map(|i| (y0 + i + h * (2 * r / h + 1) - 2 * r) % h)
+            .collect();
+        let inputs = rows(&list);
+        if inputs.c != n || inputs.h != list.len() || inputs.w != w {
+            return Err(GpuError::Shape(format!(
+                "input band {}×{}×{} for {n} inputs, {} rows of {w}",
+                inputs.c,
+                inputs.h,
+                inputs.w,
+                list.len()
+            )));
+        }
+        let mut band = Tensor::zeros(o, th, w);
         for x0 in (0..w).step_by(tile) {
-            let (th, tw) = (tile.min(h - y0), tile.min(w - x0));
+            let tw = tile.min(w - x0);
+            // The band already holds the vertical halo: its row 2r is the tile's first.
             gather(
-                inputs,
-                (y0, x0),
+                &inputs,
+                (2 * r, x0),
                 (th + 4 * r, tw + 4 * r),
                 2 * r,
                 &mut gathered,
@@ -116,15 +167,16 @@ pub fn synthesize(
             ctx.submit(enc)?;
             let maps = ctx.read(&buf.out)?;
             for ch in 0..o {
-                let plane = out.plane_mut(ch);
+                let plane = band.plane_mut(ch);
                 for y in 0..th {
                     let src = &maps[(ch * th + y) * tw..(ch * th + y + 1) * tw];
-                    plane[(y0 + y) * w + x0..(y0 + y) * w + x0 + tw].copy_from_slice(src);
+                    plane[y * w + x0..y * w + x0 + tw].copy_from_slice(src);
                 }
             }
         }
+        sink(y0, &band);
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The output tile side: as asked, or the largest whose widest buffer (`channels` planes of
@@ -282,20 +334,41 @@ pub fn maps_at(
     images: &ImageInputs,
     options: SynthOptions,
 ) -> Result<Tensor<f32>, SynthError> {
+    Ok(planes_at(ctx, material, size, images, options)?.to_tensor())
+}
+
+/// [`maps_at`] as planes, as `swatch_core::maps::planes_at` makes them: above R0 the inputs
+/// are sampled one band of tiles at a time and the maps extended one plane at a time.
+pub fn planes_at(
+    ctx: &GpuContext,
+    material: &Material,
+    size: usize,
+    images: &ImageInputs,
+    options: SynthOptions,
+) -> Result<MapPlanes, SynthError> {
     if size == 0 || size > MAX_SIZE {
         return Err(SynthError::Size(size));
     }
     let r0 = material.r0 as usize;
-    let work = size.max(r0);
-    let inputs = swatch_core::maps::inputs_at(material, work, images)?;
-    let maps = synthesize(ctx, material, &inputs, options)?;
-    Ok(if size < r0 {
-        downsample(&maps, size)
-    } else if size > r0 {
-        let low = swatch_core::maps::inputs_at(material, r0, images)?;
-        let base = synthesize(ctx, material, &low, options)?;
-        swatch_core::maps::extend(&base, maps, material.detail.as_ref())
-    } else {
-        maps
-    })
+    let low = swatch_core::maps::inputs_at(material, r0, images)?;
+    let base = synthesize(ctx, material, &low, options)?;
+    if size <= r0 {
+        return Ok(MapPlanes::from_tensor(&if size < r0 {
+            downsample(&base, size)
+        } else {
+            base
+        }));
+    }
+    let sampler = InputSampler::new(&material.patterns, size, r0, images)?;
+    let mut planes = MapPlanes::zeros(size);
+    synthesize_bands(
+        ctx,
+        material,
+        (size, size),
+        |list| sampler.rows(list),
+        options,
+        |y0, band| planes.set_band(y0, &band.data),
+    )?;
+    swatch_core::maps::extend_planes(&base, &mut planes, material.detail.as_ref());
+    Ok(planes)
 }

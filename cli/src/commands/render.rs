@@ -4,8 +4,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use swatch_core::export;
-use swatch_core::maps::MapSet;
+use swatch_core::maps::MapView;
 
 use crate::outputs::write_maps;
 
@@ -52,22 +51,20 @@ pub fn run(args: Args) -> Result<()> {
     }
     let started = Instant::now();
     let device: swatch_gpu::Device = args.device.parse()?;
-    let maps = swatch_gpu::engines::maps_at(device, &material, args.size, &images)
+    let planes = swatch_gpu::engines::planes_at(device, &material, args.size, &images)
         .context("synthesising maps")?;
     let synth = started.elapsed();
     let conv = crate::outputs::normal_convention(&args.normal);
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
-    write_maps(&args.out, &MapSet::new(&material, &maps), conv)?;
-    let image = material.render(&maps);
-    std::fs::write(args.out.join("render.png"), export::png_rgb8(&image)?)
-        .context("writing render.png")?;
+    write_maps(&args.out, &MapView::new(&material, &planes), conv)?;
     println!(
-        "{}x{} maps (optimised at {}) synthesised in {:.2} s, written to {}",
+        "{}x{} maps (optimised at {}) synthesised in {:.2} s, written in {:.2} s to {}",
         args.size,
         args.size,
         material.r0,
         synth.as_secs_f64(),
+        (started.elapsed() - synth).as_secs_f64(),
         args.out.display()
     );
     Ok(())

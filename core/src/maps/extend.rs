@@ -20,6 +20,8 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
 use super::law::{DetailLaw, log_log_line};
+use super::planes::MapPlanes;
+use super::spectrum::HalfSpectrum;
 use crate::Tensor;
 use crate::patterns::signed_frequency as frequency;
 
@@ -64,32 +66,64 @@ pub fn extend(base: &Tensor<f32>, continued: Tensor<f32>, law: Option<&DetailLaw
 /// detail is kept.
 pub fn extend_with(
     base: &Tensor<f32>,
-    mut continued: Tensor<f32>,
+    continued: Tensor<f32>,
     law: Option<&DetailLaw>,
     height_power: f64,
 ) -> Tensor<f32> {
-    let (r0, r) = (base.h, continued.h);
-    if r <= r0 || base.c != continued.c || base.w != r0 || continued.w != r || r0 < 8 {
+    if !fits(base, continued.c, continued.h, continued.w) {
         return continued;
     }
-    let small = Plan::new(r0);
-    let big = Plan::new(r);
-    for ch in 0..continued.c {
-        let is_height = continued.c == crate::Architecture::OUTPUTS && ch == HEIGHT;
-        // The height follows a photo's law only: extrapolating its own spectrum is a guess
-        // that the normals would multiply.
-        let lift = if is_height {
-            (height_power > 0.0 && law.is_some()).then_some(Lift {
-                law,
-                power: height_power,
-            })
-        } else {
-            Some(Lift { law, power: 1.0 })
-        };
-        let plane = extend_plane(base.plane(ch), continued.plane(ch), (&small, &big), lift);
-        continued.plane_mut(ch).copy_from_slice(&plane);
+    let c = continued.c;
+    let r = continued.h;
+    let mut out = continued;
+    for ch in 0..c {
+        let is_height = c == crate::Architecture::OUTPUTS && ch == HEIGHT;
+        let src = out.plane(ch).to_vec();
+        let plane = out.plane_mut(ch);
+        extend_plane(
+            base.plane(ch),
+            r,
+            |y, buf| buf.copy_from_slice(&src[y * r..(y + 1) * r]),
+            |y, row| plane[y * r..(y + 1) * r].copy_from_slice(row),
+            lift_for(is_height, law, height_power),
+        );
     }
-    continued
+    out
+}
+
+/// [`extend`] on the 5 maps held in `planes` (side `R`), one plane at a time: besides the
+/// planes themselves it holds one half spectrum (`R × (R/2 + 1)` complex values).
+pub fn extend_planes(base: &Tensor<f32>, planes: &mut MapPlanes, law: Option<&DetailLaw>) {
+    let (c, r) = (crate::Architecture::OUTPUTS, planes.size());
+    if !fits(base, c, r, r) {
+        return;
+    }
+    for ch in 0..c {
+        let lift = lift_for(ch == HEIGHT, law, HEIGHT_LAW_POWER);
+        let spec = HalfSpectrum::forward(r, |y, buf| planes.row(ch, y, buf));
+        let spec = lift_spectrum(base.plane(ch), spec, lift);
+        spec.inverse(|y, row| planes.set_row(ch, y, row));
+    }
+}
+
+/// Whether `base` can carry a `c × h × w` continuation: same channels, square and larger.
+fn fits(base: &Tensor<f32>, c: usize, h: usize, w: usize) -> bool {
+    let r0 = base.h;
+    h > r0 && base.c == c && base.w == r0 && w == h && r0 >= 8
+}
+
+/// The lift of one plane: the height follows a photo's law only, and only `height_power` of
+/// it (extrapolating its own spectrum is a guess that the normals would multiply); the other
+/// maps follow the whole law, or their own spectrum extrapolated.
+fn lift_for(is_height: bool, law: Option<&DetailLaw>, height_power: f64) -> Option<Lift<'_>> {
+    if is_height {
+        (height_power > 0.0 && law.is_some()).then_some(Lift {
+            law,
+            power: height_power,
+        })
+    } else {
+        Some(Lift { law, power: 1.0 })
+    }
 }
 
 /// How a plane's detail is lifted: towards `power` times the photo's law where there is one,
@@ -201,21 +235,32 @@ fn power_law(power: &[f64], r0: usize) -> Option<(f64, f64)> {
 /// Wanted power per coefficient at a radius.
 type PowerAt = Box<dyn Fn(f64) -> f64>;
 
-/// One plane: `base` (`r0²`) inside its passband, `continued`'s (`r²`) detail outside, lifted
-/// when `lift` is given: to the photo's law where there is one (relative to the base's
-/// variance), else to the base's own spectrum extrapolated.
+/// One plane of side `r`, read by `row` and written by `sink`: `base` (`r0²`) inside its
+/// passband, the plane's detail outside, lifted when `lift` is given (see [`lift_spectrum`]).
 fn extend_plane(
     base: &[f32],
-    continued: &[f32],
-    (small, big): (&Plan, &Plan),
+    r: usize,
+    row: impl Fn(usize, &mut [f32]) + Sync,
+    sink: impl FnMut(usize, &[f32]),
     lift: Option<Lift<'_>>,
-) -> Vec<f32> {
-    let (r0, r) = (small.n, big.n);
+) {
+    let spec = HalfSpectrum::forward(r, row);
+    let mut sink = sink;
+    lift_spectrum(base, spec, lift).inverse(|y, v| sink(y, v));
+}
+
+/// The spectrum of a continued plane rebuilt on `base` (`r0²`): `base` inside its passband,
+/// the detail outside lifted when `lift` is given: to the photo's law where there is one
+/// (relative to the base's variance), else to the base's own spectrum extrapolated. Values
+/// come out clamped to [0, 1] by the caller's sink (see [`Clamped`]).
+fn lift_spectrum(base: &[f32], mut data: HalfSpectrum, lift: Option<Lift<'_>>) -> Clamped {
+    let r = data.n();
+    let r0 = (base.len() as f64).sqrt().round() as usize;
+    let small = Plan::new(r0);
     let low = small.spectrum(base);
-    let mut data = big.spectrum(continued);
     let bins = (r as f64 * std::f64::consts::FRAC_1_SQRT_2).ceil() as usize + 2;
     let limit = r0 as f64 / 2.0;
-    let have = radial_power(&data, r, bins, limit);
+    let have = half_radial_power(&data, bins, limit);
     let own = radial_power(&low, r0, r0, 0.0);
     // The wanted power per radius and the gain's bounds: a photo's law is a measurement, so
     // the synthesis's detail is also lowered to it; the maps' own extrapolation only lifts.
@@ -261,19 +306,51 @@ fn extend_plane(
         })
         .collect();
     let scale = ((r * r) as f64 / (r0 * r0) as f64) as f32;
-    for (i, c) in data.iter_mut().enumerate() {
-        let (fx, fy) = (frequency(i % r, r), frequency(i / r, r));
+    data.map(|fx, fy, c| {
         if fx.abs() < limit && fy.abs() < limit {
             let at = |f: f64| (f.rem_euclid(r0 as f64)) as usize;
-            *c = low[at(fy) * r0 + at(fx)] * scale;
+            low[at(fy) * r0 + at(fx)] * scale
         } else {
             let b = (fx.hypot(fy).round() as usize).min(bins - 1);
-            *c *= gain[b];
+            c * gain[b]
         }
+    });
+    Clamped(data)
+}
+
+/// A rebuilt spectrum whose plane is clamped to the maps' range [0, 1] on the way out.
+struct Clamped(HalfSpectrum);
+
+impl Clamped {
+    fn inverse(self, mut sink: impl FnMut(usize, &[f32])) {
+        let mut row = Vec::new();
+        self.0.inverse(|y, v| {
+            row.clear();
+            row.extend(v.iter().map(|x| x.clamp(0.0, 1.0)));
+            sink(y, &row);
+        });
     }
-    big.run(&mut data, true);
-    let norm = 1.0 / (r * r) as f32;
-    data.iter().map(|c| (c.re * norm).clamp(0.0, 1.0)).collect()
+}
+
+/// [`radial_power`] of a half spectrum, outside the square passband of half width `skip`:
+/// each stored coefficient counts for the coefficients of the full spectrum it stands for.
+fn half_radial_power(spectrum: &HalfSpectrum, bins: usize, skip: f64) -> Vec<f64> {
+    let (mut sum, mut count) = (vec![0.0; bins], vec![0.0; bins]);
+    let scale = 1.0 / (spectrum.n() as f64).powi(4);
+    spectrum.for_each(|fx, fy, w, c| {
+        if fx.abs() < skip && fy.abs() < skip {
+            return;
+        }
+        let b = fx.hypot(fy).round() as usize;
+        if b < bins {
+            sum[b] += w * c.norm_sqr() as f64 * scale;
+            count[b] += w;
+        }
+    });
+    sum.iter()
+        .zip(&count)
+        .map(|(s, &k)| if k > 0.0 { s / k } else { 0.0 })
+        .collect()
 }
 
 #[cfg(test)]

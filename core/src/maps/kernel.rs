@@ -183,11 +183,14 @@ pub fn resample_with(kernel: &[f32], k0: usize, factor: f64, rule: KernelRule) -
                 taps[i * size + j] += alpha * (delta[i] * delta[j] - blur[i] * blur[j]);
             }
         }
+        // −α·blur ⊗ blur shares its column factor with the centre term (blur is the centre
+        // hat over its sum), so it joins that term's row factor: one term fewer to filter.
+        for (r, b) in row[r0 * size..(r0 + 1) * size].iter_mut().zip(&blur) {
+            *r -= alpha * b / norm;
+        }
         col.extend_from_slice(&delta);
         row.extend(delta.iter().map(|v| alpha * v));
-        col.extend_from_slice(&blur);
-        row.extend(blur.iter().map(|v| -alpha * v));
-        rank += 2;
+        rank += 1;
     }
     Resampled {
         size,

@@ -12,118 +12,41 @@ pub mod detail;
 mod extend;
 pub mod kernel;
 mod law;
+mod planes;
 mod request;
 mod separable;
 mod set;
+mod spectrum;
+mod synth;
+mod view;
 
-use std::ops::Range;
-
-use crate::prior::{Layout, activation, depthwise, pointwise};
 use crate::{Material, Real, Tensor};
 
-pub use extend::{DETAIL_GAIN_MAX, HEIGHT_LAW_POWER, LAW_GAIN_RANGE, extend, extend_with};
+pub use extend::{
+    DETAIL_GAIN_MAX, HEIGHT_LAW_POWER, LAW_GAIN_RANGE, extend, extend_planes, extend_with,
+};
 pub use kernel::{KernelRule, Resampled};
 pub use law::{DetailLaw, MAX_BANDS, MEASURE_MAX_FACTOR};
+pub use planes::{EXACT_MAX_SIZE, MapPlanes};
 pub use request::{
     DEFAULT_SIZE, DrawError, EncodedMap, MapRequest, MapRequestError, Target, content_type, draw,
-    encode, strong_etag,
+    encode, encode_planes, strong_etag,
 };
 pub use set::{MapFormat, MapKind, MapSet};
+pub use synth::{Prior, synthesize, synthesize_with};
+pub use view::{MAP_FILES, MapView, WriteFileError};
 
 /// Version of the synthesis rules (inputs and kernels above R0): part of every cached
 /// render's key, so a render made under older rules is not served for a new request.
 /// 2: the noises' detail continued and [`KernelRule::Detail`] above R0.
 /// 3: above R0, the R0 maps plus the synthesis's detail scaled to continue their spectrum
 /// ([`extend`]).
-pub const SYNTHESIS_VERSION: u32 = 3;
+/// 4: made in bands into [`MapPlanes`] (16-bit above [`EXACT_MAX_SIZE`]), the extension on
+/// real-input FFTs.
+pub const SYNTHESIS_VERSION: u32 = 4;
 
 /// Largest map side we synthesise.
 pub const MAX_SIZE: usize = crate::limits::MAX_MAP_SIZE as usize;
-
-/// Kernels larger than this are applied as separable terms rather than directly.
-const DIRECT_MAX: usize = 11;
-
-/// Output rows per band (a floor; bands grow to keep the halo overhead at most half).
-const BAND_ROWS: usize = 128;
-
-/// Pixels per band worth aiming for: narrow maps take taller bands, so less of the work goes
-/// into the halo, while a band's activations stay near 2M pixels × 16 channels.
-const BAND_PIXELS: usize = 1 << 21;
-
-/// Runs the (resampled) prior on `inputs`, which are the material's inputs sampled at
-/// `R = inputs.h` (≥ R0). Returns the 5 maps (height, albedo RGB linear, roughness).
-pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
-    synthesize_with(material, inputs, KernelRule::default())
-}
-
-/// [`synthesize`] with the depth-wise kernels carried above R0 by `rule`.
-pub fn synthesize_with(material: &Material, inputs: &Tensor<f32>, rule: KernelRule) -> Tensor<f32> {
-    let arch = material.arch;
-    let l = Layout::new(&arch);
-    let (n, c, k) = (
-        arch.inputs as usize,
-        arch.channels as usize,
-        arch.kernel as usize,
-    );
-    let (h, w) = (inputs.h, inputs.w);
-    let factor = h as f64 / material.r0 as f64;
-    let wts = &material.weights;
-    let ws = |r: &Range<usize>| &wts[r.clone()];
-    let resample = |range: &Range<usize>| -> Vec<Resampled> {
-        ws(range)
-            .chunks(k * k)
-            .map(|kern| kernel::resample_with(kern, k, factor.max(1.0), rule))
-            .collect()
-    };
-    let (k1, k2) = (resample(&l.c1.0), resample(&l.c2.0));
-    let size = k1[0].size;
-    let r = size / 2;
-    let conv = |x: &[f32], kernels: &[Resampled], bias: &[f32]| -> Vec<f32> {
-        if size <= DIRECT_MAX {
-            let taps: Vec<f32> = kernels
-                .iter()
-                .flat_map(|k| k.taps.iter().copied())
-                .collect();
-            depthwise::correlate_rows(x, c, w, &taps, size, Some(bias))
-        } else {
-            separable::correlate_rows(x, c, w, kernels, bias)
-        }
-    };
-
-    let o = crate::Architecture::OUTPUTS;
-    let mut out = Tensor::zeros(o, h, w);
-    let band = BAND_ROWS.max(4 * r).max(BAND_PIXELS / w.max(1));
-    let mut y0 = 0;
-    while y0 < h {
-        let y1 = (y0 + band).min(h);
-        // Input rows y0 − 2r .. y1 + 2r, wrapped (two depth-wise layers, r rows each side).
-        let rows = (y1 - y0) + 4 * r;
-        let mut x = Vec::with_capacity(n * rows * w);
-        for ch in 0..n {
-            let plane = inputs.plane(ch);
-            for i in 0..rows {
-                let y = (y0 + i + h * (2 * r / h + 1) - 2 * r) % h;
-                x.extend_from_slice(&plane[y * w..(y + 1) * w]);
-            }
-        }
-        let mut a = pointwise::forward(&x, n, ws(&l.p1.0), ws(&l.p1.1), c);
-        activation::leaky_relu(&mut a);
-        let mut a = conv(&a, &k1, ws(&l.c1.1));
-        activation::leaky_relu(&mut a);
-        let mut a = pointwise::forward(&a, c, ws(&l.p2.0), ws(&l.p2.1), c);
-        activation::leaky_relu(&mut a);
-        let mut a = conv(&a, &k2, ws(&l.c2.1));
-        activation::leaky_relu(&mut a);
-        let mut m = pointwise::forward(&a, c, ws(&l.p3.0), ws(&l.p3.1), o);
-        activation::sigmoid(&mut m);
-        let nb = (y1 - y0) * w;
-        for ch in 0..o {
-            out.plane_mut(ch)[y0 * w..y1 * w].copy_from_slice(&m[ch * nb..(ch + 1) * nb]);
-        }
-        y0 = y1;
-    }
-    out
-}
 
 /// Area-averaging resize of every channel to `size × size` (for maps below R0).
 pub fn downsample<T: Real>(t: &Tensor<T>, size: usize) -> Tensor<T> {
@@ -192,18 +115,38 @@ pub fn maps_at(
     size: usize,
     images: &crate::patterns::ImageInputs,
 ) -> Result<Tensor<f32>, MapsError> {
+    Ok(planes_at(material, size, images)?.to_tensor())
+}
+
+/// [`maps_at`] as [`MapPlanes`], made in bands: the inputs are sampled a band at a time and
+/// the maps extended one plane at a time, so that besides the planes themselves (see
+/// [`EXACT_MAX_SIZE`]) a map of any size holds one band's activations or one half spectrum.
+pub fn planes_at(
+    material: &Material,
+    size: usize,
+    images: &crate::patterns::ImageInputs,
+) -> Result<MapPlanes, MapsError> {
     if size == 0 || size > MAX_SIZE {
         return Err(MapsError::Size(size));
     }
     let r0 = material.r0 as usize;
-    let work = size.max(r0);
-    let maps = synthesize(material, &inputs_at(material, work, images)?);
-    Ok(if size < r0 {
-        downsample(&maps, size)
-    } else if size > r0 {
-        let base = synthesize(material, &inputs_at(material, r0, images)?);
-        extend(&base, maps, material.detail.as_ref())
-    } else {
-        maps
-    })
+    if size <= r0 {
+        let maps = synthesize(material, &inputs_at(material, r0, images)?);
+        return Ok(MapPlanes::from_tensor(&if size < r0 {
+            downsample(&maps, size)
+        } else {
+            maps
+        }));
+    }
+    let sampler = crate::patterns::InputSampler::new(&material.patterns, size, r0, images)?;
+    let prior = Prior::new(material, size, KernelRule::default());
+    let mut planes = MapPlanes::zeros(size);
+    let done: Result<(), std::convert::Infallible> = prior.bands_from(&sampler, |y0, band| {
+        planes.set_band(y0, band);
+        Ok(())
+    });
+    let Ok(()) = done;
+    let base = synthesize(material, &inputs_at(material, r0, images)?);
+    extend_planes(&base, &mut planes, material.detail.as_ref());
+    Ok(planes)
 }

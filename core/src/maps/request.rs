@@ -2,14 +2,14 @@
 //! cache variant that identifies the result, and the encoded bytes with their content type and
 //! strong ETag. The server (maps drawn in the request) and the worker (render jobs) both go
 //! through here, so the same request gives the same bytes and the same ETag on either. (The
-//! CLI's `swatch render` writes its fixed set of files through [`MapSet`] instead.)
+//! CLI's `swatch render` writes its fixed set of files through [`MapView`] too.)
 
 use crate::limits::{MAX_MAP_SIZE, check_map_size};
 use crate::patterns::ImageInputs;
 use crate::render::NormalConvention;
 use crate::{Material, Tensor, export};
 
-use super::{MapFormat, MapKind, MapSet, MapsError, maps_at};
+use super::{MapFormat, MapKind, MapPlanes, MapView, MapsError, planes_at};
 
 /// Default side of a map or render when no size is given.
 pub const DEFAULT_SIZE: u32 = 1024;
@@ -147,7 +147,7 @@ impl MapRequest {
         }
     }
 
-    /// The cache variant: `albedo-512-png-s3`, `normal-4096-png16-s3-dx`, `render-1024-png-s3`
+    /// The cache variant: `albedo-512-png-s4`, `normal-4096-png16-s4-dx`, `render-1024-png-s4`
     /// (`s2`: the synthesis rules' version, [`super::SYNTHESIS_VERSION`]). The normal
     /// convention is part of it only for normal maps, so other maps share one entry.
     pub fn variant(&self) -> String {
@@ -220,19 +220,17 @@ pub fn encode(
     maps: &Tensor<f32>,
     request: &MapRequest,
 ) -> Result<EncodedMap, export::ExportError> {
-    let bytes = match request.target {
-        Target::Map(kind) => {
-            MapSet::new(material, maps).encode(kind, request.format, request.normal)?
-        }
-        Target::Render => {
-            let image = material.render(maps);
-            match request.format {
-                MapFormat::Png => export::png_rgb8(&image)?,
-                MapFormat::Png16 => export::png_rgb16(&image)?,
-                MapFormat::Exr => export::exr_rgb32(&image)?,
-            }
-        }
-    };
+    encode_planes(material, &MapPlanes::from_tensor(maps), request)
+}
+
+/// [`encode`] from the maps' planes, streamed row by row into the file's bytes.
+pub fn encode_planes(
+    material: &Material,
+    planes: &MapPlanes,
+    request: &MapRequest,
+) -> Result<EncodedMap, export::ExportError> {
+    let bytes =
+        MapView::new(material, planes).encode(request.target, request.format, request.normal)?;
     Ok(EncodedMap {
         etag: strong_etag(&bytes),
         content_type: request.content_type(),
@@ -247,8 +245,8 @@ pub fn draw(
     images: &ImageInputs,
     request: &MapRequest,
 ) -> Result<EncodedMap, DrawError> {
-    let maps = maps_at(material, request.size as usize, images)?;
-    Ok(encode(material, &maps, request)?)
+    let planes = planes_at(material, request.size as usize, images)?;
+    Ok(encode_planes(material, &planes, request)?)
 }
 
 #[cfg(test)]
@@ -288,19 +286,19 @@ mod tests {
             (r.size, r.format, r.normal),
             (1024, MapFormat::Png, NormalConvention::OpenGl)
         );
-        assert_eq!(r.variant(), "albedo-1024-png-s3");
+        assert_eq!(r.variant(), "albedo-1024-png-s4");
         assert_eq!(r.content_type(), "image/png");
     }
 
     #[test]
     fn only_normal_maps_carry_the_convention_in_their_variant() {
         let n = parse("normal", Some("512"), Some("png16"), Some("dx")).unwrap();
-        assert_eq!(n.variant(), "normal-512-png16-s3-dx");
+        assert_eq!(n.variant(), "normal-512-png16-s4-dx");
         let h = parse("height", None, None, Some("dx")).unwrap();
-        assert_eq!(h.variant(), "height-1024-png-s3");
+        assert_eq!(h.variant(), "height-1024-png-s4");
         assert_eq!(
             parse("render", Some("64"), None, None).unwrap().variant(),
-            "render-64-png-s3"
+            "render-64-png-s4"
         );
     }
 

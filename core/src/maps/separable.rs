@@ -31,19 +31,18 @@ pub fn correlate_rows(
             let plane_in = &input[ch * rows_in * width..(ch + 1) * rows_in * width];
             let kern = &kernels[ch];
             let mut acc = vec![bias[ch] as f64; rows_out * width];
-            let terms: Vec<usize> = (0..kern.rank)
-                .filter(|&a| !kern.row_knots[a].0.is_empty() && !kern.col_knots[a].0.is_empty())
-                .collect();
-            // Horizontal pass of every term (f32 suffices for its results), one row at a
-            // time: the row's double suffix sums serve all terms.
-            let mut horizontal = vec![0f32; terms.len() * rows_in * width];
+            let terms = (0..kern.rank)
+                .filter(|&a| !kern.row_knots[a].0.is_empty() && !kern.col_knots[a].0.is_empty());
+            // Each row's double suffix sums once, then one term at a time, so that a channel
+            // holds one term's horizontal pass (f32 suffices for its results) and one set of
+            // vertical sums, whatever the rank.
             let padded = width + size - 1;
+            let stride = padded + size + 2;
             let mut row = vec![0f32; padded];
-            let mut line = vec![0f64; padded + size + 2];
-            let mut out_row = vec![0f64; width];
-            for y in 0..rows_in {
+            let mut lines = vec![0f64; rows_in * stride];
+            let start = (width * (r / width + 1) - r) % width;
+            for (y, line) in lines.chunks_mut(stride).enumerate() {
                 let src = &plane_in[y * width..(y + 1) * width];
-                let start = (width * (r / width + 1) - r) % width;
                 for (p, v) in row.iter_mut().enumerate() {
                     *v = src[(start + p) % width];
                 }
@@ -53,21 +52,19 @@ pub fn correlate_rows(
                     t += u;
                     line[p] = t;
                 }
-                for (i, &a) in terms.iter().enumerate() {
-                    apply(&kern.row_knots[a], &line, &mut out_row);
-                    let dst = &mut horizontal[(i * rows_in + y) * width..][..width];
+            }
+            let mut out_row = vec![0f64; width];
+            let mut horizontal = vec![0f32; rows_in * width];
+            let mut sums = vec![0f64; rows_in * width];
+            for a in terms {
+                for (y, line) in lines.chunks(stride).enumerate() {
+                    apply(&kern.row_knots[a], line, &mut out_row);
+                    let dst = &mut horizontal[y * width..][..width];
                     for (d, &o) in dst.iter_mut().zip(&out_row) {
                         *d = o as f32;
                     }
                 }
-            }
-            let mut sums = vec![0f64; rows_in * width];
-            for (i, &a) in terms.iter().enumerate() {
-                double_suffix_sums(
-                    &horizontal[i * rows_in * width..][..rows_in * width],
-                    width,
-                    &mut sums,
-                );
+                double_suffix_sums(&horizontal, width, &mut sums);
                 for (y, orow) in acc.chunks_mut(width).enumerate() {
                     for &(l, g) in &kern.col_knots[a].0 {
                         if y + l < rows_in {

@@ -1,5 +1,5 @@
 use super::*;
-use crate::prior::{self, init_weights};
+use crate::prior::{self, depthwise, init_weights};
 use crate::{Architecture, Material};
 
 fn material(r0: u32, seed: u64) -> Material {
@@ -142,4 +142,136 @@ fn downsampling_averages_areas() {
     let t4 = Tensor::from_vec(1, 4, 4, (0..16).map(|v| v as f64).collect());
     let d4 = downsample(&t4, 2);
     assert_eq!(d4.data, vec![2.5, 4.5, 10.5, 12.5]);
+}
+
+/// A stone material with a user image among its inputs, fitted at 64² with a detail law.
+fn banded_material() -> (Material, crate::patterns::ImageInputs) {
+    use crate::patterns::{ImageInputs, MaterialClass, PatternSpec, class_defaults, sha256};
+    let side = 90u32;
+    let gray = image::GrayImage::from_fn(side, side + 7, |x, y| {
+        image::Luma([((x * 7 + y * 3) % 255) as u8])
+    });
+    let mut png = Vec::new();
+    image::DynamicImage::ImageLuma8(gray)
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .unwrap();
+    let digest = sha256(&png);
+    let mut images = ImageInputs::new();
+    images.insert(digest, crate::patterns::decode_gray(&png).unwrap());
+    let mut m = material(64, 4);
+    m.patterns = class_defaults(MaterialClass::Stone, 4);
+    m.patterns[2] = PatternSpec::Image { sha256: digest };
+    m.detail = Some(DetailLaw {
+        at: 32,
+        levels: vec![2e-4, 1e-4, 5e-5],
+    });
+    (m, images)
+}
+
+#[test]
+fn maps_made_in_bands_are_the_whole_stacks_maps_bit_for_bit() {
+    let (m, images) = banded_material();
+    // 300²: odd halves, several synthesis bands, kernels resampled by 4.7.
+    for size in [48, 64, 300] {
+        let got = maps_at(&m, size, &images).unwrap();
+        let r0 = m.r0 as usize;
+        let whole = synthesize(&m, &inputs_at(&m, size.max(r0), &images).unwrap());
+        let want = if size > r0 {
+            let base = synthesize(&m, &inputs_at(&m, r0, &images).unwrap());
+            extend(&base, whole, m.detail.as_ref())
+        } else if size < r0 {
+            downsample(&whole, size)
+        } else {
+            whole
+        };
+        assert_eq!(got.data, want.data, "size {size}");
+    }
+}
+
+#[test]
+fn sixteen_bit_planes_extend_as_the_exact_ones_within_their_step() {
+    let (m, images) = banded_material();
+    let size = 160;
+    let exact = planes_at(&m, size, &images).unwrap();
+    let continued = synthesize(&m, &inputs_at(&m, size, &images).unwrap());
+    let base = synthesize(&m, &inputs_at(&m, 64, &images).unwrap());
+    let mut fixed = MapPlanes::zeros_fixed(size);
+    fixed.set_band(0, &continued.data);
+    extend_planes(&base, &mut fixed, m.detail.as_ref());
+    let (a, b) = (exact.to_tensor(), fixed.to_tensor());
+    let worst = a
+        .data
+        .iter()
+        .zip(&b.data)
+        .fold(0f32, |w, (x, y)| w.max((x - y).abs()));
+    // Input rounding (half a step) lifted by at most LAW_GAIN_RANGE.1 in the detail, plus
+    // half a step on the way out.
+    assert!(worst < 2e-4, "{worst}");
+    assert!(worst > 0.0, "the fixed-point planes must round");
+}
+
+#[test]
+fn every_image_streamed_from_the_planes_decodes_to_the_map_sets() {
+    use crate::render::NormalConvention;
+    let (mut m, images) = banded_material();
+    let t = maps_at(&m, 96, &images).unwrap();
+    for h_scale in [10.0, -7.0] {
+        m.height_scale = h_scale;
+        let planes = MapPlanes::from_tensor(&t);
+        let view = MapView::new(&m, &planes);
+        let set = MapSet::new(&m, &t);
+        let image = m.render(&t);
+        for conv in [NormalConvention::OpenGl, NormalConvention::DirectX] {
+            for format in [MapFormat::Png, MapFormat::Png16, MapFormat::Exr] {
+                for target in Target::ALL {
+                    let got = view.encode(target, format, conv).unwrap();
+                    let want = match target {
+                        Target::Map(kind) => set.encode(kind, format, conv).unwrap(),
+                        Target::Render => match format {
+                            MapFormat::Png => crate::export::png_rgb8(&image).unwrap(),
+                            MapFormat::Png16 => crate::export::png_rgb16(&image).unwrap(),
+                            MapFormat::Exr => crate::export::exr_rgb32(&image).unwrap(),
+                        },
+                    };
+                    let what = format!("{target:?} {format:?} {conv:?} H {h_scale}");
+                    assert_eq!(decoded(&got, format), decoded(&want, format), "{what}");
+                }
+            }
+        }
+    }
+}
+
+/// The samples of a PNG or an EXR, as f32 bits in channel order.
+fn decoded(bytes: &[u8], format: MapFormat) -> Vec<u32> {
+    if format == MapFormat::Exr {
+        use exr::prelude::*;
+        let img = read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .all_channels()
+            .all_layers()
+            .all_attributes()
+            .non_parallel()
+            .from_buffered(std::io::Cursor::new(bytes))
+            .unwrap();
+        let layer = &img.layer_data[0];
+        layer
+            .channel_data
+            .list
+            .iter()
+            .flat_map(|c| {
+                c.sample_data
+                    .values_as_f32()
+                    .map(f32::to_bits)
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    } else {
+        let img = image::load_from_memory(bytes).unwrap();
+        img.to_rgb32f()
+            .into_raw()
+            .into_iter()
+            .map(f32::to_bits)
+            .collect()
+    }
 }

@@ -188,7 +188,7 @@ impl ExportRequest {
         })
     }
 
-    /// The cache variant, e.g. `export-glb-1024-gltf-s3`: every field and the synthesis
+    /// The cache variant, e.g. `export-glb-1024-gltf-s4`: every field and the synthesis
     /// rules' version, so two requests share an entry exactly when they give the same bytes.
     pub fn variant(&self) -> String {
         format!(

@@ -52,7 +52,7 @@ fn defaults_are_a_1024_gltf_preset() {
         (r.format, r.size, r.preset),
         (PackageFormat::Glb, DEFAULT_EXPORT_SIZE, Preset::Gltf)
     );
-    assert_eq!(r.variant(), "export-glb-1024-gltf-s3");
+    assert_eq!(r.variant(), "export-glb-1024-gltf-s4");
     assert_eq!(r.content_type(), "model/gltf-binary");
     assert_eq!(r.file_name("oak"), "oak-1024-gltf.glb");
 }
@@ -60,7 +60,7 @@ fn defaults_are_a_1024_gltf_preset() {
 #[test]
 fn every_field_is_in_the_variant_and_formats_have_their_types_and_names() {
     let r = ExportRequest::parse("zip", Some(" 512 "), Some("unreal")).unwrap();
-    assert_eq!(r.variant(), "export-zip-512-unreal-s3");
+    assert_eq!(r.variant(), "export-zip-512-unreal-s4");
     for (f, ct, name) in [
         ("gltf", "model/gltf+json", "m-64-orm.gltf"),
         ("glb", "model/gltf-binary", "m-64-orm.glb"),
@@ -77,7 +77,7 @@ fn every_field_is_in_the_variant_and_formats_have_their_types_and_names() {
         ExportRequest::new(PackageFormat::Mtlx, 2048, Preset::Orm)
             .unwrap()
             .variant(),
-        "export-mtlx-2048-orm-s3"
+        "export-mtlx-2048-orm-s4"
     );
 }
 

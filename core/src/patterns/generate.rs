@@ -13,7 +13,7 @@ use super::flakes::Flakes;
 use super::hash::{derive_seed, smoothstep, to_unit};
 use super::herringbone::Herringbone;
 use super::hexagons::Hexagons;
-use super::image_input::{ImageInputs, hex, resample};
+use super::image_input::{ImageInputs, hex, resample, resample_rows};
 use super::noise::{Basis, Fbm};
 use super::perforations::Perforations;
 use super::planks::Planks;
@@ -262,14 +262,21 @@ impl Sampler {
     /// Samples at pixel centres of an `res × res` grid, rows in parallel.
     fn sample(&self, res: usize) -> Vec<f32> {
         let mut out = vec![0.0f32; res * res];
-        let inv = 1.0 / res as f64;
-        out.par_chunks_mut(res).enumerate().for_each(|(i, row)| {
-            let y = (i as f64 + 0.5) * inv;
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = self.eval((j as f64 + 0.5) * inv, y) as f32;
-            }
-        });
+        self.sample_rows(res, &(0..res).collect::<Vec<_>>(), &mut out);
         out
+    }
+
+    /// Samples rows `rows` of an `res × res` grid into `out` (`rows.len() × res`), in parallel.
+    fn sample_rows(&self, res: usize, rows: &[usize], out: &mut [f32]) {
+        let inv = 1.0 / res as f64;
+        out.par_chunks_mut(res.max(1))
+            .zip(rows)
+            .for_each(|(row, &i)| {
+                let y = (i as f64 + 0.5) * inv;
+                for (j, v) in row.iter_mut().enumerate() {
+                    *v = self.eval((j as f64 + 0.5) * inv, y) as f32;
+                }
+            });
     }
 }
 
@@ -334,24 +341,89 @@ pub fn generate_inputs_fitted(
     fitted: usize,
     images: &ImageInputs,
 ) -> Result<Tensor<f32>, PatternError> {
-    let cont = Continuation::new(fitted, res);
-    if specs.is_empty() || specs.len() > MAX_PATTERNS {
-        return Err(PatternError::Count {
-            count: specs.len(),
-            max: MAX_PATTERNS,
-        });
+    let sampler = InputSampler::new(specs, res, fitted, images)?;
+    Ok(sampler.rows(&(0..res).collect::<Vec<_>>()))
+}
+
+/// One input's generator, prepared once for any number of row bands.
+#[derive(Clone, Debug)]
+enum Source<'a> {
+    Procedural(Sampler),
+    Image(&'a super::image_input::GrayImage),
+}
+
+/// The prior's input stack at `res` (of a material fitted at `fitted`), sampled a few rows at a
+/// time: map synthesis in bands never holds the whole `N × res × res` stack (issue 46, item 5).
+/// Row `i` of every band is bit for bit row `i` of [`generate_inputs_fitted`].
+#[derive(Clone, Debug)]
+pub struct InputSampler<'a> {
+    sources: Vec<Source<'a>>,
+    res: usize,
+}
+
+impl<'a> InputSampler<'a> {
+    /// Validates `specs` and prepares each one's generator at `res`.
+    pub fn new(
+        specs: &[PatternSpec],
+        res: usize,
+        fitted: usize,
+        images: &'a ImageInputs,
+    ) -> Result<Self, PatternError> {
+        let cont = Continuation::new(fitted, res);
+        if specs.is_empty() || specs.len() > MAX_PATTERNS {
+            return Err(PatternError::Count {
+                count: specs.len(),
+                max: MAX_PATTERNS,
+            });
+        }
+        check_res(res, MAX_RES)?;
+        let sources = specs
+            .iter()
+            .map(|spec| match spec {
+                PatternSpec::Procedural { kind, params, seed } => Ok(Source::Procedural(
+                    Sampler::new(*kind, params, *seed, res, cont)?,
+                )),
+                PatternSpec::Image { sha256 } => {
+                    let img = images
+                        .get(sha256)
+                        .ok_or_else(|| PatternError::MissingImage {
+                            sha256: hex(sha256),
+                        })?;
+                    super::image_input::check_image(img)?;
+                    Ok(Source::Image(img))
+                }
+            })
+            .collect::<Result<Vec<_>, PatternError>>()?;
+        Ok(Self { sources, res })
     }
-    check_res(res, MAX_RES)?;
-    let mut data = Vec::with_capacity(specs.len() * res * res);
-    for spec in specs {
-        data.extend_from_slice(&generate_continued(spec, res, cont, images)?);
+
+    /// Number of inputs (channels).
+    pub fn channels(&self) -> usize {
+        self.sources.len()
     }
-    Ok(Tensor {
-        c: specs.len(),
-        h: res,
-        w: res,
-        data,
-    })
+
+    /// Side of the maps.
+    pub fn res(&self) -> usize {
+        self.res
+    }
+
+    /// The stack's rows `rows` (each below `res`), in that order: `N × rows.len() × res`.
+    pub fn rows(&self, rows: &[usize]) -> Tensor<f32> {
+        let (res, n) = (self.res, rows.len());
+        let mut data = vec![0.0f32; self.sources.len() * n * res];
+        for (source, plane) in self.sources.iter().zip(data.chunks_mut(n * res.max(1))) {
+            match source {
+                Source::Procedural(s) => s.sample_rows(res, rows, plane),
+                Source::Image(img) => resample_rows(img, res, rows, plane),
+            }
+        }
+        Tensor {
+            c: self.sources.len(),
+            h: n,
+            w: res,
+            data,
+        }
+    }
 }
 
 /// An 8-bit grayscale PNG of `spec` at `size × size`.

@@ -189,34 +189,51 @@ fn axis_weights(src: usize, dst: usize) -> Vec<Vec<(usize, f32)>> {
 
 /// Centre-crops `img` to a square and resamples it to `res × res`.
 pub(crate) fn resample(img: &GrayImage, res: usize) -> Result<Vec<f32>, PatternError> {
-    use rayon::prelude::*;
     check_image(img)?;
+    let mut out = vec![0.0f32; res * res];
+    resample_rows(img, res, &(0..res).collect::<Vec<_>>(), &mut out);
+    Ok(out)
+}
+
+/// Rows `rows` of [`resample`]`(img, res)` into `out` (`rows.len() × res`), touching only the
+/// source rows they need; `img` must have passed [`check_image`].
+pub(crate) fn resample_rows(img: &GrayImage, res: usize, rows: &[usize], out: &mut [f32]) {
+    use rayon::prelude::*;
     let (w, h) = (img.width as usize, img.height as usize);
     let s = w.min(h);
     let (x0, y0) = ((w - s) / 2, (h - s) / 2);
     let wx = axis_weights(s, res);
-    // Horizontal pass over the cropped rows: s × res.
-    let mut mid = vec![0.0f32; s * res];
-    mid.par_chunks_mut(res).enumerate().for_each(|(r, out)| {
-        let row = &img.data[(y0 + r) * w + x0..(y0 + r) * w + x0 + s];
-        for (o, ws) in out.iter_mut().zip(&wx) {
-            *o = ws.iter().map(|&(k, wt)| row[k] * wt).sum();
-        }
-    });
-    // Vertical pass: res × res.
-    let mut out = vec![0.0f32; res * res];
-    out.par_chunks_mut(res).zip(&wx).for_each(|(row, ws)| {
-        for &(k, wt) in ws {
-            let src = &mid[k * res..(k + 1) * res];
-            for (o, &v) in row.iter_mut().zip(src) {
-                *o += v * wt;
+    // The horizontal pass of each cropped source row these output rows read (s × res).
+    let mut needed: Vec<usize> = rows
+        .iter()
+        .flat_map(|&i| wx[i].iter().map(|&(k, _)| k))
+        .collect();
+    needed.sort_unstable();
+    needed.dedup();
+    let mut mid = vec![0.0f32; needed.len() * res];
+    mid.par_chunks_mut(res.max(1))
+        .zip(&needed)
+        .for_each(|(out, &r)| {
+            let row = &img.data[(y0 + r) * w + x0..(y0 + r) * w + x0 + s];
+            for (o, ws) in out.iter_mut().zip(&wx) {
+                *o = ws.iter().map(|&(k, wt)| row[k] * wt).sum();
             }
-        }
-        for o in row.iter_mut() {
-            *o = o.clamp(0.0, 1.0);
-        }
-    });
-    Ok(out)
+        });
+    let at = |k: usize| needed.binary_search(&k).unwrap_or(0);
+    out.par_chunks_mut(res.max(1))
+        .zip(rows)
+        .for_each(|(row, &i)| {
+            row.fill(0.0);
+            for &(k, wt) in &wx[i] {
+                let src = &mid[at(k) * res..(at(k) + 1) * res];
+                for (o, &v) in row.iter_mut().zip(src) {
+                    *o += v * wt;
+                }
+            }
+            for o in row.iter_mut() {
+                *o = o.clamp(0.0, 1.0);
+            }
+        });
 }
 
 #[cfg(test)]

@@ -78,8 +78,8 @@ pub use continuation::Continuation;
 pub use edit::{EditError, PatternEdit, apply_edits};
 pub use error::PatternError;
 pub use generate::{
-    MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs, generate_inputs_fitted,
-    preview_png, preview_png_with, validate,
+    InputSampler, MAX_PATTERNS, MAX_PREVIEW, MAX_RES, generate, generate_inputs,
+    generate_inputs_fitted, preview_png, preview_png_with, validate,
 };
 pub use image_input::{
     GrayImage, ImageInputs, MAX_DECODE_ALLOC, MAX_IMAGE_SIDE, decode_gray, hex, image_digests,

@@ -233,23 +233,65 @@ pub fn render<T: Real>(maps: &Tensor<T>, h_scale: T, light: T, specular: T) -> T
     if r == 0 {
         return out;
     }
-    let s = slope_scale(r, h_scale);
-    let f0 = clamp_specular(specular).0;
+    let flash = Flash::new(r, h_scale, light, specular);
     let (p0, rest) = out.data.split_at_mut(r * r);
     let (p1, p2) = rest.split_at_mut(r * r);
+    let (h, a) = (maps.plane(0), [maps.plane(1), maps.plane(2), maps.plane(3)]);
+    let rough = maps.plane(4);
     p0.par_chunks_mut(r)
         .zip(p1.par_chunks_mut(r))
         .zip(p2.par_chunks_mut(r))
         .enumerate()
         .for_each(|(i, ((o0, o1), o2))| {
             for j in 0..r {
-                let lin = pixel(maps, s, light, f0, i, j).0.shade();
-                o0[j] = tone(lin[0]);
-                o1[j] = tone(lin[1]);
-                o2[j] = tone(lin[2]);
+                let (dx, dy) = differences(h, r, i, j);
+                let k = i * r + j;
+                let v = flash.pixel(i, j, dx, dy, [a[0][k], a[1][k], a[2][k]], rough[k]);
+                o0[j] = v[0];
+                o1[j] = v[1];
+                o2[j] = v[2];
             }
         });
     out
+}
+
+/// The flash of [`render`] over an `r × r` map, one displayed pixel at a time: for maps held
+/// in any storage (large maps are shaded a row at a time, `maps::MapView`).
+#[derive(Clone, Copy, Debug)]
+pub struct Flash<T> {
+    r: usize,
+    s: T,
+    light: T,
+    f0: T,
+}
+
+impl<T: Real> Flash<T> {
+    /// The flash at height scale H, light scale S and specular level F0 for `r × r` maps.
+    pub fn new(r: usize, h_scale: T, light: T, specular: T) -> Self {
+        Self {
+            r,
+            s: slope_scale(r, h_scale),
+            light,
+            f0: clamp_specular(specular).0,
+        }
+    }
+
+    /// The displayed colour of pixel `(i, j)` from its height's forward differences `(dx, dy)`
+    /// (wrapping), its linear albedo and its roughness.
+    #[inline]
+    pub fn pixel(&self, i: usize, j: usize, dx: T, dy: T, albedo: [T; 3], rough: T) -> [T; 3] {
+        let (l, inv_d2) = geometry(i, j, self.r);
+        let p = Pixel {
+            n: normal_from_differences(dx, dy, self.s),
+            albedo,
+            rough,
+            l,
+            inv_d2,
+            light: self.light,
+            f0: self.f0,
+        };
+        p.shade().map(tone)
+    }
 }
 
 /// Backward of [`render`]: from `d_image` (3×R×R, the loss gradient of the rendered image) to

@@ -101,7 +101,7 @@ async fn a_map_is_cached_with_a_strong_etag_and_answers_304() {
     let entry = app
         .state
         .store
-        .get_render(app.tenant, id, "roughness-48-png-s3")
+        .get_render(app.tenant, id, "roughness-48-png-s4")
         .await
         .unwrap()
         .expect("cached");
