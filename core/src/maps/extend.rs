@@ -6,12 +6,12 @@
 //! pass little. So each map is rebuilt in the frequency domain: inside R0's square passband it
 //! is the R0 map exactly (ideal periodic interpolation, so it tiles and downsamples back to
 //! the fitted map); outside it, the synthesis's own coefficients (its phases: the inputs'
-//! structure carried through the network) are kept, and for the albedo and roughness lifted
-//! radius by radius so that their power reaches at least the photo's [`DetailLaw`] times the
-//! R0 map's variance (so the map has, relative to what it holds below R0's Nyquist, the detail
-//! the photo has), or, for a material without a law, the R0 map's own spectrum extrapolated as
-//! a power law fitted over its top two octaves. The height's are kept as they are (see
-//! [`HEIGHT_LAW_POWER`]).
+//! structure carried through the network) are kept, and for the roughness and the albedo's
+//! luminance lifted radius by radius so that their power reaches the photo's [`DetailLaw`]
+//! times the R0 map's variance (so the map has, relative to what it holds below R0's Nyquist,
+//! the detail the photo has), or, for a material without a law, the R0 map's own spectrum
+//! extrapolated as a power law fitted over its top two octaves. The albedo's colour detail and
+//! the height's detail are kept as they are (see [`lift_luminance`], [`HEIGHT_LAW_POWER`]).
 
 use std::sync::Arc;
 
@@ -40,6 +40,20 @@ pub const LAW_GAIN_RANGE: (f64, f64) = (1.0 / 16.0, 2.0 * DETAIL_GAIN_MAX);
 
 /// The height's channel in the maps, lifted to [`HEIGHT_LAW_POWER`] of the photo's law.
 const HEIGHT: usize = 0;
+
+/// The albedo's channels in the maps, lifted through their luminance ([`lift_luminance`]).
+const ALBEDO: std::ops::Range<usize> = 1..4;
+
+/// Below this luminance a pixel's lightness scale is taken against this value, so that near
+/// black the lift stays an increment rather than a division by almost nothing.
+const MIN_LUMINANCE: f32 = 1e-2;
+
+/// Largest factor the lightness lift scales a pixel's albedo by.
+const MAX_LIGHTNESS_SCALE: f32 = 4.0;
+
+/// Rec. 709 luminance weights of linear R, G, B (as the photo's law is measured:
+/// `detail::luminance`).
+const LUMA: [f32; 3] = [0.2126, 0.7152, 0.0722];
 
 /// Share of the photo's [`DetailLaw`] (in power) that the height's detail is lifted to (the
 /// albedo and roughness take all of it): none, so the height keeps the synthesis's detail.
@@ -73,11 +87,15 @@ pub fn extend_with(
     if !fits(base, continued.c, continued.h, continued.w) {
         return continued;
     }
-    let c = continued.c;
-    let r = continued.h;
+    if continued.c == crate::Architecture::OUTPUTS {
+        let mut planes = MapPlanes::from_tensor(&continued);
+        extend_planes_with(base, &mut planes, law, height_power);
+        return planes.to_tensor();
+    }
+    // Other stacks (single planes, in tests): each plane on its own, lifted in full.
+    let (c, r) = (continued.c, continued.h);
     let mut out = continued;
     for ch in 0..c {
-        let is_height = c == crate::Architecture::OUTPUTS && ch == HEIGHT;
         let src = out.plane(ch).to_vec();
         let plane = out.plane_mut(ch);
         extend_plane(
@@ -85,7 +103,7 @@ pub fn extend_with(
             r,
             |y, buf| buf.copy_from_slice(&src[y * r..(y + 1) * r]),
             |y, row| plane[y * r..(y + 1) * r].copy_from_slice(row),
-            lift_for(is_height, law, height_power),
+            Some(Lift { law, power: 1.0 }),
         );
     }
     out
@@ -94,16 +112,80 @@ pub fn extend_with(
 /// [`extend`] on the 5 maps held in `planes` (side `R`), one plane at a time: besides the
 /// planes themselves it holds one half spectrum (`R × (R/2 + 1)` complex values).
 pub fn extend_planes(base: &Tensor<f32>, planes: &mut MapPlanes, law: Option<&DetailLaw>) {
+    extend_planes_with(base, planes, law, HEIGHT_LAW_POWER);
+}
+
+/// [`extend_planes`] with the height lifted to `height_power` of the law. The albedo's three
+/// channels each take their passband from the base and keep their own detail; then the
+/// detail of their luminance alone is lifted ([`lift_luminance`]), so that the lift adds
+/// lightness, not colour.
+fn extend_planes_with(
+    base: &Tensor<f32>,
+    planes: &mut MapPlanes,
+    law: Option<&DetailLaw>,
+    height_power: f64,
+) {
     let (c, r) = (crate::Architecture::OUTPUTS, planes.size());
     if !fits(base, c, r, r) {
         return;
     }
     for ch in 0..c {
-        let lift = lift_for(ch == HEIGHT, law, HEIGHT_LAW_POWER);
+        let lift = if ALBEDO.contains(&ch) {
+            None
+        } else {
+            lift_for(ch == HEIGHT, law, height_power)
+        };
         let spec = HalfSpectrum::forward(r, |y, buf| planes.row(ch, y, buf));
         let spec = lift_spectrum(base.plane(ch), spec, lift);
         spec.inverse(|y, row| planes.set_row(ch, y, row));
     }
+    lift_luminance(base, planes, law);
+}
+
+/// Lifts the albedo's luminance detail, as one, to the photo's law (or its own spectrum):
+/// the luminance increment `D = (g − 1) · Y_detail` is made by scaling R, G and B together by
+/// `(Y + D) / Y`, so that each pixel keeps its chromaticity and only its lightness follows the
+/// photo's law, which is measured on the photo's luminance too. (Lifting each channel to the
+/// law on its own gave each its own gain, and adding `D` to each channel desaturates bright
+/// colours unevenly: both read as colour speckle. `docs/method.md`, "Lightness-only detail".)
+fn lift_luminance(base: &Tensor<f32>, planes: &mut MapPlanes, law: Option<&DetailLaw>) {
+    let r = planes.size();
+    let n0 = base.h * base.w;
+    let y0: Vec<f32> = (0..n0)
+        .map(|i| ALBEDO.zip(LUMA).map(|(c, w)| w * base.plane(c)[i]).sum())
+        .collect();
+    let mut spec = HalfSpectrum::forward(r, |y, buf| {
+        let mut row = vec![0f32; r];
+        buf.fill(0.0);
+        for (c, w) in ALBEDO.zip(LUMA) {
+            planes.row(c, y, &mut row);
+            buf.iter_mut().zip(&row).for_each(|(b, v)| *b += w * v);
+        }
+    });
+    let gains = Gains::of(&y0, &spec, Some(Lift { law, power: 1.0 }));
+    spec.map(|fx, fy, c| {
+        if gains.inside(fx, fy) {
+            Complex::new(0.0, 0.0)
+        } else {
+            c * (gains.at(fx, fy) - 1.0)
+        }
+    });
+    let mut rgb = [vec![0f32; r], vec![0f32; r], vec![0f32; r]];
+    spec.inverse(|y, d| {
+        for (c, row) in ALBEDO.zip(rgb.iter_mut()) {
+            planes.row(c, y, row);
+        }
+        for (x, &dv) in d.iter().enumerate() {
+            let lum: f32 = LUMA.iter().zip(&rgb).map(|(w, row)| w * row[x]).sum();
+            let scale = (1.0 + dv / lum.max(MIN_LUMINANCE)).clamp(0.0, MAX_LIGHTNESS_SCALE);
+            for row in rgb.iter_mut() {
+                row[x] = (row[x] * scale).clamp(0.0, 1.0);
+            }
+        }
+        for (c, row) in ALBEDO.zip(rgb.iter()) {
+            planes.set_row(c, y, row);
+        }
+    });
 }
 
 /// Whether `base` can carry a `c × h × w` continuation: same channels, square and larger.
@@ -250,72 +332,106 @@ fn extend_plane(
 }
 
 /// The spectrum of a continued plane rebuilt on `base` (`r0²`): `base` inside its passband,
-/// the detail outside lifted when `lift` is given: to the photo's law where there is one
-/// (relative to the base's variance), else to the base's own spectrum extrapolated. Values
-/// come out clamped to [0, 1] by the caller's sink (see [`Clamped`]).
+/// the detail outside lifted when `lift` is given ([`Gains`]). Values come out clamped to
+/// [0, 1] by the caller's sink (see [`Clamped`]).
 fn lift_spectrum(base: &[f32], mut data: HalfSpectrum, lift: Option<Lift<'_>>) -> Clamped {
     let r = data.n();
-    let r0 = (base.len() as f64).sqrt().round() as usize;
-    let small = Plan::new(r0);
-    let low = small.spectrum(base);
-    let bins = (r as f64 * std::f64::consts::FRAC_1_SQRT_2).ceil() as usize + 2;
-    let limit = r0 as f64 / 2.0;
-    let have = half_radial_power(&data, bins, limit);
-    let own = radial_power(&low, r0, r0, 0.0);
-    // The wanted power per radius and the gain's bounds: a photo's law is a measurement, so
-    // the synthesis's detail is also lowered to it; the maps' own extrapolation only lifts.
-    let power = lift.map_or(0.0, |l| l.power);
-    let (want, range): (PowerAt, (f64, f64)) = match lift.map(|l| l.law) {
-        None => (Box::new(|_| 0.0), (1.0, 1.0)),
-        Some(Some(law)) => {
-            let variance = variance_of(&low, r0);
-            let law = law.clone();
-            // Past the photo's measured bands, the steeper of its slope and the map's own:
-            // the flatter photo law alone lifted a granite's far band (4·R0) into the
-            // synthesis's squiggles.
-            let (last, own_slope) = (law.last_centre(), power_law(&own, r0).map(|p| p.1));
-            let slope = own_slope.map_or(law.slope(), |s| s.min(law.slope()));
-            let edge = law.relative_power(last);
-            (
-                Box::new(move |k| {
-                    power
-                        * variance
-                        * if k <= last {
-                            law.relative_power(k)
-                        } else {
-                            edge * (k / last).powf(slope)
-                        }
-                }),
-                LAW_GAIN_RANGE,
-            )
-        }
-        Some(None) => match power_law(&own, r0) {
-            Some((a, s)) => (
-                Box::new(move |k: f64| (a + s * k.ln()).exp()),
-                (1.0, DETAIL_GAIN_MAX),
-            ),
-            None => (Box::new(|_| 0.0), (1.0, 1.0)),
-        },
-    };
-    let gain: Vec<f32> = (0..bins)
-        .map(|b| {
-            if b == 0 || have[b] <= 0.0 {
-                return 1.0;
-            }
-            (want(b as f64) / have[b]).sqrt().clamp(range.0, range.1) as f32
-        })
-        .collect();
+    let gains = Gains::of(base, &data, lift);
+    let r0 = gains.r0;
     let scale = ((r * r) as f64 / (r0 * r0) as f64) as f32;
     data.map(|fx, fy, c| {
-        if fx.abs() < limit && fy.abs() < limit {
+        if gains.inside(fx, fy) {
             let at = |f: f64| (f.rem_euclid(r0 as f64)) as usize;
-            low[at(fy) * r0 + at(fx)] * scale
+            gains.low[at(fy) * r0 + at(fx)] * scale
         } else {
-            let b = (fx.hypot(fy).round() as usize).min(bins - 1);
-            c * gain[b]
+            c * gains.at(fx, fy)
         }
     });
     Clamped(data)
+}
+
+/// The amplitude gain per radius that lifts a continued plane's detail (outside the passband
+/// of its base, `r0²`): to the photo's law where there is one (relative to the base's
+/// variance), else to the base's own spectrum extrapolated; 1 without a lift.
+struct Gains {
+    r0: usize,
+    /// The base's spectrum (full, `r0²`).
+    low: Vec<Complex<f32>>,
+    limit: f64,
+    gain: Vec<f32>,
+}
+
+impl Gains {
+    fn of(base: &[f32], data: &HalfSpectrum, lift: Option<Lift<'_>>) -> Self {
+        let r = data.n();
+        let r0 = (base.len() as f64).sqrt().round() as usize;
+        let low = Plan::new(r0).spectrum(base);
+        let bins = (r as f64 * std::f64::consts::FRAC_1_SQRT_2).ceil() as usize + 2;
+        let limit = r0 as f64 / 2.0;
+        let have = half_radial_power(data, bins, limit);
+        let own = radial_power(&low, r0, r0, 0.0);
+        // The wanted power per radius and the gain's bounds: a photo's law is a measurement,
+        // so the synthesis's detail is also lowered to it; the maps' own extrapolation only
+        // lifts.
+        let power = lift.map_or(0.0, |l| l.power);
+        let (want, range): (PowerAt, (f64, f64)) = match lift.map(|l| l.law) {
+            None => (Box::new(|_| 0.0), (1.0, 1.0)),
+            Some(Some(law)) => {
+                let variance = variance_of(&low, r0);
+                let law = law.clone();
+                // Past the photo's measured bands, the steeper of its slope and the map's own:
+                // the flatter photo law alone lifted a granite's far band (4·R0) into the
+                // synthesis's squiggles.
+                let (last, own_slope) = (law.last_centre(), power_law(&own, r0).map(|p| p.1));
+                let slope = own_slope.map_or(law.slope(), |s| s.min(law.slope()));
+                let edge = law.relative_power(last);
+                (
+                    Box::new(move |k| {
+                        power
+                            * variance
+                            * if k <= last {
+                                law.relative_power(k)
+                            } else {
+                                edge * (k / last).powf(slope)
+                            }
+                    }),
+                    LAW_GAIN_RANGE,
+                )
+            }
+            Some(None) => match power_law(&own, r0) {
+                Some((a, s)) => (
+                    Box::new(move |k: f64| (a + s * k.ln()).exp()),
+                    (1.0, DETAIL_GAIN_MAX),
+                ),
+                None => (Box::new(|_| 0.0), (1.0, 1.0)),
+            },
+        };
+        let gain = (0..bins)
+            .map(|b| {
+                if b == 0 || have[b] <= 0.0 {
+                    return 1.0;
+                }
+                (want(b as f64) / have[b]).sqrt().clamp(range.0, range.1) as f32
+            })
+            .collect();
+        Self {
+            r0,
+            low,
+            limit,
+            gain,
+        }
+    }
+
+    /// Whether `(fx, fy)` is inside the base's square passband.
+    fn inside(&self, fx: f64, fy: f64) -> bool {
+        fx.abs() < self.limit && fy.abs() < self.limit
+    }
+
+    /// The gain at `(fx, fy)` (outside the passband).
+    fn at(&self, fx: f64, fy: f64) -> f32 {
+        let b = (fx.hypot(fy).round() as usize).min(self.gain.len() - 1);
+        self.gain[b]
+    }
 }
 
 /// A rebuilt spectrum whose plane is clamped to the maps' range [0, 1] on the way out.
@@ -543,8 +659,14 @@ mod tests {
         let lifted = |power: f64| extend_with(&base, continued.clone(), Some(&law), power);
         let share = |p: &[f32]| share_above(&as_f64(p), r, r0);
         let (none, quarter, all) = (lifted(0.0), lifted(0.25), lifted(1.0));
-        // All of the law: the height is lifted exactly as the albedo (the same planes in).
-        assert_eq!(all.plane(HEIGHT), all.plane(1));
+        // All of the law: the height is lifted as the albedo (the same planes in: the
+        // albedo's luminance is that plane), to rounding.
+        let worst = all
+            .plane(HEIGHT)
+            .iter()
+            .zip(all.plane(1))
+            .fold(0f32, |m, (a, b)| m.max((a - b).abs()));
+        assert!(worst < 1e-4, "{worst}");
         // None of it: the synthesis's detail, as without a law.
         assert_eq!(
             none.plane(HEIGHT),
@@ -614,5 +736,72 @@ mod tests {
         assert_eq!(extend(&base, base.clone(), None).data, base.data);
         let three = Tensor::zeros(3, r, r);
         assert_eq!(extend(&base, three.clone(), None).data, three.data);
+    }
+
+    #[test]
+    fn the_albedo_takes_the_law_in_its_lightness_and_keeps_its_chromaticity() {
+        let (r0, r) = (32, 64);
+        let o = crate::Architecture::OUTPUTS;
+        // Channels with detail of different shapes and amplitudes: lifting each to the law on
+        // its own would change their balance pixel by pixel, which reads as colour.
+        let truth = power_law_plane(r, -2.0, r / 2, 21);
+        let other = power_law_plane(r, -2.0, r / 2, 22);
+        let base_plane = truncate(&truth, r, r0);
+        let fields = [
+            (0.2f32, &truth),
+            (0.3, &truth),
+            (0.05, &other),
+            (0.6, &truth),
+            (0.2, &truth),
+        ];
+        let continued: Vec<f32> = fields
+            .iter()
+            .flat_map(|&(a, f)| scale_above(f, r, r0, a))
+            .collect();
+        let base = Tensor::from_vec(o, r0, r0, base_plane.repeat(o));
+        let law = DetailLaw {
+            at: (r0 / 2) as u16,
+            levels: vec![2e-5, 1e-5, 5e-6],
+        };
+        let out = extend(
+            &base,
+            Tensor::from_vec(o, r, r, continued.clone()),
+            Some(&law),
+        );
+        // The albedo with its detail kept as synthesised (every gain 1): what the lift scales.
+        let kept: Vec<Vec<f32>> = (1..4)
+            .map(|c| {
+                let src = &continued[c * r * r..(c + 1) * r * r];
+                let mut plane = vec![0f32; r * r];
+                extend_plane(
+                    base.plane(c),
+                    r,
+                    |y, buf| buf.copy_from_slice(&src[y * r..(y + 1) * r]),
+                    |y, row| plane[y * r..(y + 1) * r].copy_from_slice(row),
+                    None,
+                );
+                plane
+            })
+            .collect();
+        let lum = |p: &dyn Fn(usize, usize) -> f32, i: usize| -> f32 {
+            (0..3).zip(LUMA).map(|(c, w)| w * p(c, i)).sum()
+        };
+        let got = |c: usize, i: usize| out.plane(c + 1)[i];
+        let was = |c: usize, i: usize| kept[c][i];
+        let mut worst = 0f32;
+        for i in 0..r * r {
+            let (yg, yw) = (lum(&got, i), lum(&was, i));
+            for c in 0..3 {
+                worst = worst.max((got(c, i) / yg - was(c, i) / yw).abs());
+            }
+        }
+        // Each pixel keeps its chromaticity (no value reached the clamp here).
+        assert!(worst < 1e-4, "chromaticity moved by {worst}");
+        // While the lightness is lifted towards the law.
+        let (after, before): (Vec<f64>, Vec<f64>) = (0..r * r)
+            .map(|i| (lum(&got, i) as f64, lum(&was, i) as f64))
+            .unzip();
+        let (sa, sb) = (share_above(&after, r, r0), share_above(&before, r, r0));
+        assert!(sa > 4.0 * sb, "luminance detail {sa} vs {sb}");
     }
 }

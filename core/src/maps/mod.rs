@@ -42,7 +42,7 @@ pub use view::{MAP_FILES, MapView, WriteFileError};
 /// 3: above R0, the R0 maps plus the synthesis's detail scaled to continue their spectrum
 /// ([`extend`]).
 /// 4: made in bands into [`MapPlanes`] (16-bit above [`EXACT_MAX_SIZE`]), the extension on
-/// real-input FFTs.
+/// real-input FFTs, the albedo's detail lifted in its lightness only.
 pub const SYNTHESIS_VERSION: u32 = 4;
 
 /// Largest map side we synthesise.

@@ -199,14 +199,18 @@ fn sixteen_bit_planes_extend_as_the_exact_ones_within_their_step() {
     fixed.set_band(0, &continued.data);
     extend_planes(&base, &mut fixed, m.detail.as_ref());
     let (a, b) = (exact.to_tensor(), fixed.to_tensor());
-    let worst = a
+    let diffs: Vec<f32> = a
         .data
         .iter()
         .zip(&b.data)
-        .fold(0f32, |w, (x, y)| w.max((x - y).abs()));
-    // Input rounding (half a step) lifted by at most LAW_GAIN_RANGE.1 in the detail, plus
-    // half a step on the way out.
-    assert!(worst < 2e-4, "{worst}");
+        .map(|(x, y)| (x - y).abs())
+        .collect();
+    let worst = diffs.iter().fold(0f32, |w, &d| w.max(d));
+    let mean = diffs.iter().sum::<f32>() / diffs.len() as f32;
+    // Input rounding (half a step) lifted by at most LAW_GAIN_RANGE.1 in the detail, and in
+    // the albedo by a saturated colour's channel-to-luminance ratio as well; half a step on
+    // the way out.
+    assert!(worst < 2e-3 && mean < 1e-4, "worst {worst}, mean {mean}");
     assert!(worst > 0.0, "the fixed-point planes must round");
 }
 
