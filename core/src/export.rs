@@ -255,38 +255,31 @@ pub fn write_exr<W: Write + Seek>(
     use exr::prelude::*;
     check_plane(w * h, w, h)?;
     let mut out = out;
+    // One layer of `chans`, ZIP-compressed scan lines, blocks written in order.
+    macro_rules! write_layer {
+        ($chans:expr) => {{
+            let layer = Layer::new(
+                (w, h),
+                LayerAttributes::default(),
+                Encoding::SMALL_LOSSLESS,
+                $chans,
+            );
+            Image::from_layer(layer)
+                .write()
+                .non_parallel()
+                .to_buffered(&mut out)?;
+        }};
+    }
     match channels {
-        1 => {
-            let chans = SpecificChannels::build()
+        1 => write_layer!(
+            SpecificChannels::build()
                 .with_channel::<f32>("Y")
-                .with_pixel_fn(|p: Vec2<usize>| (pixel(p.y(), p.x())[0],));
-            let layer = Layer::new(
-                (w, h),
-                LayerAttributes::default(),
-                Encoding::SMALL_LOSSLESS,
-                chans,
-            );
-            Image::from_layer(layer)
-                .write()
-                .non_parallel()
-                .to_buffered(&mut out)?;
-        }
-        3 => {
-            let chans = SpecificChannels::rgb(|p: Vec2<usize>| {
-                let v = pixel(p.y(), p.x());
-                (v[0], v[1], v[2])
-            });
-            let layer = Layer::new(
-                (w, h),
-                LayerAttributes::default(),
-                Encoding::SMALL_LOSSLESS,
-                chans,
-            );
-            Image::from_layer(layer)
-                .write()
-                .non_parallel()
-                .to_buffered(&mut out)?;
-        }
+                .with_pixel_fn(|p: Vec2<usize>| (pixel(p.y(), p.x())[0],))
+        ),
+        3 => write_layer!(SpecificChannels::rgb(|p: Vec2<usize>| {
+            let v = pixel(p.y(), p.x());
+            (v[0], v[1], v[2])
+        })),
         c => return Err(ExportError::Shape(format!("{c} channels, expected 1 or 3"))),
     }
     Ok(())

@@ -47,6 +47,27 @@ impl<T: Real> Tensor<T> {
         &self.data[c * n..(c + 1) * n]
     }
 
+    /// Rows `list` (each below `h`) of every channel, in that order: `c × list.len() × w`.
+    pub fn rows(&self, list: &[usize]) -> Self
+    where
+        T: Clone,
+    {
+        let w = self.w;
+        let mut data = Vec::with_capacity(self.c * list.len() * w);
+        for ch in 0..self.c {
+            let plane = self.plane(ch);
+            for &y in list {
+                data.extend_from_slice(&plane[y * w..(y + 1) * w]);
+            }
+        }
+        Self {
+            c: self.c,
+            h: list.len(),
+            w,
+            data,
+        }
+    }
+
     /// One channel as a mutable slice.
     pub fn plane_mut(&mut self, c: usize) -> &mut [T] {
         let n = self.plane_len();

@@ -62,16 +62,7 @@ pub fn synthesize(
     }
     let o = Architecture::OUTPUTS;
     let mut out = Tensor::zeros(o, h, w);
-    let rows = |list: &[usize]| {
-        let mut x = Vec::with_capacity(n * list.len() * w);
-        for ch in 0..n {
-            let plane = inputs.plane(ch);
-            for &y in list {
-                x.extend_from_slice(&plane[y * w..(y + 1) * w]);
-            }
-        }
-        Tensor::from_vec(n, list.len(), w, x)
-    };
+    let rows = |list: &[usize]| inputs.rows(list);
     synthesize_bands(ctx, material, (h, w), rows, options, |y0, band| {
         for ch in 0..o {
             out.plane_mut(ch)[y0 * w..(y0 + band.h) * w].copy_from_slice(band.plane(ch));

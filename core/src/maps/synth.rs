@@ -149,19 +149,9 @@ pub fn synthesize(material: &Material, inputs: &Tensor<f32>) -> Tensor<f32> {
 pub fn synthesize_with(material: &Material, inputs: &Tensor<f32>, rule: KernelRule) -> Tensor<f32> {
     let (h, w) = (inputs.h, inputs.w);
     let prior = Prior::new(material, h, rule);
-    let n = inputs.c;
     let o = crate::Architecture::OUTPUTS;
     let mut out = Tensor::zeros(o, h, w);
-    let gather = |list: &[usize]| {
-        let mut x = Vec::with_capacity(n * list.len() * w);
-        for ch in 0..n {
-            let plane = inputs.plane(ch);
-            for &y in list {
-                x.extend_from_slice(&plane[y * w..(y + 1) * w]);
-            }
-        }
-        Tensor::from_vec(n, list.len(), w, x)
-    };
+    let gather = |list: &[usize]| inputs.rows(list);
     let done: Result<(), std::convert::Infallible> = prior.bands(h, gather, |y0, m| {
         let nb = m.len() / o;
         for ch in 0..o {

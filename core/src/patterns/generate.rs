@@ -313,15 +313,20 @@ pub fn generate_continued(
         PatternSpec::Procedural { kind, params, seed } => {
             Ok(Sampler::new(*kind, params, *seed, res, cont)?.sample(res))
         }
-        PatternSpec::Image { sha256 } => {
-            let img = images
-                .get(sha256)
-                .ok_or_else(|| PatternError::MissingImage {
-                    sha256: hex(sha256),
-                })?;
-            resample(img, res)
-        }
+        PatternSpec::Image { sha256 } => resample(image_of(images, sha256)?, res),
     }
+}
+
+/// The user image a spec refers to by its SHA-256.
+fn image_of<'a>(
+    images: &'a ImageInputs,
+    sha256: &[u8; 32],
+) -> Result<&'a super::image_input::GrayImage, PatternError> {
+    images
+        .get(sha256)
+        .ok_or_else(|| PatternError::MissingImage {
+            sha256: hex(sha256),
+        })
 }
 
 /// The prior's input stack: one channel per spec, `N × res × res`.
@@ -384,11 +389,7 @@ impl<'a> InputSampler<'a> {
                     Sampler::new(*kind, params, *seed, res, cont)?,
                 )),
                 PatternSpec::Image { sha256 } => {
-                    let img = images
-                        .get(sha256)
-                        .ok_or_else(|| PatternError::MissingImage {
-                            sha256: hex(sha256),
-                        })?;
+                    let img = image_of(images, sha256)?;
                     super::image_input::check_image(img)?;
                     Ok(Source::Image(img))
                 }
